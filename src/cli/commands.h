@@ -17,5 +17,7 @@ Command AddSimCommand(CLI::App& app);
 Command AddScenarioCommand(CLI::App& app);
 Command AddLidarCommand(CLI::App& app);
 Command AddPerceptionEvalCommand(CLI::App& app);
+Command AddRacelineCommand(CLI::App& app);
+Command AddLaptimeCommand(CLI::App& app);
 
 }  // namespace slipstream::cli

@@ -16,9 +16,13 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "slipstream 0.1.0");
   app.require_subcommand(1);
   const std::vector<slipstream::cli::Command> commands = {
-      slipstream::cli::AddTrackCommand(app), slipstream::cli::AddScenarioCommand(app),
-      slipstream::cli::AddSimCommand(app), slipstream::cli::AddLidarCommand(app),
+      slipstream::cli::AddTrackCommand(app),
+      slipstream::cli::AddScenarioCommand(app),
+      slipstream::cli::AddSimCommand(app),
+      slipstream::cli::AddLidarCommand(app),
       slipstream::cli::AddPerceptionEvalCommand(app),
+      slipstream::cli::AddRacelineCommand(app),
+      slipstream::cli::AddLaptimeCommand(app),
       slipstream::cli::AddBenchCommand(app)};
   try {
     app.parse(argc, argv);

@@ -5,6 +5,8 @@
 #include <utility>
 
 #include "common/input_error.h"
+#include "common/text_file.h"
+#include "data/embedded_data.h"
 #include "io/yaml_reader.h"
 
 namespace slipstream {
@@ -102,6 +104,17 @@ std::string FormatVehicleYaml(const VehicleParams& p) {
       out += fmt::format("  {}: {}\n", key, (p.*tire).*member);
   }
   return out;
+}
+
+VehicleParams LoadVehicle(const std::string& file_or_builtin) {
+  if (file_or_builtin.rfind("builtin:", 0) == 0) {
+    if (file_or_builtin != "builtin:dallara-av21") {
+      throw InputError(fmt::format("vehicle '{}': unknown built-in (known: builtin:dallara-av21)",
+                                   file_or_builtin));
+    }
+    return ParseVehicleYaml(*EmbeddedDataFile("vehicles/dallara_av21.yaml"), file_or_builtin);
+  }
+  return ParseVehicleYaml(ReadTextFile(file_or_builtin), file_or_builtin);
 }
 
 }  // namespace slipstream

@@ -14,3 +14,11 @@ VehicleParams ParseVehicleYaml(std::string_view text, const std::string& file);
 std::string FormatVehicleYaml(const VehicleParams& params);
 
 }  // namespace slipstream
+
+namespace slipstream {
+
+/// The vehicle named on a command line: `builtin:dallara-av21` (the default, embedded) or a YAML
+/// file. Throws InputError naming the file for a missing file or a bad field.
+VehicleParams LoadVehicle(const std::string& file_or_builtin);
+
+}  // namespace slipstream

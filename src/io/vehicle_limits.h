@@ -1,0 +1,13 @@
+#pragma once
+
+#include "raceline/speed_profile.h"
+#include "sim/vehicle_params.h"
+
+namespace slipstream {
+
+/// The speed-profile model of a simulated car: the same mass, μ, aerodynamics, power, forces and
+/// governor, reduced to a point mass (the tire curves, yaw dynamics and load transfer are not in
+/// a speed profile). The one place where the planner's idea of a car meets the simulator's.
+SpeedProfileParams SpeedProfileParamsOf(const VehicleParams& vehicle);
+
+}  // namespace slipstream

@@ -1,0 +1,79 @@
+#pragma once
+
+#include <span>
+#include <string>
+#include <vector>
+
+namespace slipstream {
+
+/// What limits a car's speed along a line: a point-mass model with a g-g(v) friction limit that
+/// grows with downforce and with the road's banking, drag, rolling resistance, a power- and
+/// force-limited drive on one axle, brakes and a top speed. Defaults: the Dallara AV-21 of
+/// data/vehicles/dallara_av21.yaml with the simulator's μ = 0.5 (io/vehicle_limits.h derives
+/// these from any vehicle file).
+struct SpeedProfileParams {
+  double gravity = 9.81;
+  double mass = 815.0;
+  /// Tire friction coefficient μ: the tires give at most μ times their normal load, in any
+  /// direction, within the friction ellipse below.
+  double friction = 0.5;
+  /// Exponent p of the friction ellipse (|a_x|/a_max)^p + (|a_y|/a_max)^p ≤ 1: 2 is the circle,
+  /// larger values square it off (TUM's `dyn_model_exp`, 1..2 in their configs).
+  double friction_exponent = 2.0;
+  /// Downforce per speed squared, N/(m/s)²: ½ ρ (−C_L A) summed over the axles.
+  double downforce_coefficient = 0.5 * 1.2 * (0.65 + 1.18);
+  /// Drag per speed squared, N/(m/s)²: ½ ρ C_D A.
+  double drag_coefficient = 0.5 * 1.2 * 0.858;
+  double rolling_resistance = 0.015;  ///< × normal load
+  double max_power = 352700.0;        ///< W at the driven wheels
+  double max_drive_force = 9000.0;    ///< N
+  double max_brake_force = 16000.0;   ///< N, all wheels
+  /// Share of the normal load on the driven axle (rear-wheel drive): of the weight (l_f / L) and
+  /// of the downforce (rear −C_L A / total). Only that axle's grip can drive the car forward;
+  /// load transfer under acceleration is neglected.
+  double drive_weight_share = 1.6785 / 2.9718;
+  double drive_downforce_share = 1.18 / (0.65 + 1.18);
+  double max_speed = 48.0;  ///< m/s, the governor
+  /// Use the road's bank angle (apparent gravity in the road plane); false reproduces tools that
+  /// ignore banking, such as TUM's.
+  bool use_banking = true;
+};
+
+/// Empty when valid, else "FIELD: RULE" for the first field that breaks its rule.
+std::string Validate(const SpeedProfileParams& params);
+
+/// One point of a closed line, in driving order.
+struct LinePoint {
+  double ds = 0.0;         ///< m, arc length to the next point (the last one: to the first)
+  double curvature = 0.0;  ///< 1/m, signed, > 0 turning left
+  /// Road bank angle under the point, rad, TUM's sign (right-hand roll about the driving
+  /// direction: < 0 lowers the left side, the banking of a left turn).
+  double banking = 0.0;
+  double grade = 0.0;  ///< dz/ds along the line, > 0 uphill
+};
+
+enum class SpeedProfileStatus { kOk, kInvalidInput, kInfeasible };
+
+struct SpeedProfile {
+  SpeedProfileStatus status = SpeedProfileStatus::kInvalidInput;
+  std::string message;
+  std::vector<double> speed;          ///< m/s at each point
+  std::vector<double> acceleration;   ///< m/s², (v_{i+1}² − v_i²) / 2 ds_i
+  std::vector<double> lateral_limit;  ///< m/s, the steady-cornering speed limit at each point
+  double lap_time = 0.0;              ///< s, Σ 2 ds_i / (v_i + v_{i+1})
+};
+
+/// Speed at which the tires are exactly saturated by cornering alone (no longitudinal force),
+/// capped at the top speed. Closed form: the lateral force in the road plane and the normal load
+/// are both linear in v², so the limit is the end of an interval in v². Negative when the point
+/// cannot be driven at any speed (a bank steeper than the friction holds).
+double LateralSpeedLimit(const LinePoint& point, const SpeedProfileParams& params);
+
+/// Forward (acceleration) and backward (braking) passes of a closed lap under the friction ellipse,
+/// started at the point of the lowest lateral limit and run twice round so that the lap closes on
+/// itself (the method of TUM's trajectory_planning_helpers calc_vel_profile, with banking,
+/// downforce and a driven axle added). Explicit in v²: a segment's acceleration limit is taken at
+/// the speed already known at one end, accurate to O(ds) at 1 m spacing.
+SpeedProfile ComputeSpeedProfile(std::span<const LinePoint> line, const SpeedProfileParams& params);
+
+}  // namespace slipstream

@@ -1,0 +1,175 @@
+#include "raceline/speed_profile.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+namespace slipstream {
+namespace {
+
+// A point mass with friction only: no aero, no rolling resistance, plenty of power and brakes.
+SpeedProfileParams FrictionOnly(double mu) {
+  SpeedProfileParams p;
+  p.friction = mu;
+  p.downforce_coefficient = 0.0;
+  p.drag_coefficient = 0.0;
+  p.rolling_resistance = 0.0;
+  p.max_power = 1e9;
+  p.max_drive_force = 1e7;
+  p.max_brake_force = 1e7;
+  p.drive_weight_share = 1.0;
+  p.drive_downforce_share = 1.0;
+  p.max_speed = 500.0;
+  return p;
+}
+
+std::vector<LinePoint> Circle(double radius, double banking, int n = 360) {
+  const double ds = 2.0 * std::numbers::pi * radius / n;
+  return std::vector<LinePoint>(static_cast<std::size_t>(n),
+                                LinePoint{ds, 1.0 / radius, banking, 0.0});
+}
+
+TEST(SpeedProfileTest, FlatCircleRunsAtTheFrictionLimit) {
+  const SpeedProfileParams p = FrictionOnly(1.0);
+  const SpeedProfile profile = ComputeSpeedProfile(Circle(100.0, 0.0), p);
+  ASSERT_EQ(profile.status, SpeedProfileStatus::kOk) << profile.message;
+  const double v = std::sqrt(p.friction * p.gravity * 100.0);  // μ g = v² / R
+  for (const double speed : profile.speed) EXPECT_NEAR(speed, v, 1e-9);
+  EXPECT_NEAR(profile.lap_time, 2.0 * std::numbers::pi * 100.0 / v, 1e-9);
+}
+
+TEST(SpeedProfileTest, BankedCircleMatchesTheTextbookFormula) {
+  // A left turn banked into the turn by θ (TUM sign: banking = −θ): v² = g R (sin θ + μ cos θ) /
+  // (cos θ − μ sin θ).
+  const double theta = 0.2, mu = 0.6, radius = 150.0;
+  const SpeedProfileParams p = FrictionOnly(mu);
+  const SpeedProfile profile = ComputeSpeedProfile(Circle(radius, -theta), p);
+  ASSERT_EQ(profile.status, SpeedProfileStatus::kOk) << profile.message;
+  const double v = std::sqrt(p.gravity * radius * (std::sin(theta) + mu * std::cos(theta)) /
+                             (std::cos(theta) - mu * std::sin(theta)));
+  EXPECT_NEAR(profile.speed[17], v, 1e-9);
+  // Banked the wrong way (the outside low) the limit falls below the flat one.
+  const SpeedProfile wrong = ComputeSpeedProfile(Circle(radius, theta), p);
+  EXPECT_LT(wrong.speed[0], std::sqrt(mu * p.gravity * radius));
+}
+
+TEST(SpeedProfileTest, IgnoringBankingGivesTheFlatLimit) {
+  SpeedProfileParams p = FrictionOnly(0.8);
+  p.use_banking = false;
+  const SpeedProfile profile = ComputeSpeedProfile(Circle(120.0, -0.3), p);
+  EXPECT_NEAR(profile.speed[0], std::sqrt(0.8 * p.gravity * 120.0), 1e-9);
+}
+
+TEST(SpeedProfileTest, DownforceRaisesTheLimitAsTheClosedFormSays) {
+  // μ (m g + q v²) = m v² / R  →  v² = μ g R / (1 − μ q R / m).
+  SpeedProfileParams p = FrictionOnly(0.5);
+  p.downforce_coefficient = 1.1;
+  const double radius = 200.0;
+  const SpeedProfile profile = ComputeSpeedProfile(Circle(radius, 0.0), p);
+  const double v = std::sqrt(0.5 * p.gravity * radius / (1.0 - 0.5 * 1.1 * radius / p.mass));
+  EXPECT_NEAR(profile.speed[3], v, 1e-9);
+  EXPECT_NEAR(LateralSpeedLimit(Circle(radius, 0.0)[0], p), v, 1e-9);
+}
+
+TEST(SpeedProfileTest, StraightSettlesWherePowerMeetsDragAndRolling) {
+  SpeedProfileParams p;  // the AV-21 defaults
+  p.max_speed = 200.0;   // no governor: power-limited
+  std::vector<LinePoint> straight(4000, LinePoint{5.0, 0.0, 0.0, 0.0});
+  const SpeedProfile profile = ComputeSpeedProfile(straight, p);
+  ASSERT_EQ(profile.status, SpeedProfileStatus::kOk) << profile.message;
+  // P / v = c_d v² + c_rr (m g + q v²), solved by bisection.
+  double lo = 1.0, hi = 200.0;
+  for (int i = 0; i < 100; ++i) {
+    const double v = 0.5 * (lo + hi);
+    const double force =
+        p.drag_coefficient * v * v +
+        p.rolling_resistance * (p.mass * p.gravity + p.downforce_coefficient * v * v);
+    (p.max_power / v > force ? lo : hi) = v;
+  }
+  EXPECT_NEAR(profile.speed[2000], lo, 0.01 * lo);
+}
+
+TEST(SpeedProfileTest, GovernorCapsTheSpeed) {
+  const SpeedProfileParams p;  // 48 m/s
+  std::vector<LinePoint> straight(1000, LinePoint{5.0, 0.0, 0.0, 0.0});
+  const SpeedProfile profile = ComputeSpeedProfile(straight, p);
+  for (const double v : profile.speed) EXPECT_LE(v, p.max_speed);
+  EXPECT_NEAR(profile.speed[500], p.max_speed, 1e-9);
+}
+
+TEST(SpeedProfileTest, BrakesAndAcceleratesWithinTheLimitsIntoAndOutOfACorner) {
+  // A straight with one tight corner: the car slows for it and speeds up after it, never above
+  // the corner's lateral limit there, with the brake limit of the friction circle.
+  SpeedProfileParams p = FrictionOnly(1.0);
+  p.max_speed = 60.0;
+  std::vector<LinePoint> line(600, LinePoint{1.0, 0.0, 0.0, 0.0});
+  for (std::size_t i = 300; i < 320; ++i) line[i].curvature = 1.0 / 30.0;
+  const SpeedProfile profile = ComputeSpeedProfile(line, p);
+  ASSERT_EQ(profile.status, SpeedProfileStatus::kOk) << profile.message;
+  const double corner = std::sqrt(p.gravity * 30.0);
+  EXPECT_NEAR(profile.speed[310], corner, 1e-9);
+  EXPECT_GT(profile.speed[150], corner + 10.0);
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    EXPECT_LE(profile.speed[i], profile.lateral_limit[i] + 1e-9);
+    // On the straights all the friction may go into braking or driving: |a| ≤ μ g.
+    EXPECT_LE(std::abs(profile.acceleration[i]), p.friction * p.gravity + 1e-6) << i;
+  }
+  double lap_time = 0.0;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    lap_time += 2.0 * line[i].ds / (profile.speed[i] + profile.speed[(i + 1) % line.size()]);
+  }
+  EXPECT_NEAR(profile.lap_time, lap_time, 1e-9);
+}
+
+TEST(SpeedProfileTest, BrakingDistanceMatchesConstantDeceleration) {
+  SpeedProfileParams p = FrictionOnly(1.2);
+  p.max_speed = 50.0;
+  std::vector<LinePoint> line(2000, LinePoint{0.5, 0.0, 0.0, 0.0});
+  for (std::size_t i = 1000; i < 1010; ++i) line[i].curvature = 1.0 / 20.0;
+  const SpeedProfile profile = ComputeSpeedProfile(line, p);
+  const double v_corner = std::sqrt(1.2 * p.gravity * 20.0);
+  // Brake points: v² = v_corner² + 2 μ g (distance before the corner).
+  const double distance =
+      (p.max_speed * p.max_speed - v_corner * v_corner) / (2.0 * 1.2 * p.gravity);
+  // Halfway along the braking zone.
+  const int index = 1000 - static_cast<int>(distance / 0.5 / 2.0);
+  const double expected =
+      std::sqrt(v_corner * v_corner + 2.0 * 1.2 * p.gravity * (1000 - index) * 0.5);
+  EXPECT_NEAR(profile.speed[static_cast<std::size_t>(index)], expected, 1e-6);
+}
+
+TEST(SpeedProfileTest, ReportsAPointThatNoSpeedCanHold) {
+  // A straight banked at 40° with μ = 0.5: the car slides down at any speed.
+  const SpeedProfileParams p = FrictionOnly(0.5);
+  std::vector<LinePoint> line(10, LinePoint{1.0, 0.0, 0.0, 0.0});
+  line[4].banking = 0.7;
+  const SpeedProfile profile = ComputeSpeedProfile(line, p);
+  EXPECT_EQ(profile.status, SpeedProfileStatus::kInfeasible);
+  EXPECT_NE(profile.message.find("point 4"), std::string::npos) << profile.message;
+}
+
+TEST(SpeedProfileTest, RejectsBadPointsAndParametersByName) {
+  std::vector<LinePoint> line(10, LinePoint{1.0, 0.0, 0.0, 0.0});
+  line[3].ds = 0.0;
+  SpeedProfile profile = ComputeSpeedProfile(line, SpeedProfileParams{});
+  EXPECT_EQ(profile.status, SpeedProfileStatus::kInvalidInput);
+  EXPECT_NE(profile.message.find("point 3"), std::string::npos) << profile.message;
+
+  line[3].ds = 1.0;
+  line[5].curvature = std::nan("");
+  EXPECT_NE(ComputeSpeedProfile(line, SpeedProfileParams{}).message.find("point 5"),
+            std::string::npos);
+
+  SpeedProfileParams p;
+  p.friction_exponent = 0.5;
+  EXPECT_EQ(Validate(p), "friction_exponent: must be at least 1");
+  p = {};
+  p.drive_weight_share = 1.5;
+  EXPECT_EQ(Validate(p), "drive_weight_share: must be in [0, 1]");
+  EXPECT_EQ(Validate(SpeedProfileParams{}), "");
+}
+
+}  // namespace
+}  // namespace slipstream
