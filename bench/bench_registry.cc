@@ -1,9 +1,9 @@
 #include "bench/bench_registry.h"
 
-#include "common/statistics.h"
-
 #include <algorithm>
 #include <set>
+
+#include "common/statistics.h"
 
 namespace slipstream::bench {
 namespace {
@@ -39,6 +39,7 @@ std::vector<BenchmarkCase> AllBenchmarks() {
   RegisterSimBenchmarks(cases);
   RegisterLidarBenchmarks(cases);
   RegisterPerceptionBenchmarks(cases);
+  RegisterRacelineBenchmarks(cases);
   return cases;
 }
 

@@ -129,5 +129,46 @@ expect_error "--out is required" lidar --time 1
 expect_error "--lidar: kinect not in" perception-eval --lidar kinect
 expect_error "--time 400 is past the scenario's time limit 300" lidar --time 400 --out "$tmp/x.pcd"
 
+# Raceline: optimize, write TUM's trajectory CSV, evaluate it and TUM's own line on equal terms.
+# TUM's Monza line comes within 0.44 m of an edge: give ours the same corridor (--vehicle-width
+# 0.88 --margin 0) for the comparison.
+if "$bin" raceline --track "$shared/tracks/tracks/Monza.csv" --vehicle-width 0.88 --margin 0 \
+     --out "$tmp/monza_traj.csv" --json >"$tmp/rl.json" &&
+   head -1 "$tmp/monza_traj.csv" | grep -qx "# s_m; x_m; y_m; psi_rad; kappa_radpm; vx_mps; ax_mps2"; then ok
+else bad "raceline Monza: $(cat "$tmp/rl.json")"; fi
+for key in lapTime length maxAbsKappa solveTime iterations lengthWeight search; do
+  if grep -q "\"$key\":" "$tmp/rl.json"; then ok; else bad "raceline --json lacks $key"; fi
+done
+if "$bin" laptime --track "$shared/tracks/tracks/Monza.csv" --line "$tmp/monza_traj.csv" --json >"$tmp/lt.json" &&
+   "$bin" laptime --track "$shared/tracks/tracks/Monza.csv" --line "$shared/tracks/racelines/Monza.csv" --json >"$tmp/tum.json"; then ok
+else bad "laptime Monza"; fi
+# Re-evaluating our own output reproduces the lap time it was written with (to 0.1 %), and it is
+# at least as fast as TUM's line.
+lap() { awk -F': ' '/^  "lapTime"/ { gsub(",", "", $2); print $2 }' "$1"; }
+if awk -v ours="$(lap "$tmp/rl.json")" -v again="$(lap "$tmp/lt.json")" -v tum="$(lap "$tmp/tum.json")" \
+     'BEGIN { d = ours - again; if (d < 0) d = -d; exit !(ours > 0 && d < 1e-3 * ours && again <= tum) }'
+then ok; else bad "raceline/laptime consistency"; fi
+for line in centerline lane:inner lane:center lane:outer; do
+  if "$bin" laptime --line "$line" | grep -q "^lap time"; then ok; else bad "laptime --line $line"; fi
+done
+if "$bin" raceline --objective min-curvature --out "$tmp/mc.csv" | grep -q "^lap time"; then ok; else bad "raceline min-curvature on IMS"; fi
+for cmd in "raceline" "laptime"; do
+  if "$bin" $cmd --help | grep -q "Options:"; then ok; else bad "--help for '$cmd'"; fi
+done
+printf '# x_m,y_m\n0,0\n1,oops\n2,2\n' >"$tmp/badline.csv"
+expect_error "badline.csv:3: column 2 is not a number: 'oops'" laptime --line "$tmp/badline.csv"
+sed -n '1,400p' "$shared/tracks/racelines/Monza.csv" >"$tmp/half.csv"
+printf '%s\n' "-3.203116,1.282051" "500,500" >>"$tmp/half.csv"
+expect_error "half.csv:402: point (500.00, 500.00) is" laptime --track "$shared/tracks/tracks/Monza.csv" --line "$tmp/half.csv"
+{ head -1 "$shared/tracks/racelines/Monza.csv"; tail -n +2 "$shared/tracks/racelines/Monza.csv" | tac; } >"$tmp/reverse.csv"
+expect_error "it must go once round, the same way as the track" laptime --track "$shared/tracks/tracks/Monza.csv" --line "$tmp/reverse.csv"
+expect_error "narrower than the car (30.00 m)" raceline --out "$tmp/x.csv" --vehicle-width 30
+expect_error "fold.csv: normals cross" raceline --track "$tmp/fold.csv" --out "$tmp/x.csv"
+expect_error "--line 'lane:middle': unknown lane" laptime --line lane:middle
+expect_error "--out is required" raceline
+expect_error "--objective: fastest not in" raceline --out "$tmp/x.csv" --objective fastest
+expect_error "vehicle 'builtin:kart': unknown built-in" laptime --line centerline --vehicle builtin:kart
+expect_error "nothing.csv: cannot read" laptime --line "$tmp/nothing.csv"
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

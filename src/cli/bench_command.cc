@@ -1,5 +1,6 @@
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -63,9 +64,12 @@ int Run(BenchState& state) {
     std::cout << nlohmann::ordered_json{{"benchmarks", list}}.dump(2) << "\n";
     return 0;
   }
-  fmt::print("{:32} {:>12} {:>12} {:>10}  {}\n", "benchmark", "median", "min", "ratio", "baseline");
+  std::size_t width = 32;
+  for (const auto& r : results) width = std::max(width, r.name.size());
+  fmt::print("{:{}} {:>12} {:>12} {:>10}  {}\n", "benchmark", width, "median", "min", "ratio",
+             "baseline");
   for (const auto& r : results) {
-    fmt::print("{:32} {:>12} {:>12} {:>10}  {}\n", r.name, Human(r.median), Human(r.min),
+    fmt::print("{:{}} {:>12} {:>12} {:>10}  {}\n", r.name, width, Human(r.median), Human(r.min),
                r.ratio > 0.0 ? fmt::format("{:.1f}x", r.ratio) : "", r.baseline);
   }
   return 0;

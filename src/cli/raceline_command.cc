@@ -184,6 +184,7 @@ struct LaptimeState {
   ProfileOptions profile;
   std::string line;
   std::string out;
+  double edge_tolerance = 0.02;
   bool json = false;
 };
 
@@ -226,7 +227,8 @@ int RunLaptime(const LaptimeState& state) {
     for (std::size_t i = 0; i < points.size(); ++i) {
       const FrenetPoint f = track.ToFrenet(points[i], hint);
       hint = f.s;
-      if (f.d > track.WidthLeft(f.s) + 0.02 || -f.d > track.WidthRight(f.s) + 0.02) {
+      if (f.d > track.WidthLeft(f.s) + state.edge_tolerance ||
+          -f.d > track.WidthRight(f.s) + state.edge_tolerance) {
         throw InputError(fmt::format(
             "{}:{}: point ({:.2f}, {:.2f}) is {:.2f} m outside the {} limit of track '{}' (s = "
             "{:.1f} m)",
@@ -237,8 +239,9 @@ int RunLaptime(const LaptimeState& state) {
     }
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const LineEvaluation line = EvaluateLine(track, points, ProfileParams(state.profile, vehicle),
-                                           {.spacing = state.profile.spacing});
+  const LineEvaluation line =
+      EvaluateLine(track, points, ProfileParams(state.profile, vehicle),
+                   {.spacing = state.profile.spacing, .edge_tolerance = state.edge_tolerance});
   const double eval_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (line.status != LineEvaluationStatus::kOk) {
@@ -307,6 +310,10 @@ Command AddLaptimeCommand(CLI::App& app) {
                   "y_m; ...), `centerline`, or lane:inner|center|outer (the winning entry's "
                   "lanes)")
       ->required();
+  cmd->add_option("--edge-tolerance", state->edge_tolerance,
+                  "how far past a track limit the line may go and still count as on the track, m "
+                  "(default 0.02)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", state->out,
                   "also write the evaluated line as a trajectory CSV (the format `raceline` "
                   "writes)");

@@ -9,13 +9,6 @@
 #include "geometry/closed_curve.h"
 
 namespace slipstream {
-namespace {
-
-// A point this close beyond a limit is on it: the limits are linear between the track's knots and
-// a line drawn on the boundary (TUM's racelines touch it) lands a few millimetres either side.
-constexpr double kEdgeTolerance = 0.02;
-
-}  // namespace
 
 LineEvaluation EvaluateLine(const Track& track, std::span<const Vec2> points,
                             const SpeedProfileParams& params,
@@ -23,6 +16,10 @@ LineEvaluation EvaluateLine(const Track& track, std::span<const Vec2> points,
   LineEvaluation out;
   if (!std::isfinite(options.spacing) || options.spacing <= 0.0) {
     out.message = "spacing: must be a positive number of metres";
+    return out;
+  }
+  if (!std::isfinite(options.edge_tolerance) || options.edge_tolerance < 0.0) {
+    out.message = "edge_tolerance: must be >= 0 m";
     return out;
   }
   std::vector<Vec2> distinct;
@@ -67,7 +64,7 @@ LineEvaluation EvaluateLine(const Track& track, std::span<const Vec2> points,
     out.track_d[i] = f.d;
     const double edge = std::min(track.WidthLeft(f.s) - f.d, track.WidthRight(f.s) + f.d);
     out.min_edge_distance = std::min(out.min_edge_distance, edge);
-    if (edge < -kEdgeTolerance && out.status != LineEvaluationStatus::kLeavesTrack) {
+    if (edge < -options.edge_tolerance && out.status != LineEvaluationStatus::kLeavesTrack) {
       out.status = LineEvaluationStatus::kLeavesTrack;
       out.message = fmt::format(
           "the line leaves the track {:.2f} m beyond the {} limit at line s = {:.1f} m (track s = "

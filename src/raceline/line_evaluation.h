@@ -14,6 +14,10 @@ struct LineEvaluationOptions {
   /// Spacing of the evaluation points along the line, m: every line is re-splined at this spacing
   /// so that lines given at different resolutions are compared on equal terms.
   double spacing = 1.0;
+  /// How far past a track limit a point may lie and still count as on the track, m: the limits
+  /// are linear between the track's knots, and a line drawn on the boundary (TUM's racelines touch
+  /// it) lands a few millimetres either side.
+  double edge_tolerance = 0.02;
 };
 
 enum class LineEvaluationStatus { kOk, kInvalidLine, kLeavesTrack, kInfeasible };

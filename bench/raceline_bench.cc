@@ -1,0 +1,97 @@
+// Raceline optimization per track: the minimum-curvature solve as `slipstream raceline --objective
+// min-curvature` runs it (sequential QP, coarse-grid start), against the same solve started from
+// the centerline (the straightforward way, same optimum) in the same run; and the full lap-time
+// search the default `raceline` command runs. Tracks: the built-in IMS race map and the six TUM
+// racetrack-database tracks in ../shared/data/tracks (or $SLIPSTREAM_TRACKS_DIR).
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <memory>
+
+#include "bench/bench_registry.h"
+#include "io/vehicle_limits.h"
+#include "raceline/lap_time_search.h"
+#include "raceline/min_curvature.h"
+#include "track/builtin_tracks.h"
+#include "track/tum_csv.h"
+
+namespace slipstream::bench {
+namespace {
+
+constexpr const char* kSharedTracks[] = {"Budapest", "Catalunya",   "IMS",
+                                         "Monza",    "Silverstone", "Spa"};
+
+std::string TracksDir() {
+  if (const char* dir = std::getenv("SLIPSTREAM_TRACKS_DIR")) return dir;
+  return SLIPSTREAM_DEFAULT_TRACKS_DIR;
+}
+
+// Loads once per name; null when a shared track file is not there.
+const Track* LoadTrack(const std::string& name) {
+  static std::map<std::string, std::unique_ptr<Track>> cache;
+  auto& slot = cache[name];
+  if (!slot) {
+    if (name == "ims-race-map") {
+      slot = std::make_unique<Track>(LoadBuiltinImsTrack());
+    } else {
+      const std::string path = TracksDir() + "/tracks/" + name + ".csv";
+      if (!std::filesystem::exists(path)) return nullptr;
+      slot = std::make_unique<Track>(LoadTumTrack(path));
+    }
+  }
+  return slot.get();
+}
+
+void Solve(benchmark::State& state, const std::string& name, int coarsening) {
+  const Track* track = LoadTrack(name);
+  if (!track) {
+    state.SkipWithError(("no track file for " + name + " under " + TracksDir()).c_str());
+    return;
+  }
+  MinCurvatureOptions options;
+  options.coarsening = coarsening;
+  MinCurvatureResult result;
+  for (auto _ : state) {
+    result = OptimizeMinimumCurvature(*track, options);
+    benchmark::DoNotOptimize(result.points.data());
+  }
+  if (result.status != MinCurvatureStatus::kConverged) {
+    state.SkipWithError(result.message.c_str());
+    return;
+  }
+  state.counters["points"] = static_cast<double>(result.points.size());
+  state.counters["linearizations"] = result.iterations;
+  state.counters["qp_iterations"] = result.qp_iterations;
+}
+
+void LapTimeSearch(benchmark::State& state) {
+  const Track* track = LoadTrack("ims-race-map");
+  const SpeedProfileParams profile = SpeedProfileParamsOf(VehicleParams{});
+  LapTimeSearchResult result;
+  for (auto _ : state) {
+    result = SearchLapTimeBlend(*track, MinCurvatureOptions{}, profile);
+    benchmark::DoNotOptimize(result.evaluation.lap_time);
+  }
+  state.counters["solves"] = static_cast<double>(result.weights.size());
+  state.counters["lap_time_s"] = result.evaluation.lap_time;
+}
+
+}  // namespace
+
+void RegisterRacelineBenchmarks(std::vector<BenchmarkCase>& cases) {
+  std::vector<std::string> names = {"ims-race-map"};
+  for (const char* t : kSharedTracks) names.emplace_back(t);
+  for (const std::string& name : names) {
+    cases.push_back({"raceline/min-curvature/" + name, "raceline/min-curvature-cold/" + name,
+                     "minimum-curvature line of " + name + " (3 m step, coarse-grid start)",
+                     [name](benchmark::State& s) { Solve(s, name, 4); }});
+    cases.push_back({"raceline/min-curvature-cold/" + name, "",
+                     "the same solve started from the centerline",
+                     [name](benchmark::State& s) { Solve(s, name, 1); }});
+  }
+  cases.push_back({"raceline/lap-time/ims-race-map", "",
+                   "the default `raceline` objective: lap-time search over length weights",
+                   LapTimeSearch});
+}
+
+}  // namespace slipstream::bench
