@@ -19,5 +19,6 @@ Command AddLidarCommand(CLI::App& app);
 Command AddPerceptionEvalCommand(CLI::App& app);
 Command AddRacelineCommand(CLI::App& app);
 Command AddLaptimeCommand(CLI::App& app);
+Command AddRaceCommand(CLI::App& app);
 
 }  // namespace slipstream::cli

@@ -1,0 +1,325 @@
+#include "control/mpc.h"
+
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "geometry/angles.h"
+
+namespace slipstream {
+namespace {
+
+double Seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+// Shifts a receding-horizon vector made of `groups` blocks of `count` entries of `width` each by
+// one entry (the last one repeated).
+void ShiftWarmStart(Eigen::VectorXd& v, int groups, int count, int width) {
+  for (int g = 0; g < groups; ++g) {
+    const int base = g * count * width;
+    for (int k = 0; k + 1 < count; ++k) {
+      for (int w = 0; w < width; ++w) v[base + k * width + w] = v[base + (k + 1) * width + w];
+    }
+  }
+}
+
+}  // namespace
+
+MpcWeights BaselineWeights() { return MpcWeights{}; }
+
+MpcWeights PaperWeights() {
+  MpcWeights w = BaselineWeights();
+  w.lateral *= 0.75;
+  w.longitudinal *= 0.75;
+  w.heading *= 0.75;
+  w.speed *= 20.0;
+  return w;
+}
+
+std::string Validate(const MpcParams& p) {
+  if (p.horizon < 2 || p.horizon > 200) return "horizon: must be 2..200 steps";
+  if (!(p.dt > 0.0 && p.dt <= 1.0)) return "dt: must be in (0, 1] s";
+  const MpcWeights& w = p.weights;
+  for (const double v : {w.lateral, w.longitudinal, w.heading, w.speed, w.acceleration, w.steering,
+                         w.steering_rate}) {
+    if (!(v >= 0.0) || !std::isfinite(v)) return "weights: every weight must be a number >= 0";
+  }
+  if (!(w.acceleration > 0.0 && w.steering > 0.0)) {
+    return "weights: acceleration and steering must be > 0 (the QP must be strictly convex)";
+  }
+  if (!(p.model.wheelbase > 0.0)) return "model.wheelbase: must be > 0";
+  if (!(p.min_acceleration < 0.0 && p.max_acceleration > 0.0)) {
+    return "min_acceleration/max_acceleration: must be < 0 and > 0";
+  }
+  if (!(p.max_steering > 0.0)) return "max_steering: must be > 0";
+  if (!(p.max_steering_rate > 0.0)) return "max_steering_rate: must be > 0";
+  if (!(p.max_speed > 0.0)) return "max_speed: must be > 0";
+  return {};
+}
+
+MpcController::MpcController(const MpcParams& params) : params_(params), admm_(params.qp) {
+  const int n = params_.horizon;
+  reference_.resize(static_cast<std::size_t>(n + 1));
+  reference_input_.resize(static_cast<std::size_t>(n));
+  a_.resize(static_cast<std::size_t>(n));
+  b_.resize(static_cast<std::size_t>(n));
+  residual_.resize(static_cast<std::size_t>(n));
+  q_.resize(static_cast<std::size_t>(n));
+  su_ = Eigen::MatrixXd::Zero(4 * n, 2 * n);
+  free_ = Eigen::VectorXd::Zero(4 * n);
+  qp_.hessian = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  qp_.linear = Eigen::VectorXd::Zero(2 * n);
+  qp_.constraints = Eigen::MatrixXd::Zero(4 * n, 2 * n);
+  qp_.lower = Eigen::VectorXd::Zero(4 * n);
+  qp_.upper = Eigen::VectorXd::Zero(4 * n);
+}
+
+bool MpcController::SampleReference(const msgs::Odometry& odom, const msgs::Trajectory& traj) {
+  const auto& pts = traj.points;
+  if (pts.size() < 2 || !(traj.spacing > 0.0)) return false;
+  // The ego's foot point on the trajectory's polyline (it starts at or just behind the ego).
+  std::size_t best = 0;
+  double best_d2 = INFINITY;
+  for (std::size_t i = 0; i < std::min<std::size_t>(pts.size(), 40); ++i) {
+    const double d2 = (pts[i].x - odom.x) * (pts[i].x - odom.x) + (pts[i].y - odom.y) * (pts[i].y - odom.y);
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best = i;
+    }
+  }
+  double s = static_cast<double>(best) * traj.spacing;
+  if (best + 1 < pts.size()) {
+    const double tx = pts[best + 1].x - pts[best].x, ty = pts[best + 1].y - pts[best].y;
+    const double along = ((odom.x - pts[best].x) * tx + (odom.y - pts[best].y) * ty) /
+                         std::max(tx * tx + ty * ty, 1e-12);
+    s += std::clamp(along, -1.0, 1.0) * traj.spacing;
+  }
+  const double s_end = static_cast<double>(pts.size() - 1) * traj.spacing;
+  // Linear interpolation along the polyline; heading unwrapped against the previous sample.
+  const auto sample = [&](double at, double yaw_near, BicycleState& out, double& curvature,
+                          double& speed) {
+    at = std::clamp(at, 0.0, s_end);
+    const auto i = std::min(static_cast<std::size_t>(at / traj.spacing), pts.size() - 2);
+    const double t = at / traj.spacing - static_cast<double>(i);
+    const msgs::TrajectoryPoint& p = pts[i];
+    const msgs::TrajectoryPoint& q = pts[i + 1];
+    out.x = p.x + t * (q.x - p.x);
+    out.y = p.y + t * (q.y - p.y);
+    const double yaw = p.yaw + t * WrapAngle(q.yaw - p.yaw);
+    out.yaw = yaw_near + WrapAngle(yaw - yaw_near);
+    curvature = p.curvature + t * (q.curvature - p.curvature);
+    speed = p.speed + t * (q.speed - p.speed);
+  };
+  const int n = params_.horizon;
+  const double dt = params_.dt;
+  double curvature = 0.0, speed_ref = 0.0;
+  sample(s, odom.yaw, reference_[0], curvature, speed_ref);
+  // The speed reference starts at the ego's speed and follows the trajectory's within the
+  // acceleration limits, so the linearization holds from a standing start too.
+  double v = std::max(0.0, odom.linear_x);
+  reference_[0].speed = v;
+  for (int k = 0; k < n; ++k) {
+    const auto ku = static_cast<std::size_t>(k);
+    reference_input_[ku].steering = std::atan(params_.model.wheelbase * curvature);
+    s += std::max(v, 0.5) * dt;
+    double next_speed = 0.0;
+    sample(s, reference_[ku].yaw, reference_[ku + 1], curvature, next_speed);
+    const double v_next = std::clamp(next_speed, v + params_.min_acceleration * dt,
+                                     v + params_.max_acceleration * dt);
+    reference_input_[ku].acceleration = (v_next - v) / dt;
+    reference_[ku + 1].speed = v_next;
+    v = v_next;
+  }
+  return true;
+}
+
+void MpcController::Condense(const BicycleVector& x0_error, double last_steering) {
+  const int n = params_.horizon;
+  const double dt = params_.dt;
+  const MpcWeights& w = params_.weights;
+  BicycleVector free = x0_error;
+  su_.setZero();
+  for (int k = 0; k < n; ++k) {
+    const auto ku = static_cast<std::size_t>(k);
+    const BicycleLinearization l = Linearize(reference_[ku], reference_input_[ku], params_.model, dt);
+    a_[ku] = l.a;
+    b_[ku] = l.b;
+    const BicycleState& r = reference_[ku + 1];
+    residual_[ku] = l.next - BicycleVector(r.x, r.y, r.yaw, r.speed);
+    free = l.a * free + residual_[ku];
+    free_.segment<4>(4 * k) = free;
+    if (k > 0) {
+      su_.block(4 * k, 0, 4, 2 * k).noalias() = l.a * su_.block(4 * (k - 1), 0, 4, 2 * k);
+    }
+    su_.block<4, 2>(4 * k, 2 * k) = l.b;
+    // Position error in the reference's frame: longitudinal and lateral weights.
+    const double c = std::cos(r.yaw), sn = std::sin(r.yaw);
+    Eigen::Matrix2d rot;
+    rot << c, sn, -sn, c;
+    Eigen::Matrix4d q = Eigen::Matrix4d::Zero();
+    q.topLeftCorner<2, 2>() =
+        rot.transpose() * Eigen::Vector2d(w.longitudinal, w.lateral).asDiagonal() * rot;
+    q(2, 2) = w.heading;
+    q(3, 3) = w.speed;
+    q_[ku] = q;
+  }
+  // ½ Σ (free + Su U)ᵀ Q (free + Su U): only the first 2(k+1) columns of row block k are non-zero.
+  Eigen::MatrixXd& h = qp_.hessian;
+  Eigen::VectorXd& f = qp_.linear;
+  h.setZero();
+  f.setZero();
+  for (int k = 0; k < n; ++k) {
+    const int cols = 2 * (k + 1);
+    const auto block = su_.block(4 * k, 0, 4, cols);
+    const Eigen::Matrix<double, 4, Eigen::Dynamic> qs = q_[static_cast<std::size_t>(k)] * block;
+    h.topLeftCorner(cols, cols).noalias() += block.transpose() * qs;
+    f.head(cols).noalias() += qs.transpose() * free_.segment<4>(4 * k);
+  }
+  // Input deviations and the steering rate (absolute steering δ̄_k + δδ_k against the one before).
+  for (int k = 0; k < n; ++k) {
+    const auto ku = static_cast<std::size_t>(k);
+    h(2 * k, 2 * k) += w.acceleration;
+    h(2 * k + 1, 2 * k + 1) += w.steering;
+    const int sk = 2 * k + 1;
+    const double d = reference_input_[ku].steering -
+                     (k == 0 ? last_steering : reference_input_[ku - 1].steering);
+    h(sk, sk) += w.steering_rate;
+    f[sk] += w.steering_rate * d;
+    if (k > 0) {
+      h(sk - 2, sk - 2) += w.steering_rate;
+      h(sk, sk - 2) -= w.steering_rate;
+      h(sk - 2, sk) -= w.steering_rate;
+      f[sk - 2] -= w.steering_rate * d;
+    }
+  }
+  // Constraint rows: a_k, δ_k, δ_k − δ_{k−1}, v_{k+1}.
+  Eigen::MatrixXd& cm = qp_.constraints;
+  cm.setZero();
+  const double rate = params_.max_steering_rate * dt;
+  for (int k = 0; k < n; ++k) {
+    const auto ku = static_cast<std::size_t>(k);
+    const BicycleInput& u = reference_input_[ku];
+    cm(k, 2 * k) = 1.0;
+    qp_.lower[k] = params_.min_acceleration - u.acceleration;
+    qp_.upper[k] = params_.max_acceleration - u.acceleration;
+    cm(n + k, 2 * k + 1) = 1.0;
+    qp_.lower[n + k] = -params_.max_steering - u.steering;
+    qp_.upper[n + k] = params_.max_steering - u.steering;
+    cm(2 * n + k, 2 * k + 1) = 1.0;
+    const double before = k == 0 ? last_steering : reference_input_[ku - 1].steering;
+    if (k > 0) cm(2 * n + k, 2 * k - 1) = -1.0;
+    qp_.lower[2 * n + k] = -rate - (u.steering - before);
+    qp_.upper[2 * n + k] = rate - (u.steering - before);
+    cm.row(3 * n + k) = su_.row(4 * k + 3);
+    const double v_free = reference_[ku + 1].speed + free_[4 * k + 3];
+    qp_.lower[3 * n + k] = -v_free;
+    qp_.upper[3 * n + k] = params_.max_speed - v_free;
+  }
+}
+
+MpcResult MpcController::Control(const msgs::Odometry& odometry, const msgs::Trajectory& trajectory,
+                                 double last_steering) {
+  MpcResult result;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!SampleReference(odometry, trajectory)) {
+    result.message = "trajectory has fewer than 2 points";
+    return result;
+  }
+  const BicycleState& r0 = reference_[0];
+  x0_error_ = BicycleVector(odometry.x - r0.x, odometry.y - r0.y, WrapAngle(odometry.yaw - r0.yaw),
+                            std::max(0.0, odometry.linear_x) - r0.speed);
+  last_steering_ = last_steering;
+  Condense(x0_error_, last_steering);
+  const auto t1 = std::chrono::steady_clock::now();
+  result.build_time = Seconds(t0, t1);
+
+  const int n = params_.horizon;
+  Eigen::VectorXd u(2 * n);
+  result.status = MpcStatus::kOk;
+  if (params_.solver == MpcSolver::kUnconstrained) {
+    llt_.compute(qp_.hessian);
+    u = -llt_.solve(qp_.linear);
+  } else {
+    if (x_.size() == 2 * n) {
+      ShiftWarmStart(x_, 1, n, 2);
+      ShiftWarmStart(z_, 4, n, 1);
+      ShiftWarmStart(y_, 4, n, 1);
+    }
+    const AdmmSummary summary = admm_.Solve(qp_, x_, z_, y_);
+    result.qp_iterations = summary.iterations;
+    if (summary.status == AdmmStatus::kInvalidInput) {
+      result.status = MpcStatus::kBadReference;
+      result.message = summary.message;
+      x_.resize(0);
+      return result;
+    }
+    if (summary.status != AdmmStatus::kSolved) {
+      result.status = MpcStatus::kQpNotConverged;
+      result.message = summary.message;
+    }
+    u = x_;
+  }
+  result.solve_time = Seconds(t1, std::chrono::steady_clock::now());
+
+  const BicycleInput& u0 = reference_input_[0];
+  const double rate = params_.max_steering_rate * params_.dt;
+  result.command.stamp = odometry.stamp;
+  result.command.acceleration =
+      std::clamp(u0.acceleration + u[0], params_.min_acceleration, params_.max_acceleration);
+  result.command.steering_angle =
+      std::clamp(std::clamp(u0.steering + u[1], last_steering - rate, last_steering + rate),
+                 -params_.max_steering, params_.max_steering);
+  result.reference.assign(reference_.begin(), reference_.end());
+  result.predicted.resize(static_cast<std::size_t>(n));
+  const Eigen::VectorXd x = free_ + su_ * u;
+  for (int k = 0; k < n; ++k) {
+    const BicycleState& r = reference_[static_cast<std::size_t>(k + 1)];
+    result.predicted[static_cast<std::size_t>(k)] = {r.x + x[4 * k], r.y + x[4 * k + 1],
+                                                     r.yaw + x[4 * k + 2], r.speed + x[4 * k + 3]};
+  }
+  return result;
+}
+
+Eigen::VectorXd MpcController::ReferenceExplicitInverse() const {
+  const int n = params_.horizon;
+  const MpcWeights& w = params_.weights;
+  // Dense prediction: Su(k, j) = A_k ⋯ A_{j+1} B_j, each block its own product.
+  Eigen::MatrixXd su = Eigen::MatrixXd::Zero(4 * n, 2 * n);
+  Eigen::MatrixXd sx = Eigen::MatrixXd::Zero(4 * n, 4);
+  Eigen::VectorXd sc = Eigen::VectorXd::Zero(4 * n);
+  for (int k = 0; k < n; ++k) {
+    for (int j = 0; j <= k; ++j) {
+      Eigen::Matrix<double, 4, 2> block = b_[static_cast<std::size_t>(j)];
+      for (int i = j + 1; i <= k; ++i) block = a_[static_cast<std::size_t>(i)] * block;
+      su.block<4, 2>(4 * k, 2 * j) = block;
+      Eigen::Vector4d c = residual_[static_cast<std::size_t>(j)];
+      for (int i = j + 1; i <= k; ++i) c = a_[static_cast<std::size_t>(i)] * c;
+      sc.segment<4>(4 * k) += c;
+    }
+    Eigen::Matrix4d phi = Eigen::Matrix4d::Identity();
+    for (int i = 0; i <= k; ++i) phi = a_[static_cast<std::size_t>(i)] * phi;
+    sx.block<4, 4>(4 * k, 0) = phi;
+  }
+  Eigen::MatrixXd qbar = Eigen::MatrixXd::Zero(4 * n, 4 * n);
+  for (int k = 0; k < n; ++k) qbar.block<4, 4>(4 * k, 4 * k) = q_[static_cast<std::size_t>(k)];
+  Eigen::MatrixXd rbar = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  Eigen::MatrixXd d = Eigen::MatrixXd::Zero(n, 2 * n);  // steering differences
+  Eigen::VectorXd d0 = Eigen::VectorXd::Zero(n);
+  for (int k = 0; k < n; ++k) {
+    rbar(2 * k, 2 * k) = w.acceleration;
+    rbar(2 * k + 1, 2 * k + 1) = w.steering;
+    d(k, 2 * k + 1) = 1.0;
+    if (k > 0) d(k, 2 * k - 1) = -1.0;
+    d0[k] = reference_input_[static_cast<std::size_t>(k)].steering -
+            (k == 0 ? last_steering_ : reference_input_[static_cast<std::size_t>(k - 1)].steering);
+  }
+  const Eigen::MatrixXd h = su.transpose() * qbar * su + rbar + w.steering_rate * d.transpose() * d;
+  const Eigen::VectorXd f = su.transpose() * qbar * (sx * x0_error_ + sc) +
+                            w.steering_rate * d.transpose() * d0;
+  return -(h.inverse() * f);
+}
+
+}  // namespace slipstream

@@ -1,0 +1,111 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "control/admm_qp.h"
+#include "control/kinematic_bicycle.h"
+#include "msgs/control_command.h"
+#include "msgs/odometry.h"
+#include "msgs/trajectory.h"
+
+namespace slipstream {
+
+/// Quadratic weights of the MPC, on the errors against the reference in its own frame.
+struct MpcWeights {
+  double lateral = 10.0;       ///< per m²
+  double longitudinal = 0.1;   ///< per m² (a time-parametrised reference; position along it matters little)
+  double heading = 10.0;       ///< per rad²
+  double speed = 0.5;          ///< per (m/s)²
+  double acceleration = 0.05;  ///< per (m/s²)² of deviation from the reference's
+  double steering = 1.0;       ///< per rad² of deviation from the reference's (curvature feedforward)
+  double steering_rate = 50.0;  ///< per (rad/step)²
+};
+
+/// Our baseline tuning (the weights above).
+MpcWeights BaselineWeights();
+/// The paper's tuning relative to the baseline: position and heading weights −25 %, longitudinal
+/// velocity ×20 ("to prioritize maintaining speed over trajectory precision", §III-D).
+MpcWeights PaperWeights();
+
+enum class MpcSolver {
+  kUnconstrained,  ///< Cholesky of the condensed Hessian, inputs clipped to their box afterwards
+  kConstrained,    ///< box on a and δ, steering rate and speed, by ADMM, warm-started
+};
+
+struct MpcParams {
+  int horizon = 30;  ///< N steps
+  double dt = 0.1;   ///< s per step
+  MpcWeights weights = PaperWeights();
+  MpcSolver solver = MpcSolver::kConstrained;
+  BicycleParams model;
+  double min_acceleration = -9.0;  ///< m/s²
+  double max_acceleration = 6.0;
+  double max_steering = 0.279;      ///< rad
+  double max_steering_rate = 0.58;  ///< rad/s
+  double max_speed = 48.0;          ///< m/s
+  AdmmOptions qp;
+};
+
+std::string Validate(const MpcParams& params);
+
+enum class MpcStatus { kOk, kQpNotConverged, kBadReference };
+
+struct MpcResult {
+  MpcStatus status = MpcStatus::kBadReference;
+  std::string message;
+  msgs::ControlCommand command;
+  std::vector<BicycleState> predicted;  ///< x_1 .. x_N of the solution (linear model)
+  std::vector<BicycleState> reference;  ///< x̄_0 .. x̄_N
+  int qp_iterations = 0;
+  double build_time = 0.0;  ///< s, linearization and condensing
+  double solve_time = 0.0;  ///< s, the QP
+};
+
+/// Linear time-varying MPC on the kinematic bicycle (the model of Autoware.Auto's mpc_controller):
+/// the reference is the trajectory sampled in time at its own speeds, the model linearized along
+/// it, the states eliminated (condensed QP in the 2N inputs; the block-triangular structure of
+/// the prediction matrix is used directly, O(N³) with 4 × 2 blocks instead of dense products).
+/// Buffers and the warm start are kept between calls: no allocation after the first call.
+class MpcController {
+ public:
+  explicit MpcController(const MpcParams& params);
+  /// `last_steering` is the steering commanded last (the start of the rate constraint).
+  MpcResult Control(const msgs::Odometry& odometry, const msgs::Trajectory& trajectory,
+                    double last_steering);
+  const MpcParams& params() const { return params_; }
+
+  /// The condensed QP of the last call: ½ Uᵀ H U + fᵀ U over the input deviations U, with its
+  /// constraint rows (for tests).
+  const DenseQp& last_qp() const { return qp_; }
+
+  /// The benchmark's reference: the last call's QP built the straightforward way (each block of the
+  /// prediction matrix as a product of A's, dense block-diagonal weight matrices, dense products)
+  /// and solved by the explicit inverse U = −H⁻¹ f, as Autoware.AI's "unconstraint" solver. Returns
+  /// U; equals the unconstrained solution of last_qp() up to rounding.
+  Eigen::VectorXd ReferenceExplicitInverse() const;
+
+ private:
+  bool SampleReference(const msgs::Odometry& odometry, const msgs::Trajectory& trajectory);
+  void Condense(const BicycleVector& x0_error, double last_steering);
+
+  MpcParams params_;
+  AdmmQpSolver admm_;
+  DenseQp qp_;
+  std::vector<BicycleState> reference_;  // N + 1
+  std::vector<BicycleInput> reference_input_;  // N
+  std::vector<Eigen::Matrix4d> a_;
+  std::vector<Eigen::Matrix<double, 4, 2>> b_;
+  std::vector<BicycleVector> residual_;  // x̄_k + dt f(x̄_k, ū_k) − x̄_{k+1}
+  std::vector<Eigen::Matrix4d> q_;       // per predicted state
+  BicycleVector x0_error_;
+  double last_steering_ = 0.0;
+  Eigen::MatrixXd su_;                   // 4N × 2N prediction of the inputs (lower block-triangular)
+  Eigen::VectorXd free_;                 // 4N, the free response
+  Eigen::VectorXd x_, z_, y_;            // warm start
+  Eigen::LLT<Eigen::MatrixXd> llt_;
+};
+
+}  // namespace slipstream

@@ -1,0 +1,30 @@
+#pragma once
+
+#include "msgs/control_command.h"
+#include "msgs/odometry.h"
+#include "msgs/trajectory.h"
+
+namespace slipstream {
+
+/// The baseline controller: pure pursuit for steering (Coulter 1992) and a PI speed loop with the
+/// trajectory's acceleration as feedforward.
+struct PurePursuitParams {
+  double wheelbase = 2.9718;
+  double lookahead_time = 0.7;   ///< s: lookahead = max(min_lookahead, v × this)
+  double min_lookahead = 10.0;   ///< m
+  double speed_gain = 1.5;       ///< (m/s²) per (m/s)
+  double integral_gain = 0.2;    ///< (m/s²) per (m/s · s)
+  double max_acceleration = 6.0;
+  double min_acceleration = -9.0;
+  double max_steering = 0.279;
+};
+
+struct PurePursuitState {
+  double speed_error_integral = 0.0;  ///< m
+  double last_stamp = -1.0;
+};
+
+msgs::ControlCommand PurePursuit(const msgs::Odometry& odometry, const msgs::Trajectory& trajectory,
+                                 const PurePursuitParams& params, PurePursuitState& state);
+
+}  // namespace slipstream

@@ -1,0 +1,8 @@
+slipstream_library(planning
+  SOURCES lane_selector.cc lane_path.cc trajectory_publisher.cc
+  DEPS slipstream_perception slipstream_raceline slipstream_track slipstream_msgs slipstream_common
+       fmt::fmt)
+
+slipstream_test(lane_selector_test SOURCES lane_selector_test.cc DEPS slipstream_planning)
+slipstream_test(trajectory_publisher_test SOURCES trajectory_publisher_test.cc
+                DEPS slipstream_planning slipstream_track_test_support)

@@ -1,0 +1,97 @@
+#include "planning/lane_selector.h"
+
+#include <vector>
+
+namespace slipstream {
+namespace {
+
+std::size_t Index(EgoLane lane) { return static_cast<std::size_t>(lane); }
+
+}  // namespace
+
+std::string Validate(const LaneSelectorParams& p) {
+  if (p.empty_at_most < 0) return "empty_at_most: must be >= 0";
+  if (p.occupied_above < p.empty_at_most) return "occupied_above: must be >= empty_at_most";
+  if (p.pause_scans < 0) return "pause_scans: must be >= 0";
+  if (p.clear_scans_for_optimized < 1) return "clear_scans_for_optimized: must be >= 1";
+  if (!(p.optimized_gate >= 0.0)) return "optimized_gate: must be >= 0 s";
+  return {};
+}
+
+std::string ToString(LaneDecisionReason reason) {
+  switch (reason) {
+    case LaneDecisionReason::kKeep: return "keep";
+    case LaneDecisionReason::kPaused: return "paused";
+    case LaneDecisionReason::kSwitch: return "switch";
+    case LaneDecisionReason::kToOptimized: return "to-optimized";
+    case LaneDecisionReason::kBlocked: return "blocked";
+  }
+  return "?";
+}
+
+LaneDecision SelectLane(const LaneSelectorState& state, const LaneSelectorInput& in,
+                        const LaneSelectorParams& p) {
+  LaneDecision out;
+  out.state = state;
+  const EgoLane s = state.lane == EgoLane::kOptimized ? in.nearest_lane : state.lane;
+  out.effective = s;
+  const auto occupied = [&](EgoLane l) { return in.counts[Index(l)] > p.occupied_above; };
+  const auto empty = [&](EgoLane l) {
+    return in.counts[Index(l)] <= p.empty_at_most && in.previous_counts[Index(l)] <= p.empty_at_most;
+  };
+  bool all_clear = true;
+  for (const int c : in.counts) all_clear = all_clear && c <= p.empty_at_most;
+  out.state.clear_scans = all_clear ? state.clear_scans + 1 : 0;
+
+  const auto switch_to = [&](EgoLane target, LaneDecisionReason reason) {
+    out.state.lane = target;
+    out.state.pause_left = p.pause_scans;
+    out.state.blocked_scans = 0;
+    out.switched = true;
+    out.reason = reason;
+  };
+
+  if (occupied(s)) {
+    if (state.pause_left > 0) {
+      out.state.pause_left = state.pause_left - 1;
+      out.state.blocked_scans = state.blocked_scans + 1;
+      out.reason = LaneDecisionReason::kPaused;
+      return out;
+    }
+    std::vector<EgoLane> candidates;
+    if (s == EgoLane::kCenter) {
+      // Both sides; the emptier first.
+      const bool inner_first = in.counts[Index(EgoLane::kInner)] < in.counts[Index(EgoLane::kOuter)];
+      candidates = inner_first ? std::vector{EgoLane::kInner, EgoLane::kOuter}
+                               : std::vector{EgoLane::kOuter, EgoLane::kInner};
+    } else {
+      candidates.push_back(EgoLane::kCenter);
+      // Across the center only while it is not occupied.
+      if (!occupied(EgoLane::kCenter)) {
+        candidates.push_back(s == EgoLane::kOuter ? EgoLane::kInner : EgoLane::kOuter);
+      }
+    }
+    for (const EgoLane t : candidates) {
+      if (empty(t)) {
+        switch_to(t, LaneDecisionReason::kSwitch);
+        return out;
+      }
+    }
+    out.state.blocked_scans = state.blocked_scans + 1;
+    out.reason = LaneDecisionReason::kBlocked;
+    return out;
+  }
+  out.state.blocked_scans = 0;
+  if (state.pause_left > 0) {
+    out.state.pause_left = state.pause_left - 1;
+    out.reason = LaneDecisionReason::kPaused;
+    return out;
+  }
+  if (p.use_optimized && state.lane != EgoLane::kOptimized &&
+      out.state.clear_scans >= p.clear_scans_for_optimized && in.time >= p.optimized_gate) {
+    switch_to(EgoLane::kOptimized, LaneDecisionReason::kToOptimized);
+  }
+  return out;
+}
+
+}  // namespace slipstream

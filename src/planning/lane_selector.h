@@ -1,0 +1,76 @@
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "perception/crop_box.h"
+
+namespace slipstream {
+
+/// The paper's lane-switch state machine (§III-C) with the winning code's numbers
+/// (winning-entry-notes.md). Counts are the per-lane point counts of one scan, indexed by EgoLane
+/// (outer, center, inner).
+struct LaneSelectorParams {
+  /// θ_o: a lane is occupied when its count is above this.
+  int occupied_above = 6;
+  /// θ_e: a lane is empty when its count is at most this, in this scan and the previous one.
+  int empty_at_most = 2;
+  /// Scans without another switch after each switch (the winning code: 10 ≈ 1 s; the paper: 10 s,
+  /// i.e. 100 scans at 10 Hz).
+  int pause_scans = 10;
+  /// Back to the optimized line after this many consecutive scans with every lane empty.
+  int clear_scans_for_optimized = 5;
+  /// Not before this many seconds from the start (the winning code's gate: 25 s; 0 = none).
+  double optimized_gate = 25.0;
+  /// Use the optimized line at all (false: lanes only).
+  bool use_optimized = true;
+};
+
+/// Empty when valid, else "FIELD: RULE".
+std::string Validate(const LaneSelectorParams& params);
+
+/// What the state machine remembers between scans.
+struct LaneSelectorState {
+  EgoLane lane = EgoLane::kOuter;  ///< selected: a lane or the optimized line
+  int pause_left = 0;              ///< scans until the next switch is allowed
+  int clear_scans = 0;             ///< consecutive scans with every lane empty
+  int blocked_scans = 0;           ///< consecutive scans with the lane ahead taken and no way out
+};
+
+struct LaneSelectorInput {
+  std::array<int, 3> counts{};           ///< this scan
+  std::array<int, 3> previous_counts{};  ///< the scan before
+  /// The lane nearest the ego (decides for it while on the optimized line).
+  EgoLane nearest_lane = EgoLane::kCenter;
+  double time = 0.0;  ///< s since the start
+};
+
+enum class LaneDecisionReason {
+  kKeep,            ///< nothing to do
+  kPaused,          ///< a switch happened less than pause_scans ago
+  kSwitch,          ///< the lane ahead was occupied and the target empty
+  kToOptimized,     ///< every lane clear for long enough
+  kBlocked,         ///< the lane ahead is occupied and no target is empty: brake and wait
+};
+
+struct LaneDecision {
+  LaneSelectorState state;        ///< the next state (state.lane: the lane to follow now)
+  LaneDecisionReason reason = LaneDecisionReason::kKeep;
+  EgoLane effective = EgoLane::kOuter;  ///< the lane the rules applied to
+  bool switched = false;
+};
+
+std::string ToString(LaneDecisionReason reason);
+
+/// One scan of the state machine. With s the effective lane (the selected lane, or the nearest
+/// lane while on the optimized line):
+/// - if s is occupied, switch to a target t that is empty in this scan and the previous one; from
+///   the center both sides are candidates (the emptier first), from a side lane the center first,
+///   and the far side only while the center is not occupied; none empty: blocked;
+/// - after a switch, no switch for pause_scans scans;
+/// - after clear_scans_for_optimized scans with every lane empty (and past the gate), to the
+///   optimized line.
+LaneDecision SelectLane(const LaneSelectorState& state, const LaneSelectorInput& input,
+                        const LaneSelectorParams& params);
+
+}  // namespace slipstream

@@ -1,0 +1,50 @@
+#include "planning/trajectory_publisher.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace slipstream {
+
+std::string Validate(const TrajectoryPublisherParams& p) {
+  if (p.points < 2) return "points: must be at least 2";
+  if (!(p.standstill_gap >= 0.0)) return "standstill_gap: must be >= 0 m";
+  if (!(p.time_gap >= 0.0)) return "time_gap: must be >= 0 s";
+  if (!(p.gap_gain > 0.0)) return "gap_gain: must be > 0";
+  if (!(p.max_decel > 0.0)) return "max_decel: must be > 0";
+  return {};
+}
+
+msgs::Trajectory PublishTrajectory(const LanePath& lane, const Vec2& ego_base, double ego_speed,
+                                   const LeadVehicle& lead, const TrajectoryPublisherParams& params,
+                                   long& hint) {
+  const std::size_t n = lane.points.size();
+  const std::size_t start = NearestPathIndex(lane, ego_base, hint);
+  hint = static_cast<long>(start);
+  msgs::Trajectory out;
+  out.spacing = lane.spacing;
+  out.points.resize(static_cast<std::size_t>(params.points));
+  // Speed cap behind the lead: reached after the gap closes at no more than max_decel.
+  double cap = INFINITY;
+  if (lead.present) {
+    const double desired = params.standstill_gap + params.time_gap * lead.speed;
+    cap = std::max(0.0, lead.speed + params.gap_gain * (lead.gap - desired));
+  }
+  for (std::size_t k = 0; k < out.points.size(); ++k) {
+    msgs::TrajectoryPoint q = lane.points[(start + k) % n];
+    if (std::isfinite(cap)) {
+      // From the ego's speed down to the cap at max_decel, then the cap.
+      const double s = static_cast<double>(k) * lane.spacing;
+      const double reachable =
+          std::sqrt(std::max(0.0, ego_speed * ego_speed - 2.0 * params.max_decel * s));
+      const double limit = std::max(cap, std::min(ego_speed, reachable));
+      if (limit < q.speed) {
+        q.speed = limit;
+        q.acceleration = std::min(q.acceleration, limit > cap ? -params.max_decel : 0.0);
+      }
+    }
+    out.points[k] = q;
+  }
+  return out;
+}
+
+}  // namespace slipstream

@@ -1,0 +1,36 @@
+#pragma once
+
+#include <string>
+
+#include "msgs/trajectory.h"
+#include "planning/lane_path.h"
+
+namespace slipstream {
+
+/// What perception says about the car ahead in the ego's lane.
+struct LeadVehicle {
+  bool present = false;
+  double gap = 0.0;    ///< m from base_link to its nearest point
+  double speed = 0.0;  ///< m/s, estimated
+};
+
+struct TrajectoryPublisherParams {
+  int points = 160;  ///< 1 m apart
+  /// Gap keeping behind a lead car (the "brake and wait" of the paper, as a speed limit): the
+  /// planned speed is at most v_lead + gain (gap − standstill − time_gap v_lead), and the
+  /// deceleration that asks for is spread over the trajectory.
+  double standstill_gap = 12.0;  ///< m (base_link to the lead's tail: a car length and a margin)
+  double time_gap = 0.5;         ///< s
+  double gap_gain = 0.5;         ///< 1/s
+  double max_decel = 6.0;        ///< m/s², the deceleration the gap limit may ask for
+};
+
+std::string Validate(const TrajectoryPublisherParams& params);
+
+/// The selected lane's waypoints ahead of the ego with that lane's speed profile, capped behind a
+/// lead car. `hint` keeps the search O(1) along the lap (in/out, −1 for the first call).
+msgs::Trajectory PublishTrajectory(const LanePath& lane, const Vec2& ego_base, double ego_speed,
+                                   const LeadVehicle& lead, const TrajectoryPublisherParams& params,
+                                   long& hint);
+
+}  // namespace slipstream

@@ -1,0 +1,6 @@
+slipstream_library(stack
+  SOURCES agent.cc
+  DEPS slipstream_perception slipstream_planning slipstream_control slipstream_raceline
+       slipstream_track slipstream_msgs slipstream_common fmt::fmt)
+
+slipstream_test(delay_queue_test SOURCES delay_queue_test.cc DEPS slipstream_stack)

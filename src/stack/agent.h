@@ -1,0 +1,120 @@
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "control/mpc.h"
+#include "control/pure_pursuit.h"
+#include "msgs/control_command.h"
+#include "msgs/odometry.h"
+#include "msgs/point_cloud.h"
+#include "perception/pipeline.h"
+#include "planning/lane_path.h"
+#include "planning/lane_selector.h"
+#include "planning/trajectory_publisher.h"
+#include "raceline/speed_profile.h"
+#include "stack/delay_queue.h"
+#include "track/track.h"
+
+namespace slipstream {
+
+enum class ControllerKind { kMpc, kPurePursuit };
+
+/// Everything the stack is configured by.
+struct StackParams {
+  PerceptionParams perception;
+  LaneSelectorParams selector;
+  TrajectoryPublisherParams publisher;
+  LanePathOptions lanes;
+  ControllerKind controller = ControllerKind::kMpc;
+  MpcParams mpc;
+  PurePursuitParams pure_pursuit;
+  /// Perception's output reaches the planner this long after the scan, s. Negative: the measured
+  /// compute time of each scan (then the race is no longer bit-for-bit repeatable). Default: the
+  /// paper's ~20 ms.
+  double perception_latency = 0.02;
+  double control_rate = 50.0;  ///< Hz; the controller runs on odometry ticks at most this often
+  /// The optimized line keeps this far from the lane corridor's edges (beyond half the car).
+  double raceline_margin = 1.0;
+};
+
+std::string Validate(const StackParams& params);
+
+/// The four lines the stack drives on (indexed by EgoLane: outer, center, inner, optimized) with
+/// their speed profiles, and the lane layout perception classifies points against.
+struct StackLanes {
+  std::array<LanePath, 4> paths;
+  LaneLayout layout;
+  double raceline_solve_time = 0.0;
+};
+
+/// The winning entry's three lanes and a lap-time raceline for `track` and the car's limits.
+/// Throws InputError when a line is not drivable.
+StackLanes BuildStackLanes(const Track& track, const SpeedProfileParams& limits,
+                           double vehicle_width, const StackParams& params);
+
+/// One perception + planning cycle, as logged.
+struct ScanRecord {
+  double stamp = 0.0;         ///< the scan's time
+  double delivered = 0.0;     ///< when the planner got it
+  double compute_time = 0.0;  ///< s, perception wall time
+  std::array<int, 3> counts{};
+  EgoLane selected = EgoLane::kOuter;
+  EgoLane effective = EgoLane::kOuter;
+  LaneDecisionReason reason = LaneDecisionReason::kKeep;
+  bool lead_present = false;
+  double lead_gap = 0.0, lead_speed = 0.0;
+};
+
+struct ControlRecord {
+  double stamp = 0.0;
+  double compute_time = 0.0;  ///< s, controller wall time (MPC: build + solve)
+  int qp_iterations = 0;
+  bool qp_converged = true;
+};
+
+/// The paper's stack, wired: perception on each scan → (after its latency) lane selector →
+/// trajectory publisher → controller at its rate. Plain C++ on messages: the simulator (or a
+/// bridge) calls OnPointCloud and OnOdometry.
+class Agent {
+ public:
+  Agent(const Track& track, const StackLanes& lanes, const StackParams& params);
+
+  void OnPointCloud(const msgs::PointCloud& cloud);
+  msgs::ControlCommand OnOdometry(const msgs::Odometry& odometry);
+
+  const std::vector<ScanRecord>& scans() const { return scans_; }
+  const std::vector<ControlRecord>& controls() const { return controls_; }
+  EgoLane selected_lane() const { return selector_state_.lane; }
+
+ private:
+  struct PerceptionOutput {
+    ScanRecord record;
+    std::array<double, 3> nearest_ahead{};  // m, per lane; +inf when none
+  };
+  void Plan(const PerceptionOutput& output);
+
+  const Track* track_;
+  const StackLanes* lanes_;
+  StackParams params_;
+  PerceptionPipeline perception_;
+  MpcController mpc_;
+  PurePursuitState pure_pursuit_state_;
+  LaneSelectorState selector_state_;
+  DelayQueue<PerceptionOutput> pending_;
+  msgs::Odometry odometry_;
+  bool have_odometry_ = false;
+  std::array<int, 3> previous_counts_{};
+  LeadVehicle lead_;
+  double lead_stamp_ = -1.0;
+  EgoLane lead_lane_ = EgoLane::kOuter;
+  std::array<long, 4> path_hints_{-1, -1, -1, -1};
+  msgs::ControlCommand command_;
+  double next_control_ = 0.0;
+  std::vector<ScanRecord> scans_;
+  std::vector<ControlRecord> controls_;
+};
+
+}  // namespace slipstream
