@@ -12,6 +12,7 @@
 #include "cli/commands.h"
 #include "cli/score_json.h"
 #include "common/input_error.h"
+#include "common/text_file.h"
 #include "io/scenario_yaml.h"
 #include "io/vehicle_limits.h"
 #include "sim/lidar.h"
@@ -72,22 +73,41 @@ struct RaceState {
   std::string weights = "paper";
   int pause_scans = 10;
   double optimized_gate = 25.0;
-  double speed_scale = 0.97;
+  double speed_scale = 1.0;
+  double grip_scale = 0.8;
   bool no_npcs = false;
   bool json = false;
+  std::string trace;
 };
 
 RaceRun RunOnce(const LoadedScenario& loaded, const Scenario& scenario, const StackLanes& lanes,
-                const StackParams& params, const std::string& lidar_preset) {
+                const StackParams& params, const std::string& lidar_preset,
+                const std::string& trace_path) {
   Agent agent(loaded.track, lanes, params);
   StackDriver driver(agent);
   LidarSimulator lidar(loaded.track, LidarPreset(lidar_preset));
   RunOptions options;
   options.lidar = &lidar;
+  std::string trace = "t,x,y,yaw,vx,vy,yaw_rate,steering,s,d,lane,cmd_steering,cmd_accel\n";
+  long long step = 0;
+  const auto every = static_cast<long long>(scenario.physics_rate / 10.0);
+  if (!trace_path.empty()) {
+    options.observer = [&](const World& world) {
+      if (step++ % every != 0) return;
+      const VehicleState& e = world.Ego();
+      const Vec2 base = world.EgoBaseLink();
+      const FrenetPoint f = loaded.track.ToFrenet(base, world.EgoTrackS());
+      trace += fmt::format("{:.3f},{:.3f},{:.3f},{:.5f},{:.3f},{:.3f},{:.5f},{:.5f},{:.2f},{:.3f},{},{:.5f},{:.3f}\n",
+                           world.Time(), base.x, base.y, e.yaw, e.vx, e.vy, e.yaw_rate, e.steering,
+                           f.s, f.d, ToString(agent.selected_lane()),
+                           agent.last_command().steering_angle, agent.last_command().acceleration);
+    };
+  }
   RaceRun run;
   const auto t0 = std::chrono::steady_clock::now();
   run.result = RunRace(loaded.track, scenario, driver, options);
   run.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!trace_path.empty()) WriteTextFile(trace_path, trace);
   std::vector<double> perception, control;
   EgoLane last = EgoLane::kOuter;
   for (const ScanRecord& s : agent.scans()) {
@@ -126,12 +146,14 @@ int Run(const RaceState& state) {
   params.mpc.max_steering = vehicle.max_steering_angle;
   params.mpc.max_steering_rate = vehicle.max_steering_rate;
   params.mpc.max_speed = vehicle.max_speed;
+  params.mpc.limits = SpeedProfileParamsOf(vehicle);
   params.pure_pursuit.wheelbase = vehicle.Wheelbase();
   params.pure_pursuit.max_steering = vehicle.max_steering_angle;
   params.selector.pause_scans = state.pause_scans;
   params.selector.optimized_gate = state.optimized_gate;
   params.selector.use_optimized = state.strategy == "paper";
   params.lanes.speed_scale = state.speed_scale;
+  params.lanes.grip_scale = state.grip_scale;
   if (state.latency == "measured") {
     params.perception_latency = -1.0;
   } else {
@@ -150,9 +172,11 @@ int Run(const RaceState& state) {
       BuildStackLanes(loaded.track, SpeedProfileParamsOf(vehicle), vehicle.width, params);
   Scenario alone = loaded.scenario;
   alone.npcs.clear();
-  const RaceRun free_lap = RunOnce(loaded, alone, lanes, params, state.lidar);
-  const RaceRun race =
-      state.no_npcs ? free_lap : RunOnce(loaded, loaded.scenario, lanes, params, state.lidar);
+  const RaceRun free_lap =
+      RunOnce(loaded, alone, lanes, params, state.lidar, state.no_npcs ? state.trace : "");
+  const RaceRun race = state.no_npcs ? free_lap
+                                     : RunOnce(loaded, loaded.scenario, lanes, params, state.lidar,
+                                               state.trace);
   const RaceScore& score = race.result.score;
   const double free_time = free_lap.result.score.time;
 
@@ -241,10 +265,17 @@ Command AddRaceCommand(CLI::App& app) {
   cmd->add_option("--optimized-gate", state->optimized_gate,
                   "seconds from the start before the optimized line may be used (default 25)")
       ->check(CLI::Range(0.0, 300.0));
+  cmd->add_option("--grip-scale", state->grip_scale,
+                  "plan each line's speed profile with the tires' friction times this (default "
+                  "0.8: the point-mass profile overestimates the simulated car's cornering)")
+      ->check(CLI::Range(0.3, 1.5));
   cmd->add_option("--speed-scale", state->speed_scale,
-                  "planned speed = this x each line's speed profile (default 0.97)")
+                  "planned speed = this x each line's speed profile (default 1)")
       ->check(CLI::Range(0.3, 1.2));
   cmd->add_flag("--no-npcs", state->no_npcs, "the free lap alone");
+  cmd->add_option("--trace", state->trace,
+                  "write the ego every 0.1 s to this CSV: t,x,y,yaw,vx,vy,yaw_rate,steering,s,d,"
+                  "lane,cmd_steering,cmd_accel (base_link, map frame, SI)");
   cmd->add_flag("--json", state->json,
                 "print JSON: the score keys of `sim`, freeLapTime, timeOverFreeLap, perception "
                 "and control objects");

@@ -18,20 +18,31 @@ AdmmSummary AdmmQpSolver::Solve(const DenseQp& qp, Eigen::VectorXd& x, Eigen::Ve
     summary.message = "non-finite entry in H, f or C";
     return summary;
   }
-  // Rows scaled to unit norm so one ρ suits accelerations, angles and speeds alike.
+  // Variables scaled to a unit Hessian diagonal (x = D x'), then constraint rows to unit norm, so
+  // that one ρ suits accelerations, angles and speeds alike (a one-pass form of OSQP's Ruiz
+  // equilibration).
+  column_scale_.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double d = qp.hessian(i, i);
+    column_scale_[i] = d > 0.0 ? 1.0 / std::sqrt(d) : 1.0;
+  }
+  hessian_ = column_scale_.asDiagonal() * qp.hessian * column_scale_.asDiagonal();
+  linear_ = column_scale_.cwiseProduct(qp.linear);
+  scaled_c_ = qp.constraints * column_scale_.asDiagonal();
   row_scale_.resize(m);
   for (Eigen::Index i = 0; i < m; ++i) {
-    const double norm = qp.constraints.row(i).norm();
+    const double norm = scaled_c_.row(i).norm();
     row_scale_[i] = norm > 0.0 ? 1.0 / norm : 1.0;
     if (!(qp.lower[i] <= qp.upper[i])) {
       summary.message = "lower bound above upper bound in constraint row " + std::to_string(i);
       return summary;
     }
   }
-  scaled_c_ = row_scale_.asDiagonal() * qp.constraints;
+  scaled_c_ = row_scale_.asDiagonal() * scaled_c_;
   lower_ = row_scale_.cwiseProduct(qp.lower);
   upper_ = row_scale_.cwiseProduct(qp.upper);
   if (x.size() != n) x = Eigen::VectorXd::Zero(n);
+  x = x.cwiseQuotient(column_scale_);
   if (z.size() != m || y.size() != m) {
     z = (scaled_c_ * x).cwiseMax(lower_).cwiseMin(upper_);
     y = Eigen::VectorXd::Zero(m);
@@ -39,12 +50,18 @@ AdmmSummary AdmmQpSolver::Solve(const DenseQp& qp, Eigen::VectorXd& x, Eigen::Ve
     z = row_scale_.cwiseProduct(z);
     y = y.cwiseQuotient(row_scale_);
   }
-  const double rho = options_.rho, sigma = options_.sigma, alpha = options_.alpha;
-  kkt_ = qp.hessian;
-  kkt_.diagonal().array() += sigma;
-  kkt_.noalias() += rho * scaled_c_.transpose() * scaled_c_;
-  llt_.compute(kkt_);
-  if (llt_.info() != Eigen::Success) {
+  if (!(rho_ > 0.0)) rho_ = options_.rho;
+  double rho = rho_;
+  const double sigma = options_.sigma, alpha = options_.alpha;
+  const auto factor = [&] {
+    kkt_ = hessian_;
+    kkt_.diagonal().array() += sigma;
+    kkt_.noalias() += rho * scaled_c_.transpose() * scaled_c_;
+    llt_.compute(kkt_);
+    ++summary.factorizations;
+    return llt_.info() == Eigen::Success;
+  };
+  if (!factor()) {
     summary.message = "H + σI + ρCᵀC is not positive definite";
     return summary;
   }
@@ -52,7 +69,7 @@ AdmmSummary AdmmQpSolver::Solve(const DenseQp& qp, Eigen::VectorXd& x, Eigen::Ve
   summary.status = AdmmStatus::kMaxIterations;
   for (summary.iterations = 1; summary.iterations <= options_.max_iterations;
        ++summary.iterations) {
-    rhs = sigma * x - qp.linear;
+    rhs = sigma * x - linear_;
     rhs.noalias() += scaled_c_.transpose() * (rho * z - y);
     x_tilde = llt_.solve(rhs);
     z_tilde.noalias() = scaled_c_ * x_tilde;
@@ -62,19 +79,43 @@ AdmmSummary AdmmQpSolver::Solve(const DenseQp& qp, Eigen::VectorXd& x, Eigen::Ve
     z = (relaxed + y / rho).cwiseMax(lower_).cwiseMin(upper_);
     y += rho * (relaxed - z);
     if (summary.iterations % 5 == 0 || summary.iterations == options_.max_iterations) {
+      // OSQP's stopping rule: absolute plus relative to the size of the terms.
       cx.noalias() = scaled_c_ * x;
+      const Eigen::VectorXd hx = hessian_ * x;
+      const Eigen::VectorXd cty = scaled_c_.transpose() * y;
       summary.primal_residual = (cx - z).lpNorm<Eigen::Infinity>();
-      summary.dual_residual =
-          (qp.hessian * x + qp.linear + scaled_c_.transpose() * y).lpNorm<Eigen::Infinity>();
-      if (summary.primal_residual <= options_.tolerance &&
-          summary.dual_residual <= options_.tolerance) {
+      summary.dual_residual = (hx + linear_ + cty).lpNorm<Eigen::Infinity>();
+      const double primal_tolerance =
+          options_.tolerance *
+          (1.0 + std::max(cx.lpNorm<Eigen::Infinity>(), z.lpNorm<Eigen::Infinity>()));
+      const double dual_tolerance =
+          options_.tolerance * (1.0 + std::max({hx.lpNorm<Eigen::Infinity>(),
+                                                cty.lpNorm<Eigen::Infinity>(),
+                                                linear_.lpNorm<Eigen::Infinity>()}));
+      if (summary.primal_residual <= primal_tolerance &&
+          summary.dual_residual <= dual_tolerance) {
         summary.status = AdmmStatus::kSolved;
         break;
       }
+      // OSQP's ρ update: balance the relative residuals; refactor only for a change over 5×.
+      if (summary.iterations % 25 == 0) {
+        const double ratio = std::sqrt((summary.primal_residual / primal_tolerance) /
+                                       std::max(summary.dual_residual / dual_tolerance, 1e-12));
+        if (ratio > 5.0 || ratio < 0.2) {
+          rho = std::clamp(rho * ratio, 1e-6, 1e6);
+          if (!factor()) {
+            summary.message = "H + σI + ρCᵀC is not positive definite";
+            return summary;
+          }
+        }
+      }
     }
   }
+  rho_ = rho;
+  summary.rho = rho;
   summary.iterations = std::min(summary.iterations, options_.max_iterations);
-  // Back to the caller's rows.
+  // Back to the caller's variables and rows.
+  x = x.cwiseProduct(column_scale_);
   z = z.cwiseQuotient(row_scale_);
   y = y.cwiseProduct(row_scale_);
   if (summary.status == AdmmStatus::kMaxIterations) {

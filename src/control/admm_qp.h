@@ -15,11 +15,14 @@ struct DenseQp {
 };
 
 struct AdmmOptions {
-  double rho = 0.1;     ///< penalty of the constraint rows (after their scaling to unit norm)
+  /// Penalty of the constraint rows (after the scaling) at the first solve; adapted as it runs
+  /// (OSQP's rule) and kept for the next solve.
+  double rho = 0.01;
   double sigma = 1e-6;  ///< proximal term, keeps the linear system definite
   double alpha = 1.6;   ///< over-relaxation
   int max_iterations = 400;
-  double tolerance = 1e-4;  ///< on the primal and dual residuals (∞-norm)
+  /// On the primal and dual residuals (∞-norm), absolute and relative (OSQP's ε_abs = ε_rel).
+  double tolerance = 1e-3;
 };
 
 enum class AdmmStatus { kSolved, kMaxIterations, kInvalidInput };
@@ -28,6 +31,8 @@ struct AdmmSummary {
   AdmmStatus status = AdmmStatus::kInvalidInput;
   std::string message;
   int iterations = 0;
+  int factorizations = 0;
+  double rho = 0.0;  ///< at the end
   double primal_residual = 0.0;
   double dual_residual = 0.0;
 };
@@ -46,8 +51,9 @@ class AdmmQpSolver {
 
  private:
   AdmmOptions options_;
-  Eigen::MatrixXd scaled_c_, kkt_;
-  Eigen::VectorXd row_scale_, lower_, upper_;
+  double rho_ = 0.0;
+  Eigen::MatrixXd hessian_, scaled_c_, kkt_;
+  Eigen::VectorXd column_scale_, row_scale_, linear_, lower_, upper_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
 };
 

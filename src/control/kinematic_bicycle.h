@@ -26,12 +26,18 @@ BicycleState Derivative(const BicycleState& state, const BicycleInput& input,
 
 using BicycleVector = Eigen::Matrix<double, 4, 1>;  ///< (x, y, ψ, v)
 
-/// The explicit-Euler step x⁺ = x + dt f(x, u) linearized at (x̄, ū):
-/// x⁺ ≈ x̄ + dt f(x̄, ū) + A (x − x̄) + B (u − ū).
+/// One step of dt with the inputs held, by the midpoint rule: the position moves along the heading
+/// and at the speed of the step's middle, x⁺ = x + (v + ½ a dt) dt cos(ψ + ½ ω dt) with
+/// ω = v tan δ / L. Second-order accurate: explicit Euler would put a car on a 250 m arc at 40 m/s
+/// 3 cm outside it every 0.1 s step, which the MPC would then steer against.
+BicycleState Step(const BicycleState& state, const BicycleInput& input, const BicycleParams& params,
+                  double dt);
+
+/// Step() linearized at (x̄, ū): x⁺ ≈ Step(x̄, ū) + A (x − x̄) + B (u − ū).
 struct BicycleLinearization {
   Eigen::Matrix4d a;
   Eigen::Matrix<double, 4, 2> b;
-  BicycleVector next;  ///< x̄ + dt f(x̄, ū)
+  BicycleVector next;  ///< Step(x̄, ū)
 };
 BicycleLinearization Linearize(const BicycleState& state, const BicycleInput& input,
                                const BicycleParams& params, double dt);

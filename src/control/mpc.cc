@@ -57,6 +57,8 @@ std::string Validate(const MpcParams& p) {
   if (!(p.max_steering > 0.0)) return "max_steering: must be > 0";
   if (!(p.max_steering_rate > 0.0)) return "max_steering_rate: must be > 0";
   if (!(p.max_speed > 0.0)) return "max_speed: must be > 0";
+  if (!(p.lateral_correction_accel >= 0.0)) return "lateral_correction_accel: must be >= 0";
+  if (!(p.input_delay >= 0.0 && p.input_delay <= 1.0)) return "input_delay: must be in [0, 1] s";
   return {};
 }
 
@@ -64,6 +66,8 @@ MpcController::MpcController(const MpcParams& params) : params_(params), admm_(p
   const int n = params_.horizon;
   reference_.resize(static_cast<std::size_t>(n + 1));
   reference_input_.resize(static_cast<std::size_t>(n));
+  accel_low_.resize(static_cast<std::size_t>(n));
+  accel_high_.resize(static_cast<std::size_t>(n));
   a_.resize(static_cast<std::size_t>(n));
   b_.resize(static_cast<std::size_t>(n));
   residual_.resize(static_cast<std::size_t>(n));
@@ -123,12 +127,20 @@ bool MpcController::SampleReference(const msgs::Odometry& odom, const msgs::Traj
   reference_[0].speed = v;
   for (int k = 0; k < n; ++k) {
     const auto ku = static_cast<std::size_t>(k);
-    reference_input_[ku].steering = std::atan(params_.model.wheelbase * curvature);
+    reference_input_[ku].steering =
+        std::atan(params_.model.wheelbase * curvature) + understeer_ * v * v * curvature;
+    double low = params_.min_acceleration, high = params_.max_acceleration;
+    if (params_.use_grip_limits) {
+      const LinePoint here{1.0, curvature, 0.0, 0.0};
+      high = std::min(high, std::max(0.0, AccelerationLimit(here, v * v, params_.limits)));
+      low = std::max(low, -DecelerationLimit(here, v * v, params_.limits));
+    }
+    accel_low_[ku] = low;
+    accel_high_[ku] = high;
     s += std::max(v, 0.5) * dt;
     double next_speed = 0.0;
     sample(s, reference_[ku].yaw, reference_[ku + 1], curvature, next_speed);
-    const double v_next = std::clamp(next_speed, v + params_.min_acceleration * dt,
-                                     v + params_.max_acceleration * dt);
+    const double v_next = std::clamp(next_speed, v + low * dt, v + high * dt);
     reference_input_[ku].acceleration = (v_next - v) / dt;
     reference_[ku + 1].speed = v_next;
     v = v_next;
@@ -203,11 +215,17 @@ void MpcController::Condense(const BicycleVector& x0_error, double last_steering
     const auto ku = static_cast<std::size_t>(k);
     const BicycleInput& u = reference_input_[ku];
     cm(k, 2 * k) = 1.0;
-    qp_.lower[k] = params_.min_acceleration - u.acceleration;
-    qp_.upper[k] = params_.max_acceleration - u.acceleration;
+    qp_.lower[k] = accel_low_[ku] - u.acceleration;
+    qp_.upper[k] = accel_high_[ku] - u.acceleration;
     cm(n + k, 2 * k + 1) = 1.0;
-    qp_.lower[n + k] = -params_.max_steering - u.steering;
-    qp_.upper[n + k] = params_.max_steering - u.steering;
+    double deviation = INFINITY;
+    if (params_.lateral_correction_accel > 0.0) {
+      const double v = std::max(reference_[ku].speed, 1.0);
+      deviation = std::atan(params_.model.wheelbase * params_.lateral_correction_accel / (v * v));
+    }
+    qp_.lower[n + k] = std::max(-params_.max_steering - u.steering, -deviation);
+    qp_.upper[n + k] = std::min(params_.max_steering - u.steering, deviation);
+    if (qp_.lower[n + k] > qp_.upper[n + k]) qp_.lower[n + k] = qp_.upper[n + k];
     cm(2 * n + k, 2 * k + 1) = 1.0;
     const double before = k == 0 ? last_steering : reference_input_[ku - 1].steering;
     if (k > 0) cm(2 * n + k, 2 * k - 1) = -1.0;
@@ -224,13 +242,36 @@ MpcResult MpcController::Control(const msgs::Odometry& odometry, const msgs::Tra
                                  double last_steering) {
   MpcResult result;
   const auto t0 = std::chrono::steady_clock::now();
-  if (!SampleReference(odometry, trajectory)) {
+  // Understeer from the last command and the yaw rate it produced.
+  const double v_now = std::max(0.0, odometry.linear_x);
+  const double lateral_accel = v_now * odometry.angular_z;
+  if (params_.understeer_adaptation > 0.0 && v_now > 10.0 && std::abs(lateral_accel) > 2.0) {
+    const double kinematic = std::atan(params_.model.wheelbase * odometry.angular_z / v_now);
+    const double estimate =
+        std::clamp((last_steering - kinematic) / lateral_accel, 0.0, params_.max_understeer);
+    understeer_ += params_.understeer_adaptation * (estimate - understeer_);
+  }
+  // Dead-time compensation: where the car will be when this command takes effect.
+  msgs::Odometry start = odometry;
+  if (params_.input_delay > 0.0) {
+    BicycleState s{odometry.x, odometry.y, odometry.yaw, v_now};
+    const int steps = std::max(1, static_cast<int>(std::ceil(params_.input_delay / 0.01)));
+    const double h = params_.input_delay / steps;
+    for (int i = 0; i < steps; ++i) {
+      s = Step(s, {last_acceleration_, last_steering}, params_.model, h);
+    }
+    start.x = s.x;
+    start.y = s.y;
+    start.yaw = s.yaw;
+    start.linear_x = std::max(0.0, s.speed);
+  }
+  if (!SampleReference(start, trajectory)) {
     result.message = "trajectory has fewer than 2 points";
     return result;
   }
   const BicycleState& r0 = reference_[0];
-  x0_error_ = BicycleVector(odometry.x - r0.x, odometry.y - r0.y, WrapAngle(odometry.yaw - r0.yaw),
-                            std::max(0.0, odometry.linear_x) - r0.speed);
+  x0_error_ = BicycleVector(start.x - r0.x, start.y - r0.y, WrapAngle(start.yaw - r0.yaw),
+                            start.linear_x - r0.speed);
   last_steering_ = last_steering;
   Condense(x0_error_, last_steering);
   const auto t1 = std::chrono::steady_clock::now();
@@ -267,11 +308,13 @@ MpcResult MpcController::Control(const msgs::Odometry& odometry, const msgs::Tra
   const BicycleInput& u0 = reference_input_[0];
   const double rate = params_.max_steering_rate * params_.dt;
   result.command.stamp = odometry.stamp;
-  result.command.acceleration =
-      std::clamp(u0.acceleration + u[0], params_.min_acceleration, params_.max_acceleration);
+  result.command.acceleration = std::clamp(u0.acceleration + u[0], accel_low_[0], accel_high_[0]);
+  result.command.steering_angle = std::clamp(
+      std::clamp(u0.steering + u[1], u0.steering + qp_.lower[n], u0.steering + qp_.upper[n]),
+      last_steering - rate, last_steering + rate);
   result.command.steering_angle =
-      std::clamp(std::clamp(u0.steering + u[1], last_steering - rate, last_steering + rate),
-                 -params_.max_steering, params_.max_steering);
+      std::clamp(result.command.steering_angle, -params_.max_steering, params_.max_steering);
+  last_acceleration_ = result.command.acceleration;
   result.reference.assign(reference_.begin(), reference_.end());
   result.predicted.resize(static_cast<std::size_t>(n));
   const Eigen::VectorXd x = free_ + su_ * u;

@@ -10,15 +10,16 @@
 #include "msgs/control_command.h"
 #include "msgs/odometry.h"
 #include "msgs/trajectory.h"
+#include "raceline/speed_profile.h"
 
 namespace slipstream {
 
 /// Quadratic weights of the MPC, on the errors against the reference in its own frame.
 struct MpcWeights {
-  double lateral = 10.0;       ///< per m²
-  double longitudinal = 0.1;   ///< per m² (a time-parametrised reference; position along it matters little)
-  double heading = 10.0;       ///< per rad²
-  double speed = 0.5;          ///< per (m/s)²
+  double lateral = 4.0 / 3.0;        ///< per m²
+  double longitudinal = 0.04 / 3.0;  ///< per m² (a time-parametrised reference: little)
+  double heading = 4.0 / 3.0;        ///< per rad²
+  double speed = 0.5;                ///< per (m/s)²
   double acceleration = 0.05;  ///< per (m/s²)² of deviation from the reference's
   double steering = 1.0;       ///< per rad² of deviation from the reference's (curvature feedforward)
   double steering_rate = 50.0;  ///< per (rad/step)²
@@ -46,6 +47,28 @@ struct MpcParams {
   double max_steering = 0.279;      ///< rad
   double max_steering_rate = 0.58;  ///< rad/s
   double max_speed = 48.0;          ///< m/s
+  /// Bound each step's acceleration by what the tires leave after cornering at the reference's
+  /// curvature and speed (the speed profile's point-mass limits, on a flat road): a kinematic
+  /// model does not know grip, and a car asked for full throttle in a corner slides.
+  bool use_grip_limits = true;
+  SpeedProfileParams limits;
+  /// The steering may deviate from the reference's (its curvature feedforward, which the speed
+  /// profile made feasible, banking included) by at most what adds this lateral acceleration at
+  /// the step's speed: |δ − δ̄| ≤ atan(L a / v²). A kinematic model would otherwise ask for any
+  /// curvature at any speed — 0.17 rad at 38 m/s is 80 m/s² — to close a lateral error, and the
+  /// car spins. 0 disables.
+  double lateral_correction_accel = 4.0;
+  /// Offset-free steering: the car's understeer K (rad per m/s² of lateral acceleration) is
+  /// estimated from the odometry — the steering applied minus the kinematic steering of the yaw
+  /// rate measured, over the lateral acceleration — and added to the feedforward,
+  /// δ̄ = atan(L κ) + K v² κ. The kinematic model has no tire slip; the car at the grip limit needs
+  /// two to three times the kinematic steering. 0 disables.
+  /// Dead-time compensation, s: the MPC starts from the state predicted this far ahead with the
+  /// commands already sent. Off by default: with the AV-21's 0.04 s delay + 0.05 s lag, 0.09 s
+  /// made the free lap no better in our runs.
+  double input_delay = 0.0;
+  double understeer_adaptation = 0.02;  ///< low-pass weight of each new estimate, per control step
+  double max_understeer = 0.02;         ///< rad / (m/s²)
   AdmmOptions qp;
 };
 
@@ -76,6 +99,7 @@ class MpcController {
   MpcResult Control(const msgs::Odometry& odometry, const msgs::Trajectory& trajectory,
                     double last_steering);
   const MpcParams& params() const { return params_; }
+  double understeer() const { return understeer_; }
 
   /// The condensed QP of the last call: ½ Uᵀ H U + fᵀ U over the input deviations U, with its
   /// constraint rows (for tests).
@@ -96,12 +120,15 @@ class MpcController {
   DenseQp qp_;
   std::vector<BicycleState> reference_;  // N + 1
   std::vector<BicycleInput> reference_input_;  // N
+  std::vector<double> accel_low_, accel_high_;  // N, per-step acceleration bounds
   std::vector<Eigen::Matrix4d> a_;
   std::vector<Eigen::Matrix<double, 4, 2>> b_;
   std::vector<BicycleVector> residual_;  // x̄_k + dt f(x̄_k, ū_k) − x̄_{k+1}
   std::vector<Eigen::Matrix4d> q_;       // per predicted state
   BicycleVector x0_error_;
   double last_steering_ = 0.0;
+  double understeer_ = 0.0;
+  double last_acceleration_ = 0.0;
   Eigen::MatrixXd su_;                   // 4N × 2N prediction of the inputs (lower block-triangular)
   Eigen::VectorXd free_;                 // 4N, the free response
   Eigen::VectorXd x_, z_, y_;            // warm start

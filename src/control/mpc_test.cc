@@ -1,1 +1,148 @@
+#include "control/mpc.h"
+
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace slipstream {
+namespace {
+
+// A path of `n` points 1 m apart with curvature `kappa` from (0, 0) heading +x, at `speed`.
+msgs::Trajectory Arc(double kappa, double speed, int n = 200, double y0 = 0.0) {
+  msgs::Trajectory t;
+  t.spacing = 1.0;
+  double x = 0.0, y = y0, yaw = 0.0;
+  for (int i = 0; i < n; ++i) {
+    t.points.push_back({x, y, yaw, kappa, speed, 0.0});
+    x += std::cos(yaw + 0.5 * kappa);
+    y += std::sin(yaw + 0.5 * kappa);
+    yaw += kappa;
+  }
+  return t;
+}
+
+msgs::Odometry At(double x, double y, double yaw, double speed) {
+  msgs::Odometry o;
+  o.x = x;
+  o.y = y;
+  o.yaw = yaw;
+  o.linear_x = speed;
+  return o;
+}
+
+TEST(MpcTest, OnTheReferenceItCommandsTheFeedforward) {
+  MpcParams params;
+  MpcController mpc(params);
+  const double kappa = 1.0 / 250.0;
+  const MpcResult r = mpc.Control(At(0, 0, 0, 40.0), Arc(kappa, 40.0), std::atan(2.9718 * kappa));
+  ASSERT_EQ(r.status, MpcStatus::kOk) << r.message;
+  EXPECT_NEAR(r.command.steering_angle, std::atan(2.9718 * kappa), 2e-3);
+  EXPECT_NEAR(r.command.acceleration, 0.0, 0.05);
+}
+
+TEST(MpcTest, SteersBackTowardTheLineAndSpeedsUpTowardTheReference) {
+  MpcController mpc(MpcParams{});
+  // 1 m right of a straight line heading +x, slower than planned.
+  const MpcResult r = mpc.Control(At(0, -1.0, 0, 35.0), Arc(0.0, 40.0), 0.0);
+  ASSERT_EQ(r.status, MpcStatus::kOk) << r.message;
+  EXPECT_GT(r.command.steering_angle, 0.0);
+  EXPECT_GT(r.command.acceleration, 0.5);
+}
+
+TEST(MpcTest, UnconstrainedSolutionEqualsTheExplicitInverseFormulation) {
+  MpcParams params;
+  params.solver = MpcSolver::kUnconstrained;
+  MpcController mpc(params);
+  const MpcResult r = mpc.Control(At(2.0, -0.8, 0.05, 30.0), Arc(1.0 / 120.0, 42.0), 0.01);
+  ASSERT_EQ(r.status, MpcStatus::kOk);
+  const DenseQp& qp = mpc.last_qp();
+  const Eigen::VectorXd u_cholesky = -qp.hessian.llt().solve(qp.linear);
+  const Eigen::VectorXd u_inverse = mpc.ReferenceExplicitInverse();
+  ASSERT_EQ(u_inverse.size(), 2 * params.horizon);
+  EXPECT_LT((u_cholesky - u_inverse).lpNorm<Eigen::Infinity>(),
+            1e-6 * (1.0 + u_cholesky.lpNorm<Eigen::Infinity>()));
+}
+
+TEST(MpcTest, ConstrainedSolutionRespectsEveryLimit) {
+  MpcParams params;
+  MpcController mpc(params);
+  // Far off a tight arc: the unconstrained answer would steer beyond the limits.
+  const MpcResult r = mpc.Control(At(0, -6.0, -0.2, 40.0), Arc(1.0 / 60.0, 40.0), 0.0);
+  ASSERT_NE(r.status, MpcStatus::kBadReference);
+  const DenseQp& qp = mpc.last_qp();
+  MpcParams free_params = params;
+  free_params.solver = MpcSolver::kUnconstrained;
+  MpcController free(free_params);
+  free.Control(At(0, -6.0, -0.2, 40.0), Arc(1.0 / 60.0, 40.0), 0.0);
+  const Eigen::VectorXd u_free = -free.last_qp().hessian.llt().solve(free.last_qp().linear);
+  const Eigen::VectorXd rows_free = qp.constraints * u_free;
+  bool free_violates = false;
+  for (Eigen::Index i = 0; i < rows_free.size(); ++i) {
+    free_violates = free_violates || rows_free[i] > qp.upper[i] + 1e-6 || rows_free[i] < qp.lower[i] - 1e-6;
+  }
+  EXPECT_TRUE(free_violates) << "the test case should need the constraints";
+  const double rate = params.max_steering_rate * params.dt;
+  EXPECT_LE(std::abs(r.command.steering_angle), rate + 1e-9);
+  EXPECT_LE(std::abs(r.command.steering_angle), params.max_steering + 1e-9);
+  EXPECT_LE(r.command.acceleration, params.max_acceleration + 1e-9);
+  EXPECT_GE(r.command.acceleration, params.min_acceleration - 1e-9);
+}
+
+TEST(MpcTest, ClosedLoopOnTheModelConvergesToAnArc) {
+  // The MPC driving its own model (Euler at 100 Hz, commands at 50 Hz) from 2 m off a 200 m arc.
+  MpcParams params;
+  MpcController mpc(params);
+  const double radius = 200.0, kappa = 1.0 / radius;
+  // A full circle of reference around (0, radius).
+  msgs::Trajectory circle;
+  circle.spacing = 1.0;
+  const int n = static_cast<int>(2.0 * std::numbers::pi * radius);
+  BicycleState s{0.0, -2.0, 0.0, 35.0};
+  BicycleInput u{0.0, 0.0};
+  double lateral_error = 0.0;
+  for (int step = 0; step < 1000; ++step) {
+    if (step % 2 == 0) {
+      // The trajectory from the ego's foot point on the circle.
+      const double angle = std::atan2(s.x, radius - s.y);
+      circle.points.clear();
+      for (int i = 0; i < 180; ++i) {
+        const double a = angle + i / radius;
+        circle.points.push_back({radius * std::sin(a), radius - radius * std::cos(a), a, kappa,
+                                 40.0, 0.0});
+      }
+      const MpcResult r = mpc.Control(At(s.x, s.y, s.yaw, s.speed), circle, u.steering);
+      ASSERT_NE(r.status, MpcStatus::kBadReference) << r.message;
+      u = {r.command.acceleration, r.command.steering_angle};
+    }
+    const BicycleState d = Derivative(s, u, params.model);
+    s = {s.x + 0.01 * d.x, s.y + 0.01 * d.y, s.yaw + 0.01 * d.yaw, s.speed + 0.01 * d.speed};
+    lateral_error = std::hypot(s.x, s.y - radius) - radius;
+  }
+  (void)n;
+  EXPECT_LT(std::abs(lateral_error), 0.1);
+  EXPECT_NEAR(s.speed, 40.0, 0.5);
+}
+
+TEST(MpcTest, PaperWeightsAreTheBaselineRescaled) {
+  const MpcWeights b = BaselineWeights(), p = PaperWeights();
+  EXPECT_DOUBLE_EQ(p.lateral, 0.75 * b.lateral);
+  EXPECT_DOUBLE_EQ(p.heading, 0.75 * b.heading);
+  EXPECT_DOUBLE_EQ(p.speed, 20.0 * b.speed);
+  EXPECT_DOUBLE_EQ(p.steering_rate, b.steering_rate);
+}
+
+TEST(MpcTest, RejectsBadParametersByName) {
+  MpcParams p;
+  p.horizon = 1;
+  EXPECT_EQ(Validate(p), "horizon: must be 2..200 steps");
+  p = {};
+  p.weights.steering = 0.0;
+  EXPECT_EQ(Validate(p),
+            "weights: acceleration and steering must be > 0 (the QP must be strictly convex)");
+  MpcController mpc(MpcParams{});
+  EXPECT_EQ(mpc.Control(At(0, 0, 0, 10), msgs::Trajectory{}, 0.0).status, MpcStatus::kBadReference);
+}
+
+}  // namespace
+}  // namespace slipstream

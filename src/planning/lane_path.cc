@@ -11,7 +11,9 @@ namespace slipstream {
 
 LanePath MakeLanePath(const Track& track, std::string name, std::span<const Vec2> points,
                       const SpeedProfileParams& profile, const LanePathOptions& options) {
-  const LineEvaluation line = EvaluateLine(track, points, profile);
+  SpeedProfileParams scaled = profile;
+  scaled.friction *= options.grip_scale;
+  const LineEvaluation line = EvaluateLine(track, points, scaled);
   if (line.status != LineEvaluationStatus::kOk) {
     throw InputError(fmt::format("lane '{}': {}", name, line.message));
   }

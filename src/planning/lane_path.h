@@ -20,9 +20,12 @@ struct LanePath {
 };
 
 struct LanePathOptions {
-  /// The planned speed is the profile's times this: headroom for what the point-mass profile does
-  /// not know (load transfer, the controller's tracking error).
-  double speed_scale = 0.97;
+  /// The profile is computed with the tires' friction times this: cornering headroom for what the
+  /// point-mass profile does not know (load transfer, per-axle saturation, the controller's
+  /// tracking error) while the straights still reach the top speed.
+  double grip_scale = 0.8;
+  /// The planned speed is the profile's times this.
+  double speed_scale = 1.0;
 };
 
 /// Evaluates the line through `points` (EvaluateLine, 1 m spacing) and keeps it as a path. Throws

@@ -47,7 +47,10 @@ PointForces Forces(const LinePoint& point, double speed_squared, const SpeedProf
   return f;
 }
 
-double Acceleration(const LinePoint& point, double speed_squared, const SpeedProfileParams& p) {
+}  // namespace
+
+double AccelerationLimit(const LinePoint& point, double speed_squared,
+                         const SpeedProfileParams& p) {
   const PointForces f = Forces(point, speed_squared, p);
   const double speed = std::sqrt(speed_squared);
   const double machine =
@@ -55,10 +58,13 @@ double Acceleration(const LinePoint& point, double speed_squared, const SpeedPro
   return std::min(f.drive_longitudinal, machine) - f.resistance;
 }
 
-double Deceleration(const LinePoint& point, double speed_squared, const SpeedProfileParams& p) {
+double DecelerationLimit(const LinePoint& point, double speed_squared,
+                         const SpeedProfileParams& p) {
   const PointForces f = Forces(point, speed_squared, p);
   return std::min(f.tire_longitudinal, p.max_brake_force / p.mass) + f.resistance;
 }
+
+namespace {
 
 // Tightens [lower, upper] by a u ≤ b.
 void Restrict(double a, double b, double& lower, double& upper) {
@@ -153,12 +159,12 @@ SpeedProfile ComputeSpeedProfile(std::span<const LinePoint> line, const SpeedPro
   const double top = p.max_speed * p.max_speed;
   for (std::size_t k = 0; k < 2 * n; ++k) {
     const std::size_t i = (start + k) % n, j = (i + 1) % n;
-    const double reachable = u[i] + 2.0 * Acceleration(line[j], u[i], p) * line[i].ds;
+    const double reachable = u[i] + 2.0 * AccelerationLimit(line[j], u[i], p) * line[i].ds;
     u[j] = std::min({u[j], std::max(reachable, 0.0), top});
   }
   for (std::size_t k = 0; k < 2 * n; ++k) {
     const std::size_t j = (start + n - k % n) % n, i = (j + n - 1) % n;
-    const double reachable = u[j] + 2.0 * Deceleration(line[i], u[j], p) * line[i].ds;
+    const double reachable = u[j] + 2.0 * DecelerationLimit(line[i], u[j], p) * line[i].ds;
     u[i] = std::min(u[i], reachable);
   }
 

@@ -63,6 +63,15 @@ struct SpeedProfile {
   double lap_time = 0.0;              ///< s, Σ 2 ds_i / (v_i + v_{i+1})
 };
 
+/// The most the car can speed up (AccelerationLimit) or slow down (DecelerationLimit, > 0) at a
+/// point at speed² `speed_squared`, m/s²: what the friction ellipse leaves after cornering, the
+/// drive's power and force, the brakes, net of drag, rolling resistance and grade. The passes
+/// below use these; a controller can bound its commands by them.
+double AccelerationLimit(const LinePoint& point, double speed_squared,
+                         const SpeedProfileParams& params);
+double DecelerationLimit(const LinePoint& point, double speed_squared,
+                         const SpeedProfileParams& params);
+
 /// Speed at which the tires are exactly saturated by cornering alone (no longitudinal force),
 /// capped at the top speed. Closed form: the lateral force in the road plane and the normal load
 /// are both linear in v², so the limit is the end of an interval in v². Negative when the point

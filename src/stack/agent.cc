@@ -28,6 +28,9 @@ std::string Validate(const StackParams& p) {
   if (!(p.lanes.speed_scale > 0.0 && p.lanes.speed_scale <= 1.5)) {
     return "lanes.speed_scale: must be in (0, 1.5]";
   }
+  if (!(p.lanes.grip_scale > 0.0 && p.lanes.grip_scale <= 1.5)) {
+    return "lanes.grip_scale: must be in (0, 1.5]";
+  }
   if (!std::isfinite(p.perception_latency) || p.perception_latency > 10.0) {
     return "perception_latency: must be <= 10 s (negative: measured)";
   }

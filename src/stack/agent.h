@@ -88,6 +88,7 @@ class Agent {
   const std::vector<ScanRecord>& scans() const { return scans_; }
   const std::vector<ControlRecord>& controls() const { return controls_; }
   EgoLane selected_lane() const { return selector_state_.lane; }
+  const msgs::ControlCommand& last_command() const { return command_; }
 
  private:
   struct PerceptionOutput {
