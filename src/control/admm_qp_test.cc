@@ -1,1 +1,92 @@
+#include "control/admm_qp.h"
+
 #include <gtest/gtest.h>
+
+#include <random>
+
+namespace slipstream {
+namespace {
+
+TEST(AdmmQpTest, MatchesTheClosedFormOfABoxProblem) {
+  // Separable: x_i = clamp(−f_i / h_i, l_i, u_i).
+  DenseQp qp;
+  qp.hessian = Eigen::Vector3d(1.0, 4.0, 100.0).asDiagonal();
+  qp.linear = Eigen::Vector3d(-3.0, 2.0, -50.0);
+  qp.constraints = Eigen::Matrix3d::Identity();
+  qp.lower = Eigen::Vector3d(-1.0, -1.0, -1.0);
+  qp.upper = Eigen::Vector3d(1.0, 1.0, 1.0);
+  AdmmQpSolver solver({.max_iterations = 5000, .tolerance = 1e-8});
+  Eigen::VectorXd x, z, y;
+  const AdmmSummary s = solver.Solve(qp, x, z, y);
+  ASSERT_EQ(s.status, AdmmStatus::kSolved) << s.message;
+  EXPECT_NEAR(x[0], 1.0, 1e-6);
+  EXPECT_NEAR(x[1], -0.5, 1e-6);
+  EXPECT_NEAR(x[2], 0.5, 1e-6);
+}
+
+TEST(AdmmQpTest, SatisfiesKktOnRandomProblemsWithGeneralRows) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> normal;
+  for (int trial = 0; trial < 20; ++trial) {
+    const int n = 6, m = 9;
+    Eigen::MatrixXd a(n, n), c(m, n);
+    for (int i = 0; i < n * n; ++i) a.data()[i] = normal(rng);
+    for (int i = 0; i < m * n; ++i) c.data()[i] = normal(rng);
+    DenseQp qp;
+    qp.hessian = a.transpose() * a + Eigen::MatrixXd::Identity(n, n);
+    qp.linear = Eigen::VectorXd::NullaryExpr(n, [&] { return 3.0 * normal(rng); });
+    qp.constraints = c;
+    qp.lower = Eigen::VectorXd::Constant(m, -1.0);
+    qp.upper = Eigen::VectorXd::Constant(m, 1.0);
+    AdmmQpSolver solver({.max_iterations = 20000, .tolerance = 1e-9});
+    Eigen::VectorXd x, z, y;
+    const AdmmSummary s = solver.Solve(qp, x, z, y);
+    ASSERT_EQ(s.status, AdmmStatus::kSolved) << trial;
+    // Stationarity, feasibility, complementarity (y > 0 only on the upper bound, < 0 on the lower).
+    const Eigen::VectorXd cx = c * x;
+    EXPECT_LT((qp.hessian * x + qp.linear + c.transpose() * y).lpNorm<Eigen::Infinity>(), 1e-5);
+    for (int i = 0; i < m; ++i) {
+      EXPECT_LE(cx[i], 1.0 + 1e-5);
+      EXPECT_GE(cx[i], -1.0 - 1e-5);
+      if (y[i] > 1e-6) {
+        EXPECT_NEAR(cx[i], 1.0, 1e-4);
+      }
+      if (y[i] < -1e-6) {
+        EXPECT_NEAR(cx[i], -1.0, 1e-4);
+      }
+    }
+  }
+}
+
+TEST(AdmmQpTest, AWarmStartFromTheSolutionStopsAtOnce) {
+  DenseQp qp;
+  qp.hessian = Eigen::Matrix2d::Identity() * 2.0;
+  qp.linear = Eigen::Vector2d(-10.0, 1.0);
+  qp.constraints = Eigen::Matrix2d::Identity();
+  qp.lower = Eigen::Vector2d(-1.0, -1.0);
+  qp.upper = Eigen::Vector2d(1.0, 1.0);
+  AdmmQpSolver solver;
+  Eigen::VectorXd x, z, y;
+  const AdmmSummary cold = solver.Solve(qp, x, z, y);
+  const AdmmSummary warm = solver.Solve(qp, x, z, y);
+  ASSERT_EQ(warm.status, AdmmStatus::kSolved);
+  EXPECT_LE(warm.iterations, 5);
+  EXPECT_LT(warm.iterations, cold.iterations);
+}
+
+TEST(AdmmQpTest, RejectsInconsistentProblems) {
+  DenseQp qp;
+  qp.hessian = Eigen::Matrix2d::Identity();
+  qp.linear = Eigen::Vector2d::Zero();
+  qp.constraints = Eigen::Matrix2d::Identity();
+  qp.lower = Eigen::Vector2d(1.0, 0.0);
+  qp.upper = Eigen::Vector2d(0.0, 1.0);
+  AdmmQpSolver solver;
+  Eigen::VectorXd x, z, y;
+  const AdmmSummary s = solver.Solve(qp, x, z, y);
+  EXPECT_EQ(s.status, AdmmStatus::kInvalidInput);
+  EXPECT_EQ(s.message, "lower bound above upper bound in constraint row 0");
+}
+
+}  // namespace
+}  // namespace slipstream

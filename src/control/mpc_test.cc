@@ -91,7 +91,9 @@ TEST(MpcTest, ConstrainedSolutionRespectsEveryLimit) {
 
 TEST(MpcTest, ClosedLoopOnTheModelConvergesToAnArc) {
   // The MPC driving its own model (Euler at 100 Hz, commands at 50 Hz) from 2 m off a 200 m arc.
+  // A kinematic car has no grip limit: off with the grip bounds.
   MpcParams params;
+  params.use_grip_limits = false;
   MpcController mpc(params);
   const double radius = 200.0, kappa = 1.0 / radius;
   // A full circle of reference around (0, radius).
@@ -122,6 +124,19 @@ TEST(MpcTest, ClosedLoopOnTheModelConvergesToAnArc) {
   (void)n;
   EXPECT_LT(std::abs(lateral_error), 0.1);
   EXPECT_NEAR(s.speed, 40.0, 0.5);
+}
+
+TEST(MpcTest, GripLimitsStopAccelerationInACornerAtTheLimit) {
+  // The AV-21 (μ = 0.5) at 36 m/s on a flat 200 m arc is past what its tires give laterally:
+  // no acceleration is allowed, however slow against the reference.
+  MpcParams params;
+  MpcController mpc(params);
+  const MpcResult r = mpc.Control(At(0, 0, 0, 36.0), Arc(1.0 / 200.0, 45.0), std::atan(2.9718 / 200));
+  EXPECT_LE(r.command.acceleration, 1e-9);
+  params.use_grip_limits = false;
+  MpcController free(params);
+  EXPECT_GT(free.Control(At(0, 0, 0, 36.0), Arc(1.0 / 200.0, 45.0), 0.0148).command.acceleration,
+            1.0);
 }
 
 TEST(MpcTest, PaperWeightsAreTheBaselineRescaled) {

@@ -1,1 +1,127 @@
+#include "planning/lane_selector.h"
+
 #include <gtest/gtest.h>
+
+namespace slipstream {
+namespace {
+
+constexpr EgoLane kOuter = EgoLane::kOuter, kCenter = EgoLane::kCenter, kInner = EgoLane::kInner,
+                  kOptimized = EgoLane::kOptimized;
+
+// Counts in lane order outer, center, inner; the previous scan the same unless given.
+LaneSelectorInput Scan(std::array<int, 3> counts, std::array<int, 3> previous,
+                       EgoLane nearest = kCenter, double time = 100.0) {
+  return {counts, previous, nearest, time};
+}
+LaneSelectorInput Scan(std::array<int, 3> counts) { return Scan(counts, counts); }
+
+LaneSelectorState In(EgoLane lane) {
+  LaneSelectorState s;
+  s.lane = lane;
+  return s;
+}
+
+TEST(LaneSelectorTest, SwitchesOutOfAnOccupiedLaneIntoAnEmptyOne) {
+  const LaneDecision d = SelectLane(In(kOuter), Scan({20, 0, 0}), {});
+  EXPECT_TRUE(d.switched);
+  EXPECT_EQ(d.reason, LaneDecisionReason::kSwitch);
+  EXPECT_EQ(d.state.lane, kCenter);  // a side lane prefers the center
+}
+
+TEST(LaneSelectorTest, OccupiedMeansAboveThetaO) {
+  // 6 points is not occupied (> 6 is), so nothing happens.
+  EXPECT_FALSE(SelectLane(In(kOuter), Scan({6, 0, 0}), {}).switched);
+  EXPECT_TRUE(SelectLane(In(kOuter), Scan({7, 0, 0}), {}).switched);
+}
+
+TEST(LaneSelectorTest, TargetMustBeEmptyInThisScanAndThePrevious) {
+  // The center had 5 points in the previous scan: not empty (≤ 2) in both, so no switch to it;
+  // the inner lane is across the center, which is not occupied, and empty in both: go there.
+  LaneDecision d = SelectLane(In(kOuter), Scan({20, 0, 0}, {20, 5, 0}), {});
+  EXPECT_EQ(d.state.lane, kInner);
+  // Both the center and the inner had points last scan: blocked.
+  d = SelectLane(In(kOuter), Scan({20, 0, 0}, {20, 5, 3}), {});
+  EXPECT_FALSE(d.switched);
+  EXPECT_EQ(d.reason, LaneDecisionReason::kBlocked);
+  EXPECT_EQ(d.state.blocked_scans, 1);
+}
+
+TEST(LaneSelectorTest, FromTheCenterBothSidesAreCandidatesTheEmptierFirst) {
+  EXPECT_EQ(SelectLane(In(kCenter), Scan({0, 20, 0}), {}).state.lane, kOuter);  // tie: outer
+  EXPECT_EQ(SelectLane(In(kCenter), Scan({2, 20, 1}), {}).state.lane, kInner);
+  EXPECT_EQ(SelectLane(In(kCenter), Scan({1, 20, 9}), {}).state.lane, kOuter);
+}
+
+TEST(LaneSelectorTest, CrossingTheCenterNeedsItNotOccupied) {
+  // Outer taken, center occupied (> θ_o), inner empty: the far side is not allowed.
+  const LaneDecision d = SelectLane(In(kOuter), Scan({20, 9, 0}), {});
+  EXPECT_FALSE(d.switched);
+  EXPECT_EQ(d.reason, LaneDecisionReason::kBlocked);
+  // Center between the thresholds (not occupied, not empty): crossing it is allowed.
+  EXPECT_EQ(SelectLane(In(kOuter), Scan({20, 4, 0}), {}).state.lane, kInner);
+}
+
+TEST(LaneSelectorTest, PausesAfterASwitch) {
+  LaneSelectorParams p;
+  p.pause_scans = 3;
+  LaneDecision d = SelectLane(In(kOuter), Scan({20, 0, 0}), p);
+  ASSERT_EQ(d.state.lane, kCenter);
+  EXPECT_EQ(d.state.pause_left, 3);
+  // The center is now occupied too, the inner empty: still no switch for three scans.
+  for (int i = 0; i < 3; ++i) {
+    d = SelectLane(d.state, Scan({20, 20, 0}), p);
+    EXPECT_FALSE(d.switched) << i;
+    EXPECT_EQ(d.reason, LaneDecisionReason::kPaused);
+  }
+  d = SelectLane(d.state, Scan({20, 20, 0}), p);
+  EXPECT_TRUE(d.switched);
+  EXPECT_EQ(d.state.lane, kInner);
+}
+
+TEST(LaneSelectorTest, ToTheOptimizedLineAfterConsecutiveClearScansAndTheGate) {
+  LaneSelectorParams p;
+  p.clear_scans_for_optimized = 5;
+  p.optimized_gate = 25.0;
+  LaneSelectorState s = In(kOuter);
+  for (int i = 0; i < 4; ++i) {
+    const LaneDecision d = SelectLane(s, Scan({0, 1, 2}, {0, 1, 2}, kCenter, 30.0), p);
+    EXPECT_FALSE(d.switched) << i;
+    s = d.state;
+  }
+  // One scan with points resets the count.
+  s = SelectLane(s, Scan({0, 3, 0}, {0, 0, 0}, kCenter, 30.0), p).state;
+  EXPECT_EQ(s.clear_scans, 0);
+  for (int i = 0; i < 4; ++i) s = SelectLane(s, Scan({0, 0, 0}, {0, 0, 0}, kCenter, 30.0), p).state;
+  const LaneDecision d = SelectLane(s, Scan({0, 0, 0}, {0, 0, 0}, kCenter, 30.0), p);
+  EXPECT_TRUE(d.switched);
+  EXPECT_EQ(d.reason, LaneDecisionReason::kToOptimized);
+  EXPECT_EQ(d.state.lane, kOptimized);
+  // Before the gate: never.
+  LaneSelectorState early = In(kOuter);
+  early.clear_scans = 100;
+  EXPECT_FALSE(SelectLane(early, Scan({0, 0, 0}, {0, 0, 0}, kCenter, 10.0), p).switched);
+  // Lanes only: never.
+  p.use_optimized = false;
+  EXPECT_FALSE(SelectLane(s, Scan({0, 0, 0}, {0, 0, 0}, kCenter, 30.0), p).switched);
+}
+
+TEST(LaneSelectorTest, OnTheOptimizedLineTheNearestLaneDecides) {
+  // On the optimized line, nearest to the inner lane, which is occupied: leave toward the center.
+  const LaneDecision d = SelectLane(In(kOptimized), Scan({0, 0, 20}, {0, 0, 20}, kInner), {});
+  EXPECT_EQ(d.effective, kInner);
+  EXPECT_TRUE(d.switched);
+  EXPECT_EQ(d.state.lane, kCenter);
+  // Occupied elsewhere only: stay on the optimized line.
+  EXPECT_FALSE(SelectLane(In(kOptimized), Scan({20, 0, 0}, {20, 0, 0}, kInner), {}).switched);
+}
+
+TEST(LaneSelectorTest, ValidatesItsParameters) {
+  LaneSelectorParams p;
+  p.occupied_above = 1;
+  EXPECT_EQ(Validate(p), "occupied_above: must be >= empty_at_most");
+  EXPECT_EQ(Validate(LaneSelectorParams{}), "");
+  EXPECT_EQ(ToString(LaneDecisionReason::kBlocked), "blocked");
+}
+
+}  // namespace
+}  // namespace slipstream

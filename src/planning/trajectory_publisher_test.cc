@@ -1,1 +1,73 @@
+#include "planning/trajectory_publisher.h"
+
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "common/input_error.h"
+#include "track/test_tracks.h"
+
+namespace slipstream {
+namespace {
+
+LanePath OvalCenterline(const Track& track) {
+  std::vector<Vec2> points;
+  for (std::size_t k = 0; k < track.NumKnots(); ++k) points.push_back(track.ToMap(track.KnotS(k), 0));
+  return MakeLanePath(track, "center", points, SpeedProfileParams{}, {.grip_scale = 1.0});
+}
+
+TEST(TrajectoryPublisherTest, PublishesTheLaneAheadWithItsSpeedProfile) {
+  const Track track = fixtures::OvalTrack({});
+  const LanePath lane = OvalCenterline(track);
+  long hint = -1;
+  const Vec2 ego = track.ToMap(100.0, 0.3);
+  const msgs::Trajectory t = PublishTrajectory(lane, ego, 30.0, {}, {}, hint);
+  ASSERT_EQ(t.points.size(), 160u);
+  EXPECT_LT(std::hypot(t.points[0].x - ego.x, t.points[0].y - ego.y), 1.0);
+  for (std::size_t k = 1; k < t.points.size(); ++k) {
+    EXPECT_NEAR(std::hypot(t.points[k].x - t.points[k - 1].x, t.points[k].y - t.points[k - 1].y),
+                t.spacing, 0.01);
+  }
+  const std::size_t i = NearestPathIndex(lane, ego, -1);
+  EXPECT_DOUBLE_EQ(t.points[10].speed, lane.points[i + 10].speed);
+  // The hint follows the car.
+  EXPECT_EQ(hint, static_cast<long>(i));
+  const msgs::Trajectory later = PublishTrajectory(lane, track.ToMap(130.0, 0.0), 30.0, {}, {}, hint);
+  EXPECT_NEAR(static_cast<double>(hint) - static_cast<double>(i), 30.0, 2.0);
+  EXPECT_EQ(later.points.size(), 160u);
+}
+
+TEST(TrajectoryPublisherTest, SlowsBehindALeadCar) {
+  const Track track = fixtures::OvalTrack({});
+  const LanePath lane = OvalCenterline(track);
+  long hint = -1;
+  TrajectoryPublisherParams p;
+  // A lead at 20 m/s, 20 m ahead, the ego at 40 m/s: the cap is
+  // 20 + 0.5 (20 − 12 − 0.5 × 20) = 19 m/s, reached at no more than max_decel.
+  const LeadVehicle lead{true, 20.0, 20.0};
+  const msgs::Trajectory t = PublishTrajectory(lane, track.ToMap(0.0, 0.0), 40.0, lead, p, hint);
+  EXPECT_NEAR(t.points.back().speed, 19.0, 1e-9);
+  EXPECT_LE(t.points[0].speed, 40.0 + 1e-9);
+  for (std::size_t k = 1; k < t.points.size(); ++k) {
+    const double v0 = t.points[k - 1].speed, v1 = t.points[k].speed;
+    EXPECT_GE(v1 * v1, v0 * v0 - 2.0 * p.max_decel * t.spacing - 1e-6) << k;
+  }
+  // No lead: the profile.
+  const msgs::Trajectory free = PublishTrajectory(lane, track.ToMap(0.0, 0.0), 40.0, {}, p, hint);
+  EXPECT_GT(free.points.back().speed, 30.0);
+}
+
+TEST(TrajectoryPublisherTest, ALaneOffTheTrackIsAnInputError) {
+  const Track track = fixtures::CircleTrack({.radius = 100.0, .width = 5.0});
+  std::vector<Vec2> points;
+  for (int k = 0; k < 90; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / 90;
+    points.push_back({110.0 * std::cos(a), 110.0 * std::sin(a)});
+  }
+  EXPECT_THROW(MakeLanePath(track, "wide", points, SpeedProfileParams{}), InputError);
+  EXPECT_EQ(Validate(TrajectoryPublisherParams{.points = 1}), "points: must be at least 2");
+}
+
+}  // namespace
+}  // namespace slipstream
