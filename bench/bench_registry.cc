@@ -40,6 +40,7 @@ std::vector<BenchmarkCase> AllBenchmarks() {
   RegisterLidarBenchmarks(cases);
   RegisterPerceptionBenchmarks(cases);
   RegisterRacelineBenchmarks(cases);
+  RegisterMpcBenchmarks(cases);
   return cases;
 }
 

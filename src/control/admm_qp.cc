@@ -53,10 +53,13 @@ AdmmSummary AdmmQpSolver::Solve(const DenseQp& qp, Eigen::VectorXd& x, Eigen::Ve
   if (!(rho_ > 0.0)) rho_ = options_.rho;
   double rho = rho_;
   const double sigma = options_.sigma, alpha = options_.alpha;
+  // CᵀC does not depend on ρ: once per solve, however often ρ changes.
+  ctc_.setZero(n, n);
+  ctc_.selfadjointView<Eigen::Lower>().rankUpdate(scaled_c_.transpose());
+  ctc_ = ctc_.selfadjointView<Eigen::Lower>();
   const auto factor = [&] {
-    kkt_ = hessian_;
+    kkt_ = hessian_ + rho * ctc_;
     kkt_.diagonal().array() += sigma;
-    kkt_.noalias() += rho * scaled_c_.transpose() * scaled_c_;
     llt_.compute(kkt_);
     ++summary.factorizations;
     return llt_.info() == Eigen::Success;
@@ -65,24 +68,38 @@ AdmmSummary AdmmQpSolver::Solve(const DenseQp& qp, Eigen::VectorXd& x, Eigen::Ve
     summary.message = "H + σI + ρCᵀC is not positive definite";
     return summary;
   }
-  Eigen::VectorXd x_tilde(n), z_tilde(m), z_previous(m), rhs(n), cx(m);
+  x_tilde_.resize(n);
+  rhs_.resize(n);
+  hx_.resize(n);
+  cty_.resize(n);
+  z_tilde_.resize(m);
+  relaxed_.resize(m);
+  cx_.resize(m);
+  Eigen::VectorXd& x_tilde = x_tilde_;
+  Eigen::VectorXd& z_tilde = z_tilde_;
+  Eigen::VectorXd& relaxed = relaxed_;
+  Eigen::VectorXd& rhs = rhs_;
+  Eigen::VectorXd& cx = cx_;
+  Eigen::VectorXd& hx = hx_;
+  Eigen::VectorXd& cty = cty_;
   summary.status = AdmmStatus::kMaxIterations;
   for (summary.iterations = 1; summary.iterations <= options_.max_iterations;
        ++summary.iterations) {
+    relaxed = rho * z - y;
     rhs = sigma * x - linear_;
-    rhs.noalias() += scaled_c_.transpose() * (rho * z - y);
-    x_tilde = llt_.solve(rhs);
+    rhs.noalias() += scaled_c_.transpose() * relaxed;
+    x_tilde = rhs;
+    llt_.solveInPlace(x_tilde);
     z_tilde.noalias() = scaled_c_ * x_tilde;
     x = alpha * x_tilde + (1.0 - alpha) * x;
-    z_previous = z;
-    const Eigen::VectorXd relaxed = alpha * z_tilde + (1.0 - alpha) * z_previous;
+    relaxed = alpha * z_tilde + (1.0 - alpha) * z;
     z = (relaxed + y / rho).cwiseMax(lower_).cwiseMin(upper_);
     y += rho * (relaxed - z);
     if (summary.iterations % 5 == 0 || summary.iterations == options_.max_iterations) {
       // OSQP's stopping rule: absolute plus relative to the size of the terms.
       cx.noalias() = scaled_c_ * x;
-      const Eigen::VectorXd hx = hessian_ * x;
-      const Eigen::VectorXd cty = scaled_c_.transpose() * y;
+      hx.noalias() = hessian_ * x;
+      cty.noalias() = scaled_c_.transpose() * y;
       summary.primal_residual = (cx - z).lpNorm<Eigen::Infinity>();
       summary.dual_residual = (hx + linear_ + cty).lpNorm<Eigen::Infinity>();
       const double primal_tolerance =

@@ -52,8 +52,10 @@ class AdmmQpSolver {
  private:
   AdmmOptions options_;
   double rho_ = 0.0;
-  Eigen::MatrixXd hessian_, scaled_c_, kkt_;
+  // Work buffers, kept so that a solve allocates nothing after the first of its size.
+  Eigen::MatrixXd hessian_, scaled_c_, ctc_, kkt_;
   Eigen::VectorXd column_scale_, row_scale_, linear_, lower_, upper_;
+  Eigen::VectorXd x_tilde_, z_tilde_, relaxed_, rhs_, cx_, hx_, cty_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
 };
 

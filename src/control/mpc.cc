@@ -284,6 +284,9 @@ MpcResult MpcController::Control(const msgs::Odometry& odometry, const msgs::Tra
     llt_.compute(qp_.hessian);
     u = -llt_.solve(qp_.linear);
   } else {
+    // Receding horizon: the last solution moved on by one step. (Reusing it unshifted — the
+    // controller runs at 50 Hz, 0.2 of a step — stopped ADMM after ~5 iterations at a solution
+    // accurate to its tolerance but worse to drive with: the race took 114 s instead of 103.)
     if (x_.size() == 2 * n) {
       ShiftWarmStart(x_, 1, n, 2);
       ShiftWarmStart(z_, 4, n, 1);
