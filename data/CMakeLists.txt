@@ -12,6 +12,7 @@ set(SLIPSTREAM_DATA_FILES
   scenarios/aichallenge2021-train/npc3.csv
   scenarios/aichallenge2021-train/npc4.csv
   scenarios/aichallenge2021-train/npc5.csv
+  scenarios/blind-zone/scenario.yaml
 )
 
 set(generated ${CMAKE_CURRENT_BINARY_DIR}/embedded_data.cc)

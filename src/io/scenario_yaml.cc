@@ -30,6 +30,7 @@ constexpr BuiltinFile kBuiltinFiles[] = {
 };
 constexpr BuiltinFile kBuiltinScenarios[] = {
     {"aichallenge2021-train", "scenarios/aichallenge2021-train/scenario.yaml"},
+    {"blind-zone", "scenarios/blind-zone/scenario.yaml"},
 };
 
 std::pair<double, double> Pair(const YamlReader& r, std::string_view key) {

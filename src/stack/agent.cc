@@ -112,10 +112,16 @@ void Agent::Plan(const PerceptionOutput& output) {
   selector_state_ = decision.state;
   if (selector_state_.lane != before) path_hints_[Index(selector_state_.lane)] = -1;
 
-  // The car ahead in the lane being followed, and its speed from the change of the gap.
-  const EgoLane follow =
+  // The car ahead: in the lane being followed, or in the lane the ego is still in while it changes
+  // lanes (the nearer of the two).
+  const EgoLane target =
       selector_state_.lane == EgoLane::kOptimized ? input.nearest_lane : selector_state_.lane;
-  const double gap = output.nearest_ahead[Index(follow)];
+  EgoLane follow = target;
+  double gap = output.nearest_ahead[Index(target)];
+  if (output.nearest_ahead[Index(input.nearest_lane)] < gap) {
+    follow = input.nearest_lane;
+    gap = output.nearest_ahead[Index(follow)];
+  }
   const double v_ego = std::max(0.0, odometry_.linear_x);
   if (std::isfinite(gap)) {
     const double dt = record.stamp - lead_stamp_;
