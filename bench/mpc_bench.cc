@@ -1,7 +1,7 @@
 // The MPC's solve per control step, N = 30 and 50: constrained (ADMM, warm-started) and
 // unconstrained (Cholesky), against the explicit-inverse formulation (dense prediction matrices,
-// dense products, U = −H⁻¹ f; Autoware.AI's "unconstraint" solver) in the same run. The problem: the
-// AV-21 at 40 m/s, 1.5 m off a 250 m arc, 0.05 rad of heading error, as in a lane change.
+// dense products, U = −H⁻¹ f; Autoware.AI's "unconstraint" solver) in the same run. The problem:
+// the AV-21 at 40 m/s, 1.5 m off a 250 m arc, 0.05 rad of heading error, as in a lane change.
 #include <cmath>
 
 #include "bench/bench_registry.h"

@@ -113,7 +113,7 @@ expect_error "--knot-spacing" track info --knot-spacing -1
 expect_error "no benchmark named 'nope'" bench nope
 expect_error "The following argument was not expected: --frobnicate" track info --frobnicate
 
-expect_error "scenario 'nope': not a built-in scenario (aichallenge2021-train) and no such file" sim --scenario nope
+expect_error "scenario 'nope': not a built-in scenario (aichallenge2021-train, blind-zone) and no such file" sim --scenario nope
 printf 'name: s\nego: {x: -15, y: -6}\nnpcs:\n  - {name: a, csv: bad.csv}\n' >"$tmp/badnpc.yaml"
 printf 'x,y,z,rx,ry,rz,speed\n1,0,2,0,90,0,5\n4,0,6,0,90\n' >"$tmp/bad.csv"
 expect_error "bad.csv:3: 5 columns, but the first row (line 2) has 7" sim --scenario "$tmp/badnpc.yaml"
@@ -169,6 +169,24 @@ expect_error "--out is required" raceline
 expect_error "--objective: fastest not in" raceline --out "$tmp/x.csv" --objective fastest
 expect_error "vehicle 'builtin:kart': unknown built-in" laptime --line centerline --vehicle builtin:kart
 expect_error "nothing.csv: cannot read" laptime --line "$tmp/nothing.csv"
+
+# The race with the full stack: deterministic, with every key the README documents.
+if "$bin" race --json >"$tmp/race1.json" && "$bin" race --json >"$tmp/race2.json"; then ok; else bad "race --json"; fi
+for key in time rawTime contactPenalty trackLimitPenalty hasFinished contacts overtakes npcs avgSpeed peakSpeed freeLapTime timeOverFreeLap perception control; do
+  if grep -q "\"$key\":" "$tmp/race1.json"; then ok; else bad "race --json lacks $key"; fi
+done
+# Wall-clock figures (compute latencies, wall time) differ between runs; the race must not.
+clock='wallTime|racelineSolveTime|"mean"|"p99"|"max"'
+if diff <(grep -v -E "$clock" "$tmp/race1.json") <(grep -v -E "$clock" "$tmp/race2.json") >/dev/null; then ok
+else bad "two races of the same scenario differ"; fi
+if grep -q '"hasFinished": 1' "$tmp/race1.json" && grep -q '"contacts": 0' "$tmp/race1.json"; then ok
+else bad "the training race did not finish without contact: $(head -12 "$tmp/race1.json")"; fi
+if "$bin" race --no-npcs --controller pure-pursuit | grep -q "^free lap"; then ok; else bad "race --no-npcs"; fi
+if "$bin" race --scenario blind-zone --json | grep -q '"npcs": 2'; then ok; else bad "race blind-zone"; fi
+if "$bin" race --help | grep -q -- "--perception-latency"; then ok; else bad "race --help"; fi
+expect_error "--perception-latency 'soon': expected seconds >= 0 or 'measured'" race --perception-latency soon
+expect_error "--controller: lqr not in" race --controller lqr
+expect_error "scenario 'nope': not a built-in scenario" race --scenario nope
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
       slipstream::cli::AddLidarCommand(app),
       slipstream::cli::AddPerceptionEvalCommand(app),
       slipstream::cli::AddRacelineCommand(app),
-      slipstream::cli::AddLaptimeCommand(app), slipstream::cli::AddRaceCommand(app),
+      slipstream::cli::AddLaptimeCommand(app),
+      slipstream::cli::AddRaceCommand(app),
       slipstream::cli::AddBenchCommand(app)};
   try {
     app.parse(argc, argv);

@@ -97,10 +97,12 @@ RaceRun RunOnce(const LoadedScenario& loaded, const Scenario& scenario, const St
       const VehicleState& e = world.Ego();
       const Vec2 base = world.EgoBaseLink();
       const FrenetPoint f = loaded.track.ToFrenet(base, world.EgoTrackS());
-      trace += fmt::format("{:.3f},{:.3f},{:.3f},{:.5f},{:.3f},{:.3f},{:.5f},{:.5f},{:.2f},{:.3f},{},{:.5f},{:.3f}\n",
-                           world.Time(), base.x, base.y, e.yaw, e.vx, e.vy, e.yaw_rate, e.steering,
-                           f.s, f.d, ToString(agent.selected_lane()),
-                           agent.last_command().steering_angle, agent.last_command().acceleration);
+      trace += fmt::format(
+          "{:.3f},{:.3f},{:.3f},{:.5f},{:.3f},{:.3f},{:.5f},{:.5f},{:.2f},{:.3f},{},{:.5f},{:.3f}"
+          "\n",
+          world.Time(), base.x, base.y, e.yaw, e.vx, e.vy, e.yaw_rate, e.steering, f.s, f.d,
+          ToString(agent.selected_lane()), agent.last_command().steering_angle,
+          agent.last_command().acceleration);
     };
   }
   RaceRun run;
@@ -137,7 +139,8 @@ nlohmann::ordered_json LatencyJson(const Latency& l) {
 int Run(const RaceState& state) {
   const LoadedScenario loaded = LoadScenario(state.scenario);
   StackParams params;
-  params.controller = state.controller == "mpc" ? ControllerKind::kMpc : ControllerKind::kPurePursuit;
+  params.controller =
+      state.controller == "mpc" ? ControllerKind::kMpc : ControllerKind::kPurePursuit;
   params.mpc.solver =
       state.solver == "constrained" ? MpcSolver::kConstrained : MpcSolver::kUnconstrained;
   params.mpc.weights = state.weights == "paper" ? PaperWeights() : BaselineWeights();
@@ -162,8 +165,8 @@ int Run(const RaceState& state) {
       params.perception_latency = std::stod(state.latency, &used);
       if (used != state.latency.size() || params.perception_latency < 0.0) throw std::exception();
     } catch (const std::exception&) {
-      throw InputError(fmt::format(
-          "--perception-latency '{}': expected seconds >= 0 or 'measured'", state.latency));
+      throw InputError(fmt::format("--perception-latency '{}': expected seconds >= 0 or 'measured'",
+                                   state.latency));
     }
   }
   if (std::string error = Validate(params); !error.empty()) throw InputError(error);
@@ -174,9 +177,9 @@ int Run(const RaceState& state) {
   alone.npcs.clear();
   const RaceRun free_lap =
       RunOnce(loaded, alone, lanes, params, state.lidar, state.no_npcs ? state.trace : "");
-  const RaceRun race = state.no_npcs ? free_lap
-                                     : RunOnce(loaded, loaded.scenario, lanes, params, state.lidar,
-                                               state.trace);
+  const RaceRun race =
+      state.no_npcs ? free_lap
+                    : RunOnce(loaded, loaded.scenario, lanes, params, state.lidar, state.trace);
   const RaceScore& score = race.result.score;
   const double free_time = free_lap.result.score.time;
 
@@ -213,19 +216,20 @@ int Run(const RaceState& state) {
   } else {
     fmt::print("free lap     did not finish\n");
   }
-  fmt::print("perception   {} scans, latency mean {:.1f} ms, p99 {:.1f} ms ({}); {} lane switches, "
-             "{} blocked scans\n",
-             race.perception.samples, 1e3 * race.perception.mean, 1e3 * race.perception.p99,
-             state.latency == "measured" ? "measured" : "fixed", race.switches, race.blocked_scans);
+  fmt::print(
+      "perception   {} scans, latency mean {:.1f} ms, p99 {:.1f} ms ({}); {} lane switches, "
+      "{} blocked scans\n",
+      race.perception.samples, 1e3 * race.perception.mean, 1e3 * race.perception.p99,
+      state.latency == "measured" ? "measured" : "fixed", race.switches, race.blocked_scans);
   fmt::print("control      {} steps, {} compute mean {:.1f} us, p99 {:.1f} us{}\n",
              race.control.samples, state.controller, 1e6 * race.control.mean,
              1e6 * race.control.p99,
-             state.controller == "mpc"
-                 ? fmt::format(", {:.1f} QP iterations, {} not converged",
-                               race.mean_qp_iterations, race.qp_not_converged)
-                 : "");
+             state.controller == "mpc" ? fmt::format(", {:.1f} QP iterations, {} not converged",
+                                                     race.mean_qp_iterations, race.qp_not_converged)
+                                       : "");
   fmt::print("wall         {:.2f} s for {:.1f} s simulated (race and free lap)\n",
-             j["wallTime"].get<double>(), race.result.sim_time + (state.no_npcs ? 0.0 : free_lap.result.sim_time));
+             j["wallTime"].get<double>(),
+             race.result.sim_time + (state.no_npcs ? 0.0 : free_lap.result.sim_time));
   return 0;
 }
 

@@ -95,9 +95,10 @@ Command AddSimCommand(CLI::App& app) {
                                      "Run a scenario in the simulator with a simple built-in ego "
                                      "driver (no stack, no LiDAR) and print "
                                      "the score; for testing the world");
-  cmd->add_option("--scenario", state->scenario,
-                  "built-in scenario name (aichallenge2021-train) or a scenario YAML file (default "
-                  "aichallenge2021-train)");
+  cmd->add_option(
+      "--scenario", state->scenario,
+      "built-in scenario name (aichallenge2021-train, blind-zone) or a scenario YAML file (default "
+      "aichallenge2021-train)");
   cmd->add_option("--driver", state->driver,
                   "ego driver: centerline (pure pursuit on a constant offset)")
       ->check(CLI::IsMember({"centerline"}));

@@ -106,11 +106,10 @@ AdmmSummary AdmmQpSolver::Solve(const DenseQp& qp, Eigen::VectorXd& x, Eigen::Ve
           options_.tolerance *
           (1.0 + std::max(cx.lpNorm<Eigen::Infinity>(), z.lpNorm<Eigen::Infinity>()));
       const double dual_tolerance =
-          options_.tolerance * (1.0 + std::max({hx.lpNorm<Eigen::Infinity>(),
-                                                cty.lpNorm<Eigen::Infinity>(),
-                                                linear_.lpNorm<Eigen::Infinity>()}));
-      if (summary.primal_residual <= primal_tolerance &&
-          summary.dual_residual <= dual_tolerance) {
+          options_.tolerance *
+          (1.0 + std::max({hx.lpNorm<Eigen::Infinity>(), cty.lpNorm<Eigen::Infinity>(),
+                           linear_.lpNorm<Eigen::Infinity>()}));
+      if (summary.primal_residual <= primal_tolerance && summary.dual_residual <= dual_tolerance) {
         summary.status = AdmmStatus::kSolved;
         break;
       }

@@ -46,8 +46,7 @@ class AdmmQpSolver {
   explicit AdmmQpSolver(AdmmOptions options = {}) : options_(options) {}
   /// x (n), z (m, the constraint values) and y (m, multipliers) are the start and the result;
   /// resized and zeroed when their sizes do not match the problem.
-  AdmmSummary Solve(const DenseQp& qp, Eigen::VectorXd& x, Eigen::VectorXd& z,
-                    Eigen::VectorXd& y);
+  AdmmSummary Solve(const DenseQp& qp, Eigen::VectorXd& x, Eigen::VectorXd& z, Eigen::VectorXd& y);
 
  private:
   AdmmOptions options_;

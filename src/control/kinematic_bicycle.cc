@@ -9,8 +9,7 @@ BicycleState Derivative(const BicycleState& s, const BicycleInput& u, const Bicy
           s.speed * std::tan(u.steering) / p.wheelbase, u.acceleration};
 }
 
-BicycleState Step(const BicycleState& s, const BicycleInput& u, const BicycleParams& p,
-                  double dt) {
+BicycleState Step(const BicycleState& s, const BicycleInput& u, const BicycleParams& p, double dt) {
   const double omega = s.speed * std::tan(u.steering) / p.wheelbase;
   const double heading = s.yaw + 0.5 * dt * omega;
   const double distance = (s.speed + 0.5 * u.acceleration * dt) * dt;
@@ -18,8 +17,8 @@ BicycleState Step(const BicycleState& s, const BicycleInput& u, const BicyclePar
           s.yaw + dt * omega, s.speed + dt * u.acceleration};
 }
 
-BicycleLinearization Linearize(const BicycleState& s, const BicycleInput& u,
-                               const BicycleParams& p, double dt) {
+BicycleLinearization Linearize(const BicycleState& s, const BicycleInput& u, const BicycleParams& p,
+                               double dt) {
   const double t = std::tan(u.steering), sec2 = 1.0 + t * t;
   const double omega = s.speed * t / p.wheelbase;
   const double heading = s.yaw + 0.5 * dt * omega;

@@ -1,7 +1,6 @@
 #include "control/mpc.h"
 
 #include <Eigen/LU>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -88,7 +87,8 @@ bool MpcController::SampleReference(const msgs::Odometry& odom, const msgs::Traj
   std::size_t best = 0;
   double best_d2 = INFINITY;
   for (std::size_t i = 0; i < std::min<std::size_t>(pts.size(), 40); ++i) {
-    const double d2 = (pts[i].x - odom.x) * (pts[i].x - odom.x) + (pts[i].y - odom.y) * (pts[i].y - odom.y);
+    const double d2 =
+        (pts[i].x - odom.x) * (pts[i].x - odom.x) + (pts[i].y - odom.y) * (pts[i].y - odom.y);
     if (d2 < best_d2) {
       best_d2 = d2;
       best = i;
@@ -156,7 +156,8 @@ void MpcController::Condense(const BicycleVector& x0_error, double last_steering
   su_.setZero();
   for (int k = 0; k < n; ++k) {
     const auto ku = static_cast<std::size_t>(k);
-    const BicycleLinearization l = Linearize(reference_[ku], reference_input_[ku], params_.model, dt);
+    const BicycleLinearization l =
+        Linearize(reference_[ku], reference_input_[ku], params_.model, dt);
     a_[ku] = l.a;
     b_[ku] = l.b;
     const BicycleState& r = reference_[ku + 1];
@@ -363,8 +364,8 @@ Eigen::VectorXd MpcController::ReferenceExplicitInverse() const {
             (k == 0 ? last_steering_ : reference_input_[static_cast<std::size_t>(k - 1)].steering);
   }
   const Eigen::MatrixXd h = su.transpose() * qbar * su + rbar + w.steering_rate * d.transpose() * d;
-  const Eigen::VectorXd f = su.transpose() * qbar * (sx * x0_error_ + sc) +
-                            w.steering_rate * d.transpose() * d0;
+  const Eigen::VectorXd f =
+      su.transpose() * qbar * (sx * x0_error_ + sc) + w.steering_rate * d.transpose() * d0;
   return -(h.inverse() * f);
 }
 

@@ -1,9 +1,8 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "control/admm_qp.h"
 #include "control/kinematic_bicycle.h"
@@ -20,8 +19,8 @@ struct MpcWeights {
   double longitudinal = 0.04 / 3.0;  ///< per m² (a time-parametrised reference: little)
   double heading = 4.0 / 3.0;        ///< per rad²
   double speed = 0.5;                ///< per (m/s)²
-  double acceleration = 0.05;  ///< per (m/s²)² of deviation from the reference's
-  double steering = 1.0;       ///< per rad² of deviation from the reference's (curvature feedforward)
+  double acceleration = 0.05;        ///< per (m/s²)² of deviation from the reference's
+  double steering = 1.0;  ///< per rad² of deviation from the reference's (curvature feedforward)
   double steering_rate = 50.0;  ///< per (rad/step)²
 };
 
@@ -118,8 +117,8 @@ class MpcController {
   MpcParams params_;
   AdmmQpSolver admm_;
   DenseQp qp_;
-  std::vector<BicycleState> reference_;  // N + 1
-  std::vector<BicycleInput> reference_input_;  // N
+  std::vector<BicycleState> reference_;         // N + 1
+  std::vector<BicycleInput> reference_input_;   // N
   std::vector<double> accel_low_, accel_high_;  // N, per-step acceleration bounds
   std::vector<Eigen::Matrix4d> a_;
   std::vector<Eigen::Matrix<double, 4, 2>> b_;
@@ -129,9 +128,9 @@ class MpcController {
   double last_steering_ = 0.0;
   double understeer_ = 0.0;
   double last_acceleration_ = 0.0;
-  Eigen::MatrixXd su_;                   // 4N × 2N prediction of the inputs (lower block-triangular)
-  Eigen::VectorXd free_;                 // 4N, the free response
-  Eigen::VectorXd x_, z_, y_;            // warm start
+  Eigen::MatrixXd su_;         // 4N × 2N prediction of the inputs (lower block-triangular)
+  Eigen::VectorXd free_;       // 4N, the free response
+  Eigen::VectorXd x_, z_, y_;  // warm start
   Eigen::LLT<Eigen::MatrixXd> llt_;
 };
 

@@ -79,7 +79,8 @@ TEST(MpcTest, ConstrainedSolutionRespectsEveryLimit) {
   const Eigen::VectorXd rows_free = qp.constraints * u_free;
   bool free_violates = false;
   for (Eigen::Index i = 0; i < rows_free.size(); ++i) {
-    free_violates = free_violates || rows_free[i] > qp.upper[i] + 1e-6 || rows_free[i] < qp.lower[i] - 1e-6;
+    free_violates =
+        free_violates || rows_free[i] > qp.upper[i] + 1e-6 || rows_free[i] < qp.lower[i] - 1e-6;
   }
   EXPECT_TRUE(free_violates) << "the test case should need the constraints";
   const double rate = params.max_steering_rate * params.dt;
@@ -110,8 +111,8 @@ TEST(MpcTest, ClosedLoopOnTheModelConvergesToAnArc) {
       circle.points.clear();
       for (int i = 0; i < 180; ++i) {
         const double a = angle + i / radius;
-        circle.points.push_back({radius * std::sin(a), radius - radius * std::cos(a), a, kappa,
-                                 40.0, 0.0});
+        circle.points.push_back(
+            {radius * std::sin(a), radius - radius * std::cos(a), a, kappa, 40.0, 0.0});
       }
       const MpcResult r = mpc.Control(At(s.x, s.y, s.yaw, s.speed), circle, u.steering);
       ASSERT_NE(r.status, MpcStatus::kBadReference) << r.message;
@@ -131,7 +132,8 @@ TEST(MpcTest, GripLimitsStopAccelerationInACornerAtTheLimit) {
   // no acceleration is allowed, however slow against the reference.
   MpcParams params;
   MpcController mpc(params);
-  const MpcResult r = mpc.Control(At(0, 0, 0, 36.0), Arc(1.0 / 200.0, 45.0), std::atan(2.9718 / 200));
+  const MpcResult r =
+      mpc.Control(At(0, 0, 0, 36.0), Arc(1.0 / 200.0, 45.0), std::atan(2.9718 / 200));
   EXPECT_LE(r.command.acceleration, 1e-9);
   params.use_grip_limits = false;
   MpcController free(params);

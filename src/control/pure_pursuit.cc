@@ -35,9 +35,8 @@ msgs::ControlCommand PurePursuit(const msgs::Odometry& odom, const msgs::Traject
   const double dx = target->x - odom.x, dy = target->y - odom.y;
   const double alpha = WrapAngle(std::atan2(dy, dx) - odom.yaw);
   const double distance = std::max(std::hypot(dx, dy), 1e-3);
-  command.steering_angle =
-      std::clamp(std::atan(2.0 * p.wheelbase * std::sin(alpha) / distance), -p.max_steering,
-                 p.max_steering);
+  command.steering_angle = std::clamp(std::atan(2.0 * p.wheelbase * std::sin(alpha) / distance),
+                                      -p.max_steering, p.max_steering);
   const double dt = state.last_stamp < 0.0 ? 0.0 : odom.stamp - state.last_stamp;
   state.last_stamp = odom.stamp;
   const double error = nearest->speed - v;

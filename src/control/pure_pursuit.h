@@ -10,10 +10,10 @@ namespace slipstream {
 /// trajectory's acceleration as feedforward.
 struct PurePursuitParams {
   double wheelbase = 2.9718;
-  double lookahead_time = 0.7;   ///< s: lookahead = max(min_lookahead, v × this)
-  double min_lookahead = 10.0;   ///< m
-  double speed_gain = 1.5;       ///< (m/s²) per (m/s)
-  double integral_gain = 0.2;    ///< (m/s²) per (m/s · s)
+  double lookahead_time = 0.7;  ///< s: lookahead = max(min_lookahead, v × this)
+  double min_lookahead = 10.0;  ///< m
+  double speed_gain = 1.5;      ///< (m/s²) per (m/s)
+  double integral_gain = 0.2;   ///< (m/s²) per (m/s · s)
   double max_acceleration = 6.0;
   double min_acceleration = -9.0;
   double max_steering = 0.279;

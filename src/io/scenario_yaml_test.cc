@@ -112,7 +112,8 @@ TEST(ScenarioYaml, UnknownScenarioName) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(),
-                 "scenario 'aichallenge2022': not a built-in scenario (aichallenge2021-train) and "
+                 "scenario 'aichallenge2022': not a built-in scenario (aichallenge2021-train, "
+                 "blind-zone) and "
                  "no such file");
   }
 }

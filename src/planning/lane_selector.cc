@@ -20,11 +20,16 @@ std::string Validate(const LaneSelectorParams& p) {
 
 std::string ToString(LaneDecisionReason reason) {
   switch (reason) {
-    case LaneDecisionReason::kKeep: return "keep";
-    case LaneDecisionReason::kPaused: return "paused";
-    case LaneDecisionReason::kSwitch: return "switch";
-    case LaneDecisionReason::kToOptimized: return "to-optimized";
-    case LaneDecisionReason::kBlocked: return "blocked";
+    case LaneDecisionReason::kKeep:
+      return "keep";
+    case LaneDecisionReason::kPaused:
+      return "paused";
+    case LaneDecisionReason::kSwitch:
+      return "switch";
+    case LaneDecisionReason::kToOptimized:
+      return "to-optimized";
+    case LaneDecisionReason::kBlocked:
+      return "blocked";
   }
   return "?";
 }
@@ -37,7 +42,8 @@ LaneDecision SelectLane(const LaneSelectorState& state, const LaneSelectorInput&
   out.effective = s;
   const auto occupied = [&](EgoLane l) { return in.counts[Index(l)] > p.occupied_above; };
   const auto empty = [&](EgoLane l) {
-    return in.counts[Index(l)] <= p.empty_at_most && in.previous_counts[Index(l)] <= p.empty_at_most;
+    return in.counts[Index(l)] <= p.empty_at_most &&
+           in.previous_counts[Index(l)] <= p.empty_at_most;
   };
   bool all_clear = true;
   for (const int c : in.counts) all_clear = all_clear && c <= p.empty_at_most;
@@ -61,7 +67,8 @@ LaneDecision SelectLane(const LaneSelectorState& state, const LaneSelectorInput&
     std::vector<EgoLane> candidates;
     if (s == EgoLane::kCenter) {
       // Both sides; the emptier first.
-      const bool inner_first = in.counts[Index(EgoLane::kInner)] < in.counts[Index(EgoLane::kOuter)];
+      const bool inner_first =
+          in.counts[Index(EgoLane::kInner)] < in.counts[Index(EgoLane::kOuter)];
       candidates = inner_first ? std::vector{EgoLane::kInner, EgoLane::kOuter}
                                : std::vector{EgoLane::kOuter, EgoLane::kInner};
     } else {

@@ -46,15 +46,15 @@ struct LaneSelectorInput {
 };
 
 enum class LaneDecisionReason {
-  kKeep,            ///< nothing to do
-  kPaused,          ///< a switch happened less than pause_scans ago
-  kSwitch,          ///< the lane ahead was occupied and the target empty
-  kToOptimized,     ///< every lane clear for long enough
-  kBlocked,         ///< the lane ahead is occupied and no target is empty: brake and wait
+  kKeep,         ///< nothing to do
+  kPaused,       ///< a switch happened less than pause_scans ago
+  kSwitch,       ///< the lane ahead was occupied and the target empty
+  kToOptimized,  ///< every lane clear for long enough
+  kBlocked,      ///< the lane ahead is occupied and no target is empty: brake and wait
 };
 
 struct LaneDecision {
-  LaneSelectorState state;        ///< the next state (state.lane: the lane to follow now)
+  LaneSelectorState state;  ///< the next state (state.lane: the lane to follow now)
   LaneDecisionReason reason = LaneDecisionReason::kKeep;
   EgoLane effective = EgoLane::kOuter;  ///< the lane the rules applied to
   bool switched = false;

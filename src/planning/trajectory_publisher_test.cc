@@ -13,7 +13,8 @@ namespace {
 
 LanePath OvalCenterline(const Track& track) {
   std::vector<Vec2> points;
-  for (std::size_t k = 0; k < track.NumKnots(); ++k) points.push_back(track.ToMap(track.KnotS(k), 0));
+  for (std::size_t k = 0; k < track.NumKnots(); ++k)
+    points.push_back(track.ToMap(track.KnotS(k), 0));
   return MakeLanePath(track, "center", points, SpeedProfileParams{}, {.grip_scale = 1.0});
 }
 
@@ -33,7 +34,8 @@ TEST(TrajectoryPublisherTest, PublishesTheLaneAheadWithItsSpeedProfile) {
   EXPECT_DOUBLE_EQ(t.points[10].speed, lane.points[i + 10].speed);
   // The hint follows the car.
   EXPECT_EQ(hint, static_cast<long>(i));
-  const msgs::Trajectory later = PublishTrajectory(lane, track.ToMap(130.0, 0.0), 30.0, {}, {}, hint);
+  const msgs::Trajectory later =
+      PublishTrajectory(lane, track.ToMap(130.0, 0.0), 30.0, {}, {}, hint);
   EXPECT_NEAR(static_cast<double>(hint) - static_cast<double>(i), 30.0, 2.0);
   EXPECT_EQ(later.points.size(), 160u);
 }
