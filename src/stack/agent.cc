@@ -92,7 +92,6 @@ void Agent::OnPointCloud(const msgs::PointCloud& cloud) {
   out.record.stamp = cloud.stamp;
   out.record.compute_time = Since(t0);
   out.record.counts = result.occupancy.counts;
-  previous_counts_ = result.occupancy.previous_counts;
   const double latency =
       params_.perception_latency >= 0.0 ? params_.perception_latency : out.record.compute_time;
   out.record.delivered = cloud.stamp + latency;

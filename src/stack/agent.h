@@ -107,7 +107,6 @@ class Agent {
   DelayQueue<PerceptionOutput> pending_;
   msgs::Odometry odometry_;
   bool have_odometry_ = false;
-  std::array<int, 3> previous_counts_{};
   LeadVehicle lead_;
   double lead_stamp_ = -1.0;
   EgoLane lead_lane_ = EgoLane::kOuter;
