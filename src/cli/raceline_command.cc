@@ -58,9 +58,8 @@ nlohmann::ordered_json LineJson(const LineEvaluation& line, double solve_time, i
   j["maxAbsKappa"] = line.max_abs_curvature;
   j["solveTime"] = solve_time;
   j["iterations"] = iterations;
-  double sum = 0.0, peak = 0.0, low = 1e300;
+  double peak = 0.0, low = 1e300;
   for (const double v : line.speed) {
-    sum += v;
     peak = std::max(peak, v);
     low = std::min(low, v);
   }
