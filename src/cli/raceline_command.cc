@@ -3,6 +3,7 @@
 // equal terms).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -51,6 +52,12 @@ SpeedProfileParams ProfileParams(const ProfileOptions& options, const VehiclePar
   return p;
 }
 
+// Lowest and highest planned speed of a line.
+std::pair<double, double> SpeedRange(const LineEvaluation& line) {
+  const auto [low, high] = std::minmax_element(line.speed.begin(), line.speed.end());
+  return {*low, *high};
+}
+
 nlohmann::ordered_json LineJson(const LineEvaluation& line, double solve_time, int iterations) {
   nlohmann::ordered_json j;
   j["lapTime"] = line.lap_time;
@@ -58,11 +65,7 @@ nlohmann::ordered_json LineJson(const LineEvaluation& line, double solve_time, i
   j["maxAbsKappa"] = line.max_abs_curvature;
   j["solveTime"] = solve_time;
   j["iterations"] = iterations;
-  double peak = 0.0, low = 1e300;
-  for (const double v : line.speed) {
-    peak = std::max(peak, v);
-    low = std::min(low, v);
-  }
+  const auto [low, peak] = SpeedRange(line);
   j["averageSpeed"] = line.length / line.lap_time;
   j["peakSpeed"] = peak;
   j["minSpeed"] = low;
@@ -73,11 +76,7 @@ nlohmann::ordered_json LineJson(const LineEvaluation& line, double solve_time, i
 
 void PrintLine(const std::string& title, const LineEvaluation& line, double solve_time,
                int iterations) {
-  double peak = 0.0, low = 1e300;
-  for (const double v : line.speed) {
-    peak = std::max(peak, v);
-    low = std::min(low, v);
-  }
+  const auto [low, peak] = SpeedRange(line);
   fmt::print("{}\n", title);
   fmt::print("lap time       {:.3f} s\n", line.lap_time);
   fmt::print("length         {:.1f} m\n", line.length);
