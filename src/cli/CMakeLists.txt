@@ -1,5 +1,5 @@
 add_executable(slipstream main.cc track_source.cc track_command.cc bench_command.cc sim_command.cc
-                          scenario_command.cc score_json.cc lidar_command.cc
+                          scenario_command.cc score_json.cc lidar_command.cc race_recorder.cc
                           perception_eval_command.cc raceline_command.cc race_command.cc)
 target_include_directories(slipstream PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
 target_compile_options(slipstream PRIVATE ${SLIPSTREAM_WARNINGS})

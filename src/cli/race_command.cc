@@ -4,12 +4,16 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <csignal>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/race_recorder.h"
 #include "cli/score_json.h"
 #include "common/input_error.h"
 #include "common/text_file.h"
@@ -21,6 +25,15 @@
 
 namespace slipstream::cli {
 namespace {
+
+// Set by SIGINT / SIGTERM while a race runs: the simulation stops at the next step and the logs are
+// finalized (a second Ctrl-C kills as usual).
+std::atomic<bool> g_stop_requested{false};
+
+extern "C" void RequestStop(int signal) {
+  g_stop_requested.store(true);
+  std::signal(signal, SIG_DFL);
+}
 
 // The simulator's side of the boundary: messages in, one command out.
 class StackDriver : public EgoDriver {
@@ -78,38 +91,56 @@ struct RaceState {
   bool no_npcs = false;
   bool json = false;
   std::string trace;
+  std::string out_dir;
+  std::string log;
+  std::string report;
+  std::string log_compression = "zstd";
 };
+
+// --out DIR fills in the paths not given one by one; --trace is the ego CSV.
+RaceLogPaths LogPaths(const RaceState& state) {
+  RaceLogPaths paths;
+  paths.compression = ParseMcapCompression(state.log_compression, "--log-compression");
+  paths.mcap = state.log;
+  paths.report = state.report;
+  paths.ego_csv = state.trace;
+  if (!state.out_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(state.out_dir, ec);
+    if (ec || !std::filesystem::is_directory(state.out_dir)) {
+      throw InputError(fmt::format("--out {}: cannot create the directory: {}", state.out_dir,
+                                   ec ? ec.message() : "not a directory"));
+    }
+    const std::filesystem::path dir(state.out_dir);
+    if (paths.mcap.empty()) paths.mcap = (dir / "race.mcap").string();
+    if (paths.report.empty()) paths.report = (dir / "report.html").string();
+    if (paths.ego_csv.empty()) paths.ego_csv = (dir / "ego.csv").string();
+    paths.scans_csv = (dir / "scans.csv").string();
+  }
+  for (const auto& [option, path, extension] :
+       {std::tuple{"--log", paths.mcap, ".mcap"}, std::tuple{"--report", paths.report, ".html"}}) {
+    if (!path.empty() && std::filesystem::path(path).extension() != extension) {
+      throw InputError(fmt::format("{} {}: expected a {} file", option, path, extension));
+    }
+  }
+  return paths;
+}
 
 RaceRun RunOnce(const LoadedScenario& loaded, const Scenario& scenario, const StackLanes& lanes,
                 const StackParams& params, const std::string& lidar_preset,
-                const std::string& trace_path) {
+                RaceRecorder* recorder) {
   Agent agent(loaded.track, lanes, params);
+  agent.set_observer(recorder);
   StackDriver driver(agent);
   LidarSimulator lidar(loaded.track, LidarPreset(lidar_preset));
   RunOptions options;
   options.lidar = &lidar;
-  std::string trace = "t,x,y,yaw,vx,vy,yaw_rate,steering,s,d,lane,cmd_steering,cmd_accel\n";
-  long long step = 0;
-  const auto every = static_cast<long long>(scenario.physics_rate / 10.0);
-  if (!trace_path.empty()) {
-    options.observer = [&](const World& world) {
-      if (step++ % every != 0) return;
-      const VehicleState& e = world.Ego();
-      const Vec2 base = world.EgoBaseLink();
-      const FrenetPoint f = loaded.track.ToFrenet(base, world.EgoTrackS());
-      trace += fmt::format(
-          "{:.3f},{:.3f},{:.3f},{:.5f},{:.3f},{:.3f},{:.5f},{:.5f},{:.2f},{:.3f},{},{:.5f},{:.3f}"
-          "\n",
-          world.Time(), base.x, base.y, e.yaw, e.vx, e.vy, e.yaw_rate, e.steering, f.s, f.d,
-          ToString(agent.selected_lane()), agent.last_command().steering_angle,
-          agent.last_command().acceleration);
-    };
-  }
+  options.stop_requested = [] { return g_stop_requested.load(std::memory_order_relaxed); };
+  if (recorder != nullptr) options.observer = [recorder](const World& w) { recorder->OnStep(w); };
   RaceRun run;
   const auto t0 = std::chrono::steady_clock::now();
   run.result = RunRace(loaded.track, scenario, driver, options);
   run.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!trace_path.empty()) WriteTextFile(trace_path, trace);
   std::vector<double> perception, control;
   EgoLane last = EgoLane::kOuter;
   for (const ScanRecord& s : agent.scans()) {
@@ -171,15 +202,29 @@ int Run(const RaceState& state) {
   }
   if (std::string error = Validate(params); !error.empty()) throw InputError(error);
 
+  const RaceLogPaths paths = LogPaths(state);
+
   const StackLanes lanes =
       BuildStackLanes(loaded.track, SpeedProfileParamsOf(vehicle), vehicle.width, params);
   Scenario alone = loaded.scenario;
   alone.npcs.clear();
+  // The logs record the race (or the free lap with --no-npcs); opening them first makes a bad
+  // path fail before minutes of racing.
+  const Scenario& logged = state.no_npcs ? alone : loaded.scenario;
+  std::unique_ptr<RaceRecorder> recorder;
+  if (paths.Any()) recorder = std::make_unique<RaceRecorder>(loaded.track, logged, lanes, paths);
+  g_stop_requested.store(false);
+  std::signal(SIGINT, RequestStop);
+  std::signal(SIGTERM, RequestStop);
   const RaceRun free_lap =
-      RunOnce(loaded, alone, lanes, params, state.lidar, state.no_npcs ? state.trace : "");
+      RunOnce(loaded, alone, lanes, params, state.lidar, state.no_npcs ? recorder.get() : nullptr);
   const RaceRun race =
-      state.no_npcs ? free_lap
-                    : RunOnce(loaded, loaded.scenario, lanes, params, state.lidar, state.trace);
+      state.no_npcs || free_lap.result.interrupted
+          ? free_lap
+          : RunOnce(loaded, loaded.scenario, lanes, params, state.lidar, recorder.get());
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  const bool interrupted = race.result.interrupted;
   const RaceScore& score = race.result.score;
   const double free_time = free_lap.result.score.time;
 
@@ -203,9 +248,28 @@ int Run(const RaceState& state) {
   j["racelineSolveTime"] = lanes.raceline_solve_time;
   j["simTime"] = race.result.sim_time;
   j["wallTime"] = race.wall + (state.no_npcs ? 0.0 : free_lap.wall);
+  if (interrupted) j["interrupted"] = true;
+  if (recorder) {
+    const nlohmann::ordered_json meta = {
+        {"scenario", loaded.scenario.name},
+        {"strategy", state.strategy},
+        {"controller", state.controller},
+        {"lidar", state.lidar},
+        {"latency", state.latency == "measured" ? std::string("measured") : state.latency + " s"},
+        {"npcs", !state.no_npcs}};
+    recorder->Finish(race.result, meta, j);
+    nlohmann::ordered_json files = nlohmann::ordered_json::object();
+    for (const auto& [kind, path, bytes] : recorder->written()) files[kind] = path;
+    j["files"] = files;
+  }
+  if (interrupted) {
+    std::cerr << fmt::format("slipstream race: interrupted at t = {:.1f} s{}\n",
+                             race.result.sim_time,
+                             recorder ? "; the logs are complete up to there" : "");
+  }
   if (state.json) {
     std::cout << j.dump(2) << "\n";
-    return 0;
+    return interrupted ? 130 : 0;
   }
   fmt::print("{} with the {} stack ({}, {} LiDAR){}\n", loaded.scenario.name, state.strategy,
              state.controller, state.lidar, state.no_npcs ? ", no NPCs" : "");
@@ -230,7 +294,12 @@ int Run(const RaceState& state) {
   fmt::print("wall         {:.2f} s for {:.1f} s simulated (race and free lap)\n",
              j["wallTime"].get<double>(),
              race.result.sim_time + (state.no_npcs ? 0.0 : free_lap.result.sim_time));
-  return 0;
+  if (recorder) {
+    for (const auto& [kind, path, bytes] : recorder->written()) {
+      fmt::print("{:<12} {} ({:.1f} MB)\n", kind, path, 1e-6 * static_cast<double>(bytes));
+    }
+  }
+  return interrupted ? 130 : 0;
 }
 
 }  // namespace
@@ -277,9 +346,18 @@ Command AddRaceCommand(CLI::App& app) {
                   "planned speed = this x each line's speed profile (default 1)")
       ->check(CLI::Range(0.3, 1.2));
   cmd->add_flag("--no-npcs", state->no_npcs, "the free lap alone");
+  cmd->add_option("--out", state->out_dir,
+                  "write everything into this directory (created): race.mcap, report.html, "
+                  "ego.csv, scans.csv");
+  cmd->add_option("--log", state->log,
+                  "MCAP log of the race (ROS 2 topics, CDR; opens in Foxglove and `ros2 bag`)");
+  cmd->add_option("--log-compression", state->log_compression,
+                  "chunk compression of the MCAP log: zstd (default), lz4 or none");
+  cmd->add_option("--report", state->report,
+                  "self-contained HTML report: replay, plots, score (opens offline)");
   cmd->add_option("--trace", state->trace,
-                  "write the ego every 0.1 s to this CSV: t,x,y,yaw,vx,vy,yaw_rate,steering,s,d,"
-                  "lane,cmd_steering,cmd_accel (base_link, map frame, SI)");
+                  "the ego per odometry tick as CSV: t,x,y,yaw,vx,vy,yaw_rate,steering,s,d,lane,"
+                  "cmd_steering,cmd_accel,planned_speed,lateral_error (base_link, map frame, SI)");
   cmd->add_flag("--json", state->json,
                 "print JSON: the score keys of `sim`, freeLapTime, timeOverFreeLap, perception "
                 "and control objects");

@@ -57,6 +57,10 @@ SimulationResult RunRace(const Track& track, const Scenario& scenario, EgoDriver
                 1, std::llround(scenario.physics_rate / options.lidar->config().rotation_rate))
           : 0;
   for (long long step = 0; step < max_steps && !judge.Finished(); ++step) {
+    if (options.stop_requested && options.stop_requested()) {
+      result.interrupted = true;
+      break;
+    }
     if (options.lidar && step % steps_per_scan == 0) {
       const auto start = std::chrono::steady_clock::now();
       const LidarScan scan = options.lidar->Scan(

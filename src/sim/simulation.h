@@ -29,6 +29,7 @@ struct SimulationResult {
   std::vector<ContactEvent> contacts;
   int scans = 0;
   double lidar_seconds = 0.0;  ///< wall time spent ray casting
+  bool interrupted = false;    ///< ended by RunOptions::stop_requested
 };
 
 /// Optional hook called after every physics step (logging, tests).
@@ -41,7 +42,10 @@ struct RunOptions {
   LidarSimulator* lidar = nullptr;
   /// Called with each scan and the world it was taken in (for ground truth and logs).
   std::function<void(const LidarScan&, const World&)> on_scan;
-  /// Called once with the world as the race ends (finish or time limit).
+  /// Asked before every physics step; true ends the race there (Ctrl-C in the CLI). The result
+  /// then has `interrupted` set and the score as it stood.
+  std::function<bool()> stop_requested;
+  /// Called once with the world as the race ends (finish, time limit or a stop).
   std::function<void(const World&)> on_end;
 };
 

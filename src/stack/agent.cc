@@ -91,6 +91,7 @@ void Agent::OnPointCloud(const msgs::PointCloud& cloud) {
   }
   out.record.stamp = cloud.stamp;
   out.record.compute_time = Since(t0);
+  if (observer_ != nullptr) observer_->OnPerception(cloud, ego, perception_);
   out.record.counts = result.occupancy.counts;
   const double latency =
       params_.perception_latency >= 0.0 ? params_.perception_latency : out.record.compute_time;
@@ -144,6 +145,7 @@ void Agent::Plan(const PerceptionOutput& output) {
   record.lead_gap = lead_.gap;
   record.lead_speed = lead_.speed;
   scans_.push_back(record);
+  if (observer_ != nullptr) observer_->OnPlan(record);
 }
 
 msgs::ControlCommand Agent::OnOdometry(const msgs::Odometry& odometry) {
@@ -183,6 +185,7 @@ msgs::ControlCommand Agent::OnOdometry(const msgs::Odometry& odometry) {
   command_.stamp = odometry.stamp;
   record.compute_time = Since(t0);
   controls_.push_back(record);
+  if (observer_ != nullptr) observer_->OnControl(odometry, trajectory, command_, record);
   return command_;
 }
 

@@ -75,6 +75,23 @@ struct ControlRecord {
   bool qp_converged = true;
 };
 
+/// What a log or a bridge may watch. The agent calls it synchronously with what it computed anyway;
+/// every method has an empty default, so an observer overrides only what it records.
+class AgentObserver {
+ public:
+  virtual ~AgentObserver() = default;
+  /// Perception has processed `cloud` (its buffers hold the scan's points in the base frame of the
+  /// ego pose `ego` the scan was taken from, their ground flags and lane labels).
+  virtual void OnPerception(const msgs::PointCloud& /*cloud*/, const EgoPose2& /*ego*/,
+                            const PerceptionPipeline& /*pipeline*/) {}
+  /// The lane selector has decided on a delivered scan.
+  virtual void OnPlan(const ScanRecord& /*record*/) {}
+  /// One controller step: its input odometry and trajectory, and the command it returned.
+  virtual void OnControl(const msgs::Odometry& /*odometry*/, const msgs::Trajectory& /*trajectory*/,
+                         const msgs::ControlCommand& /*command*/, const ControlRecord& /*record*/) {
+  }
+};
+
 /// The paper's stack, wired: perception on each scan → (after its latency) lane selector →
 /// trajectory publisher → controller at its rate. Plain C++ on messages: the simulator (or a
 /// bridge) calls OnPointCloud and OnOdometry.
@@ -89,6 +106,8 @@ class Agent {
   const std::vector<ControlRecord>& controls() const { return controls_; }
   EgoLane selected_lane() const { return selector_state_.lane; }
   const msgs::ControlCommand& last_command() const { return command_; }
+  /// Not owned; null (the default) for none.
+  void set_observer(AgentObserver* observer) { observer_ = observer; }
 
  private:
   struct PerceptionOutput {
@@ -115,6 +134,7 @@ class Agent {
   double next_control_ = 0.0;
   std::vector<ScanRecord> scans_;
   std::vector<ControlRecord> controls_;
+  AgentObserver* observer_ = nullptr;
 };
 
 }  // namespace slipstream
