@@ -84,6 +84,7 @@
   const mapCanvas = document.getElementById("map");
   const closeCanvas = document.getElementById("closeup");
   const vmax = Math.max(1, ...data.ego.v);
+  document.getElementById("speed-legend").textContent = `blue 0 → red ${vmax.toFixed(1)} m/s`;
 
   // The static layer of the full map, drawn once.
   const background = document.createElement("canvas");
@@ -129,7 +130,7 @@
     c2.clearRect(0, 0, closeCanvas.width, closeCanvas.height);
     const ego = current.cars[0];
     const follow = document.getElementById("follow").checked;
-    const vc = follow ? view(closeCanvas, ego.x + 35 * Math.cos(ego.yaw), ego.y + 35 * Math.sin(ego.yaw), 70) : fullView(closeCanvas);
+    const vc = follow ? view(closeCanvas, ego.x + 30 * Math.cos(ego.yaw), ego.y + 30 * Math.sin(ego.yaw), 45) : fullView(closeCanvas);
     drawTrack(c2, vc);
     const s = indexAt(data.scans.t, t);
     const info = document.getElementById("scan-info");
@@ -195,7 +196,7 @@
     syncKey: "t",
     scales: { x: { time: false }, lane: { range: [-0.5, 3.5] } },
     axes: [{ label: "race time, s" }, { label: "points per lane" },
-      { scale: "lane", side: 1, grid: { show: false }, values: (u, ticks) => ticks.map((v) => (Number.isInteger(v) ? data.lanes[v] || "" : "")), incrs: [1] }],
+      { scale: "lane", side: 1, size: 80, grid: { show: false }, values: (u, ticks) => ticks.map((v) => (Number.isInteger(v) ? data.lanes[v] || "" : "")), incrs: [1] }],
     series: [{ label: "t" },
       { label: "outer points", stroke: LINE_COLORS.outer, width: 1 },
       { label: "center points", stroke: LINE_COLORS.center, width: 1 },
