@@ -56,7 +56,7 @@ std::string Base64(const std::vector<std::int16_t>& values) {
   static constexpr char kAlphabet[] =
       "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::vector<std::uint8_t> bytes(2 * values.size());
-  std::memcpy(bytes.data(), values.data(), bytes.size());
+  if (!values.empty()) std::memcpy(bytes.data(), values.data(), bytes.size());
   std::string out;
   out.reserve(4 * ((bytes.size() + 2) / 3));
   for (std::size_t i = 0; i < bytes.size(); i += 3) {

@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 namespace slipstream {
 
@@ -38,9 +39,11 @@ struct AdmmSummary {
 };
 
 /// The ADMM of OSQP (Stellato et al. 2020, "OSQP: an operator splitting solver for quadratic
-/// programs", Math. Prog. Comp. 12), dense, for the MPC's small QPs: one Cholesky of
-/// H + σI + ρ CᵀC per solve, then matrix–vector products only. Warm-startable: keep x, z, y
-/// between solves (shifted by one step for a receding horizon).
+/// programs", Math. Prog. Comp. 12) for the MPC's small QPs: one dense Cholesky of
+/// H + σI + ρ CᵀC per solve, then triangular solves and products with C only. C comes dense but
+/// is kept as compressed rows inside (the MPC's rows are bounds, differences and cumulative sums:
+/// under a tenth of C is non-zero), so CᵀC and the two products per iteration cost its non-zeros.
+/// Warm-startable: keep x, z, y between solves (shifted by one step for a receding horizon).
 class AdmmQpSolver {
  public:
   explicit AdmmQpSolver(AdmmOptions options = {}) : options_(options) {}
@@ -52,7 +55,10 @@ class AdmmQpSolver {
   AdmmOptions options_;
   double rho_ = 0.0;
   // Work buffers, kept so that a solve allocates nothing after the first of its size.
-  Eigen::MatrixXd hessian_, scaled_c_, ctc_, kkt_;
+  Eigen::MatrixXd hessian_, ctc_, kkt_;
+  // The scaled C in compressed sparse rows: row i is entries [row_start_[i], row_start_[i + 1]).
+  std::vector<int> row_start_, column_;
+  std::vector<double> value_;
   Eigen::VectorXd column_scale_, row_scale_, linear_, lower_, upper_;
   Eigen::VectorXd x_tilde_, z_tilde_, relaxed_, rhs_, cx_, hx_, cty_;
   Eigen::LLT<Eigen::MatrixXd> llt_;

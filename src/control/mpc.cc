@@ -71,6 +71,7 @@ MpcController::MpcController(const MpcParams& params) : params_(params), admm_(p
   b_.resize(static_cast<std::size_t>(n));
   residual_.resize(static_cast<std::size_t>(n));
   q_.resize(static_cast<std::size_t>(n));
+  p_.resize(static_cast<std::size_t>(n));
   su_ = Eigen::MatrixXd::Zero(4 * n, 2 * n);
   free_ = Eigen::VectorXd::Zero(4 * n);
   qp_.hessian = Eigen::MatrixXd::Zero(2 * n, 2 * n);
@@ -179,17 +180,37 @@ void MpcController::Condense(const BicycleVector& x0_error, double last_steering
     q(3, 3) = w.speed;
     q_[ku] = q;
   }
-  // ½ Σ (free + Su U)ᵀ Q (free + Su U): only the first 2(k+1) columns of row block k are non-zero.
+  // ½ Σ_k (free_k + Σ_j Su_kj u_j)ᵀ Q_k (…) in O(N²) 4 × 2 blocks instead of O(N³) products
+  // (the condensing of Frison & Jørgensen / Axehill): with Φ(k, j) = A_k ⋯ A_{j+1} and
+  // Su_kj = Φ(k, j) B_j, the cost-to-go P_j = Σ_{k≥j} Φ(k, j)ᵀ Q_k Φ(k, j) obeys
+  // P_j = Q_j + A_{j+1}ᵀ P_{j+1} A_{j+1}; then column block j of H is H_jj = B_jᵀ P_j B_j and,
+  // going back, G ← A_{i+1}ᵀ G, H_ij = B_iᵀ G from G = P_j B_j; and f_i = B_iᵀ g_i with
+  // g_i = Q_i free_i + A_{i+1}ᵀ g_{i+1}.
   Eigen::MatrixXd& h = qp_.hessian;
   Eigen::VectorXd& f = qp_.linear;
-  h.setZero();
-  f.setZero();
-  for (int k = 0; k < n; ++k) {
-    const int cols = 2 * (k + 1);
-    const auto block = su_.block(4 * k, 0, 4, cols);
-    const Eigen::Matrix<double, 4, Eigen::Dynamic> qs = q_[static_cast<std::size_t>(k)] * block;
-    h.topLeftCorner(cols, cols).noalias() += block.transpose() * qs;
-    f.head(cols).noalias() += qs.transpose() * free_.segment<4>(4 * k);
+  for (int j = n - 1; j >= 0; --j) {
+    const auto ju = static_cast<std::size_t>(j);
+    if (j == n - 1) {
+      p_[ju] = q_[ju];
+      g_ = q_[ju] * free_.segment<4>(4 * j);
+    } else {
+      const Eigen::Matrix4d& a_next = a_[ju + 1];
+      p_[ju].noalias() = q_[ju] + a_next.transpose() * p_[ju + 1] * a_next;
+      g_ = q_[ju] * free_.segment<4>(4 * j) + a_next.transpose() * g_;
+    }
+    f.segment<2>(2 * j).noalias() = b_[ju].transpose() * g_;
+  }
+  for (int j = 0; j < n; ++j) {
+    const auto ju = static_cast<std::size_t>(j);
+    Eigen::Matrix<double, 4, 2> g = p_[ju] * b_[ju];
+    h.block<2, 2>(2 * j, 2 * j).noalias() = b_[ju].transpose() * g;
+    for (int i = j - 1; i >= 0; --i) {
+      const auto iu = static_cast<std::size_t>(i);
+      g = a_[iu + 1].transpose() * g;
+      const Eigen::Matrix2d hij = b_[iu].transpose() * g;
+      h.block<2, 2>(2 * i, 2 * j) = hij;
+      h.block<2, 2>(2 * j, 2 * i) = hij.transpose();
+    }
   }
   // Input deviations and the steering rate (absolute steering δ̄_k + δδ_k against the one before).
   for (int k = 0; k < n; ++k) {
@@ -279,11 +300,14 @@ MpcResult MpcController::Control(const msgs::Odometry& odometry, const msgs::Tra
   result.build_time = Seconds(t0, t1);
 
   const int n = params_.horizon;
-  Eigen::VectorXd u(2 * n);
+  Eigen::VectorXd& u = u_;
+  u.resize(2 * n);
   result.status = MpcStatus::kOk;
   if (params_.solver == MpcSolver::kUnconstrained) {
     llt_.compute(qp_.hessian);
-    u = -llt_.solve(qp_.linear);
+    u = qp_.linear;
+    llt_.solveInPlace(u);
+    u = -u;
   } else {
     // Receding horizon: the last solution moved on by one step. (Reusing it unshifted — the
     // controller runs at 50 Hz, 0.2 of a step — stopped ADMM after ~5 iterations at a solution
@@ -319,15 +343,19 @@ MpcResult MpcController::Control(const msgs::Odometry& odometry, const msgs::Tra
   result.command.steering_angle =
       std::clamp(result.command.steering_angle, -params_.max_steering, params_.max_steering);
   last_acceleration_ = result.command.acceleration;
-  result.reference.assign(reference_.begin(), reference_.end());
-  result.predicted.resize(static_cast<std::size_t>(n));
-  const Eigen::VectorXd x = free_ + su_ * u;
-  for (int k = 0; k < n; ++k) {
-    const BicycleState& r = reference_[static_cast<std::size_t>(k + 1)];
-    result.predicted[static_cast<std::size_t>(k)] = {r.x + x[4 * k], r.y + x[4 * k + 1],
-                                                     r.yaw + x[4 * k + 2], r.speed + x[4 * k + 3]};
-  }
   return result;
+}
+
+std::vector<BicycleState> MpcController::Predicted() const {
+  std::vector<BicycleState> predicted;
+  if (u_.size() != su_.cols()) return predicted;
+  const Eigen::VectorXd x = free_ + su_ * u_;
+  for (int k = 0; k < params_.horizon; ++k) {
+    const BicycleState& r = reference_[static_cast<std::size_t>(k + 1)];
+    predicted.push_back(
+        {r.x + x[4 * k], r.y + x[4 * k + 1], r.yaw + x[4 * k + 2], r.speed + x[4 * k + 3]});
+  }
+  return predicted;
 }
 
 Eigen::VectorXd MpcController::ReferenceExplicitInverse() const {

@@ -79,8 +79,6 @@ struct MpcResult {
   MpcStatus status = MpcStatus::kBadReference;
   std::string message;
   msgs::ControlCommand command;
-  std::vector<BicycleState> predicted;  ///< x_1 .. x_N of the solution (linear model)
-  std::vector<BicycleState> reference;  ///< x̄_0 .. x̄_N
   int qp_iterations = 0;
   double build_time = 0.0;  ///< s, linearization and condensing
   double solve_time = 0.0;  ///< s, the QP
@@ -99,6 +97,11 @@ class MpcController {
                     double last_steering);
   const MpcParams& params() const { return params_; }
   double understeer() const { return understeer_; }
+  /// The last call's reference x̄_0 .. x̄_N.
+  const std::vector<BicycleState>& reference() const { return reference_; }
+  /// The last call's predicted states x_1 .. x_N (the linear model under its solution); computed
+  /// on request, so that a control step that nobody logs does not pay for it.
+  std::vector<BicycleState> Predicted() const;
 
   /// The condensed QP of the last call: ½ Uᵀ H U + fᵀ U over the input deviations U, with its
   /// constraint rows (for tests).
@@ -124,6 +127,8 @@ class MpcController {
   std::vector<Eigen::Matrix<double, 4, 2>> b_;
   std::vector<BicycleVector> residual_;  // x̄_k + dt f(x̄_k, ū_k) − x̄_{k+1}
   std::vector<Eigen::Matrix4d> q_;       // per predicted state
+  std::vector<Eigen::Matrix4d> p_;       // cost-to-go of the condensing recursion
+  Eigen::Vector4d g_;
   BicycleVector x0_error_;
   double last_steering_ = 0.0;
   double understeer_ = 0.0;
@@ -131,6 +136,7 @@ class MpcController {
   Eigen::MatrixXd su_;         // 4N × 2N prediction of the inputs (lower block-triangular)
   Eigen::VectorXd free_;       // 4N, the free response
   Eigen::VectorXd x_, z_, y_;  // warm start
+  Eigen::VectorXd u_;          // the last solution
   Eigen::LLT<Eigen::MatrixXd> llt_;
 };
 

@@ -41,6 +41,26 @@ TEST(MpcTest, OnTheReferenceItCommandsTheFeedforward) {
   EXPECT_NEAR(r.command.acceleration, 0.0, 0.05);
 }
 
+TEST(MpcTest, PredictionStaysOnTheReferenceWhenStartingOnIt) {
+  MpcController mpc(MpcParams{});
+  const double kappa = 1.0 / 250.0;
+  EXPECT_TRUE(mpc.Predicted().empty());  // nothing solved yet
+  ASSERT_EQ(mpc.Control(At(0, 0, 0, 40.0), Arc(kappa, 40.0), std::atan(2.9718 * kappa)).status,
+            MpcStatus::kOk);
+  const std::vector<BicycleState> predicted = mpc.Predicted();
+  ASSERT_EQ(predicted.size(), 30u);
+  ASSERT_EQ(mpc.reference().size(), 31u);
+  for (std::size_t k = 0; k < predicted.size(); ++k) {
+    const BicycleState& r = mpc.reference()[k + 1];
+    EXPECT_NEAR(predicted[k].x, r.x, 0.05) << k;
+    EXPECT_NEAR(predicted[k].y, r.y, 0.05) << k;
+    EXPECT_NEAR(predicted[k].speed, r.speed, 0.05) << k;
+  }
+  // 3 s at 40 m/s: 120 m along the arc, a chord of 2 R sin(120 / 2R).
+  EXPECT_NEAR(std::hypot(predicted.back().x, predicted.back().y), 500.0 * std::sin(120.0 / 500.0),
+              0.5);
+}
+
 TEST(MpcTest, SteersBackTowardTheLineAndSpeedsUpTowardTheReference) {
   MpcController mpc(MpcParams{});
   // 1 m right of a straight line heading +x, slower than planned.
