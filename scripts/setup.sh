@@ -21,6 +21,8 @@ packages=(
   libgtest-dev libgmock-dev
   libbenchmark-dev      # `slipstream bench`
   libzstd-dev liblz4-dev zlib1g-dev pkg-config  # MCAP chunk compression and CRC-32
+  libsqlite3-dev sqlite3            # `slipstream sweep` results (the CLI for its test)
+  libopenmpi-dev openmpi-bin        # `mpirun -np K slipstream sweep`
 )
 if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
   packages+=(nodejs npm)  # web/: uPlot for the report, the log and report tests

@@ -20,5 +20,6 @@ Command AddPerceptionEvalCommand(CLI::App& app);
 Command AddRacelineCommand(CLI::App& app);
 Command AddLaptimeCommand(CLI::App& app);
 Command AddRaceCommand(CLI::App& app);
+Command AddSweepCommand(CLI::App& app);
 
 }  // namespace slipstream::cli

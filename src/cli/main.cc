@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
       slipstream::cli::AddRacelineCommand(app),
       slipstream::cli::AddLaptimeCommand(app),
       slipstream::cli::AddRaceCommand(app),
+      slipstream::cli::AddSweepCommand(app),
       slipstream::cli::AddBenchCommand(app)};
   try {
     app.parse(argc, argv);

@@ -90,6 +90,7 @@ struct RaceState {
   double grip_scale = 0.8;
   bool no_npcs = false;
   bool json = false;
+  bool check = false;
   std::string trace;
   std::string out_dir;
   std::string log;
@@ -203,6 +204,11 @@ int Run(const RaceState& state) {
   if (std::string error = Validate(params); !error.empty()) throw InputError(error);
 
   const RaceLogPaths paths = LogPaths(state);
+  if (state.check) {
+    fmt::print("ok: {} with the {} stack ({}, {} LiDAR)\n", loaded.scenario.name, state.strategy,
+               state.controller, state.lidar);
+    return 0;
+  }
 
   const StackLanes lanes =
       BuildStackLanes(loaded.track, SpeedProfileParamsOf(vehicle), vehicle.width, params);
@@ -358,6 +364,9 @@ Command AddRaceCommand(CLI::App& app) {
   cmd->add_option("--trace", state->trace,
                   "the ego per odometry tick as CSV: t,x,y,yaw,vx,vy,yaw_rate,steering,s,d,lane,"
                   "cmd_steering,cmd_accel,planned_speed,lateral_error (base_link, map frame, SI)");
+  cmd->add_flag("--check", state->check,
+                "check the options and the scenario, print 'ok' and race nothing (sweep uses it "
+                "to reject a bad parameter set before its first race)");
   cmd->add_flag("--json", state->json,
                 "print JSON: the score keys of `sim`, freeLapTime, timeOverFreeLap, perception "
                 "and control objects");

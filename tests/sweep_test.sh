@@ -1,0 +1,109 @@
+#!/usr/bin/env bash
+# `slipstream sweep` end to end: rows in SQLite, resume after kill -9 without losing or repeating a
+# race, two sweeps sharing one database, the report, mpirun -np 2, and bad input.
+# Usage: sweep_test.sh PATH/TO/slipstream
+set -u
+bin=$1
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+passed=0
+failed=0
+ok() { passed=$((passed + 1)); }
+bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
+rows() { sqlite3 "$1" "SELECT COUNT(*) FROM races"; }
+for tool in sqlite3 mpirun; do
+  command -v $tool >/dev/null || { echo "FAIL: $tool missing: run scripts/setup.sh"; exit 1; }
+done
+
+# Short scenarios (generated, with a 12 s time limit) keep the races of this test quick: the
+# sweep's bookkeeping is what is tested here, not the races.
+mkdir -p "$tmp/short"
+for seed in 1 2 3 4 5 6; do
+  "$bin" scenario generate --seed $seed | sed 's/^time_limit: 300$/time_limit: 12/' >"$tmp/short/s$seed.yaml"
+done
+
+# 1. Two strategies x 2 scenarios from --generate (full races): 4 rows with the score fields.
+if "$bin" sweep --generate 2 --seed 1 --strategy paper,lanes --jobs 2 --db "$tmp/a.sqlite" \
+  >"$tmp/a.out" 2>"$tmp/a.err"; then ok; else bad "sweep --generate: $(cat "$tmp/a.err")"; fi
+if [ "$(rows "$tmp/a.sqlite")" = 4 ]; then ok; else bad "4 rows expected, got $(rows "$tmp/a.sqlite")"; fi
+if [ "$(sqlite3 "$tmp/a.sqlite" "SELECT COUNT(DISTINCT strategy) || ' ' || COUNT(DISTINCT scenario_hash) || ' ' || MIN(seed) || ' ' || MAX(seed) || ' ' || SUM(has_finished) FROM races")" = "2 2 1 2 4" ]; then ok; else bad "row contents"; fi
+if sqlite3 "$tmp/a.sqlite" "SELECT version, params_hash, time, free_lap_time, wall_time FROM races" | grep -q '^slipstream 0\.'; then ok; else bad "version column"; fi
+# The rows are what `race` itself prints for the same scenario and strategy.
+"$bin" scenario generate --seed 2 >"$tmp/seed2.yaml"
+expected=$("$bin" race --scenario "$tmp/seed2.yaml" --strategy lanes --json | grep '^  "time"' | grep -o '[0-9.]*')
+got=$(sqlite3 "$tmp/a.sqlite" "SELECT printf('%.17g', time) FROM races WHERE seed = 2 AND strategy = 'lanes'")
+if awk -v a="$expected" -v b="$got" 'BEGIN { exit !(a - b < 1e-9 && b - a < 1e-9) }'; then ok; else bad "row time $got != race $expected"; fi
+# Rerun: nothing left to do.
+"$bin" sweep --generate 2 --seed 1 --strategy paper,lanes --jobs 2 --db "$tmp/a.sqlite" >"$tmp/a2.out" 2>&1
+if grep -q "4 already done, 0 claimed by another sweep, 0 run now" "$tmp/a2.out" && [ "$(rows "$tmp/a.sqlite")" = 4 ]; then ok; else bad "rerun: $(cat "$tmp/a2.out")"; fi
+
+# 2. The report, table and JSON.
+if "$bin" sweep report --db "$tmp/a.sqlite" >"$tmp/r.txt" && grep -q '^| paper | 2 | 100 % ' "$tmp/r.txt" &&
+  grep -q '^| lanes | 2 | 100 % ' "$tmp/r.txt" && grep -q 'lanes: 2 scenarios, time/free lap' "$tmp/r.txt"; then ok; else bad "report: $(cat "$tmp/r.txt")"; fi
+if "$bin" sweep report --db "$tmp/a.sqlite" --json >"$tmp/r.json" && grep -q '"finishRate": 1.0' "$tmp/r.json" &&
+  grep -q '"p90"' "$tmp/r.json" && grep -q '"pairedScenarios": 2' "$tmp/r.json"; then ok; else bad "report --json"; fi
+
+# 3. kill -9 mid-sweep, then the same command: every race once, none lost.
+"$bin" sweep --scenarios "$tmp/short" --set grip-scale=0.85 --jobs 1 --db "$tmp/k.sqlite" >/dev/null 2>&1 &
+pid=$!
+for _ in $(seq 1 600); do  # until two rows are in (at most 60 s)
+  [ "$(rows "$tmp/k.sqlite" 2>/dev/null || echo 0)" -ge 2 ] && break
+  sleep 0.1
+done
+{ kill -9 $pid; wait $pid; } 2>/dev/null
+before=$(rows "$tmp/k.sqlite")
+if [ "$before" -ge 2 ] && [ "$before" -lt 6 ]; then ok; else bad "killed sweep left $before rows"; fi
+sleep 1  # the orphaned race child ends when it finds its pipe closed
+"$bin" sweep --scenarios "$tmp/short" --set grip-scale=0.85 --jobs 2 --db "$tmp/k.sqlite" >"$tmp/k.out" 2>&1
+if grep -q "$before already done, 0 claimed by another sweep, $((6 - before)) run now: $((6 - before)) stored" "$tmp/k.out" &&
+  [ "$(rows "$tmp/k.sqlite")" = 6 ] && [ "$(sqlite3 "$tmp/k.sqlite" "SELECT COUNT(*) FROM claims")" = 0 ]; then ok; else bad "resume: $(cat "$tmp/k.out")"; fi
+if [ "$(sqlite3 "$tmp/k.sqlite" "SELECT COUNT(DISTINCT params) || params FROM races")" = "1grip-scale=0.85" ]; then ok; else bad "params column"; fi
+
+# 4. Two sweeps of the same races into one database at once: each race run by one of them.
+"$bin" sweep --scenarios "$tmp/short" --jobs 1 --db "$tmp/c.sqlite" >"$tmp/c1.out" 2>&1 &
+p1=$!
+"$bin" sweep --scenarios "$tmp/short" --jobs 1 --db "$tmp/c.sqlite" >"$tmp/c2.out" 2>&1 &
+p2=$!
+wait $p1; r1=$?
+wait $p2; r2=$?
+n1=$(grep -o 'run now: [0-9]* stored' "$tmp/c1.out" | grep -o '[0-9]*')
+n2=$(grep -o 'run now: [0-9]* stored' "$tmp/c2.out" | grep -o '[0-9]*')
+if [ $r1 -eq 0 ] && [ $r2 -eq 0 ] && [ "$(rows "$tmp/c.sqlite")" = 6 ] && [ $((n1 + n2)) -eq 6 ] &&
+  [ "$(sqlite3 "$tmp/c.sqlite" "PRAGMA integrity_check")" = ok ]; then ok; else bad "concurrent sweeps: $n1 + $n2 stored, $(rows "$tmp/c.sqlite") rows"; fi
+
+# 5. mpirun -np 2: the races split across both ranks, rank 0 writes them all.
+# (OpenMPI's own allocations are not ours to leak-check under the sanitizer build.)
+if ASAN_OPTIONS=detect_leaks=0 OMPI_MCA_mpi_warn_on_fork=0 mpirun --allow-run-as-root --oversubscribe -np 2 \
+  "$bin" sweep --scenarios "$tmp/short" --jobs 1 --db "$tmp/m.sqlite" >"$tmp/m.out" 2>&1 &&
+  [ "$(rows "$tmp/m.sqlite")" = 6 ] &&
+  [ "$(sqlite3 "$tmp/m.sqlite" "SELECT COUNT(DISTINCT host) FROM races WHERE host LIKE '%/rank0' OR host LIKE '%/rank1'")" = 2 ] &&
+  grep -q "(2 MPI ranks x 1 jobs)" "$tmp/m.out"; then ok; else bad "mpirun -np 2: $(cat "$tmp/m.out")"; fi
+
+# 6. Bad input: one line naming the option, exit 2, no race run.
+expect_error() {
+  local needle=$1
+  shift
+  "$bin" "$@" >"$tmp/o" 2>"$tmp/e"
+  local rc=$?
+  if [ $rc -ne 2 ] || [ "$(wc -l <"$tmp/e")" -ne 1 ] || ! grep -qF -- "$needle" "$tmp/e"; then
+    bad "slipstream $* -> rc=$rc, stderr: $(cat "$tmp/e")"
+  else
+    ok
+  fi
+}
+expect_error "--set 'speed=3': unknown key 'speed'" sweep --generate 1 --set speed=3 --db "$tmp/x.sqlite"
+expect_error "--set 'grip-scale': 'grip-scale' is not key=value" sweep --generate 1 --set grip-scale --db "$tmp/x.sqlite"
+expect_error "--set 'grip-scale=9' with --strategy paper: --grip-scale: Value 9 not in range" sweep --generate 1 --set grip-scale=9 --db "$tmp/x.sqlite"
+expect_error "key 'lidar' given twice" sweep --generate 1 --set lidar=os128,lidar=vlp32 --db "$tmp/x.sqlite"
+expect_error "--strategy 'fast': expected paper or lanes" sweep --generate 1 --strategy fast --db "$tmp/x.sqlite"
+expect_error "give either --generate N (with --seed S) or --scenarios DIR" sweep --db "$tmp/x.sqlite"
+expect_error "--scenarios $tmp/none: not a directory" sweep --scenarios "$tmp/none" --db "$tmp/x.sqlite"
+expect_error "--db FILE is required" sweep --generate 1
+expect_error "--jobs: Value 0 not in range" sweep --generate 1 --jobs 0 --db "$tmp/x.sqlite"
+expect_error "--db $tmp/missing.sqlite: no such file" sweep report --db "$tmp/missing.sqlite"
+head -c 200 /dev/urandom >"$tmp/junk.sqlite"
+expect_error "$tmp/junk.sqlite: not a slipstream results database" sweep report --db "$tmp/junk.sqlite"
+if [ ! -e "$tmp/x.sqlite" ]; then ok; else bad "a rejected sweep created its database"; fi
+
+echo "sweep_test: $passed passed, $failed failed"
+[ $failed -eq 0 ]
