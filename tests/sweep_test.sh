@@ -28,11 +28,6 @@ if "$bin" sweep --generate 2 --seed 1 --strategy paper,lanes --jobs 2 --db "$tmp
 if [ "$(rows "$tmp/a.sqlite")" = 4 ]; then ok; else bad "4 rows expected, got $(rows "$tmp/a.sqlite")"; fi
 if [ "$(sqlite3 "$tmp/a.sqlite" "SELECT COUNT(DISTINCT strategy) || ' ' || COUNT(DISTINCT scenario_hash) || ' ' || MIN(seed) || ' ' || MAX(seed) || ' ' || SUM(has_finished) FROM races")" = "2 2 1 2 4" ]; then ok; else bad "row contents"; fi
 if sqlite3 "$tmp/a.sqlite" "SELECT version, params_hash, time, free_lap_time, wall_time FROM races" | grep -q '^slipstream 0\.'; then ok; else bad "version column"; fi
-# The rows are what `race` itself prints for the same scenario and strategy.
-"$bin" scenario generate --seed 2 >"$tmp/seed2.yaml"
-expected=$("$bin" race --scenario "$tmp/seed2.yaml" --strategy lanes --json | grep '^  "time"' | grep -o '[0-9.]*')
-got=$(sqlite3 "$tmp/a.sqlite" "SELECT printf('%.17g', time) FROM races WHERE seed = 2 AND strategy = 'lanes'")
-if awk -v a="$expected" -v b="$got" 'BEGIN { exit !(a - b < 1e-9 && b - a < 1e-9) }'; then ok; else bad "row time $got != race $expected"; fi
 # Rerun: nothing left to do.
 "$bin" sweep --generate 2 --seed 1 --strategy paper,lanes --jobs 2 --db "$tmp/a.sqlite" >"$tmp/a2.out" 2>&1
 if grep -q "4 already done, 0 claimed by another sweep, 0 run now" "$tmp/a2.out" && [ "$(rows "$tmp/a.sqlite")" = 4 ]; then ok; else bad "rerun: $(cat "$tmp/a2.out")"; fi
@@ -71,13 +66,23 @@ n2=$(grep -o 'run now: [0-9]* stored' "$tmp/c2.out" | grep -o '[0-9]*')
 if [ $r1 -eq 0 ] && [ $r2 -eq 0 ] && [ "$(rows "$tmp/c.sqlite")" = 6 ] && [ $((n1 + n2)) -eq 6 ] &&
   [ "$(sqlite3 "$tmp/c.sqlite" "PRAGMA integrity_check")" = ok ]; then ok; else bad "concurrent sweeps: $n1 + $n2 stored, $(rows "$tmp/c.sqlite") rows"; fi
 
+# Two parameter sets: a row per set and scenario, each set's canonical parameters.
+"$bin" sweep --scenarios "$tmp/short" --set pause-scans=20,grip-scale=0.9 --set grip-scale=0.85 --db "$tmp/s.sqlite" >/dev/null 2>&1
+if [ "$(sqlite3 "$tmp/s.sqlite" "SELECT GROUP_CONCAT(params, ';') FROM (SELECT DISTINCT params FROM races ORDER BY params)")" = "grip-scale=0.85;grip-scale=0.9,pause-scans=20" ] &&
+  [ "$(rows "$tmp/s.sqlite")" = 12 ]; then ok; else bad "two --set parameter sets"; fi
+
+# The rows are what `race` itself prints for the same scenario and strategy.
+expected=$("$bin" race --scenario "$tmp/short/s2.yaml" --json | grep '^  "distance"' | grep -o '[0-9.]*')
+got=$(sqlite3 "$tmp/c.sqlite" "SELECT printf('%.17g', distance) FROM races WHERE scenario = 's2.yaml'")
+if awk -v a="$expected" -v b="$got" 'BEGIN { exit !(a > 100 && a - b < 1e-9 && b - a < 1e-9) }'; then ok; else bad "row distance $got != race $expected"; fi
+
 # 5. mpirun -np 2: the races split across both ranks, rank 0 writes them all.
 # (OpenMPI's own allocations are not ours to leak-check under the sanitizer build.)
 if ASAN_OPTIONS=detect_leaks=0 OMPI_MCA_mpi_warn_on_fork=0 mpirun --allow-run-as-root --oversubscribe -np 2 \
   "$bin" sweep --scenarios "$tmp/short" --jobs 1 --db "$tmp/m.sqlite" >"$tmp/m.out" 2>&1 &&
   [ "$(rows "$tmp/m.sqlite")" = 6 ] &&
   [ "$(sqlite3 "$tmp/m.sqlite" "SELECT COUNT(DISTINCT host) FROM races WHERE host LIKE '%/rank0' OR host LIKE '%/rank1'")" = 2 ] &&
-  grep -q "(2 MPI ranks x 1 jobs)" "$tmp/m.out"; then ok; else bad "mpirun -np 2: $(cat "$tmp/m.out")"; fi
+  grep -q "(2 MPI ranks x --jobs 1)" "$tmp/m.out"; then ok; else bad "mpirun -np 2: $(cat "$tmp/m.out")"; fi
 
 # 6. Bad input: one line naming the option, exit 2, no race run.
 expect_error() {

@@ -13,8 +13,8 @@
 
 #include <algorithm>
 #include <atomic>
-#include <csignal>
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
@@ -40,9 +40,9 @@ namespace slipstream::cli {
 namespace {
 
 // The race options a parameter set may change (`--set key=value` becomes `--key value`).
-const std::set<std::string> kSettable = {
-    "perception-latency", "pause-scans", "optimized-gate", "grip-scale", "speed-scale",
-    "controller",         "mpc-solver",  "mpc-weights",    "lidar"};
+const std::set<std::string> kSettable = {"perception-latency", "pause-scans", "optimized-gate",
+                                         "grip-scale",         "speed-scale", "controller",
+                                         "mpc-solver",         "mpc-weights", "lidar"};
 
 std::atomic<bool> g_stop{false};
 extern "C" void OnStopSignal(int signal_number) {
@@ -177,8 +177,8 @@ std::vector<Job> Jobs(const SweepState& state, const std::vector<ScenarioJob>& s
   std::vector<std::string> sets = state.sets.empty() ? std::vector<std::string>{""} : state.sets;
   std::vector<Job> jobs;
   for (const std::string& set : sets) {
-    const auto pairs = set.empty() ? std::vector<std::pair<std::string, std::string>>{}
-                                   : ParseSet(set);
+    const auto pairs =
+        set.empty() ? std::vector<std::pair<std::string, std::string>>{} : ParseSet(set);
     std::string params;
     std::vector<std::string> args;
     for (const auto& [k, v] : pairs) {
@@ -297,21 +297,21 @@ std::string Duration(double seconds) {
 class Progress {
  public:
   Progress(std::size_t total, bool enabled)
-      : total_(total), enabled_(enabled), tty_(isatty(2) != 0),
+      : total_(total),
+        enabled_(enabled),
+        tty_(isatty(2) != 0),
         start_(std::chrono::steady_clock::now()) {}
   void Update(std::size_t done, std::size_t running) {
     if (!enabled_ || total_ == 0) return;
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const double eta = done > 0 ? elapsed / static_cast<double>(done) *
-                                      static_cast<double>(total_ - done)
-                                : 0.0;
+    const double eta =
+        done > 0 ? elapsed / static_cast<double>(done) * static_cast<double>(total_ - done) : 0.0;
     const std::string eta_text = done > 0 ? Duration(eta) : "?";
     if (tty_) {
       const std::size_t width = 30, filled = width * done / total_;
-      fmt::print(stderr, "\r[{}{}] {}/{} races, {} running, ETA {}   ",
-                 std::string(filled, '#'), std::string(width - filled, '.'), done, total_,
-                 running, eta_text);
+      fmt::print(stderr, "\r[{}{}] {}/{} races, {} running, ETA {}   ", std::string(filled, '#'),
+                 std::string(width - filled, '.'), done, total_, running, eta_text);
       if (done == total_) fmt::print(stderr, "\n");
     } else if (done * 10 / total_ != last_tenth_ || done == total_) {
       last_tenth_ = done * 10 / total_;
@@ -363,7 +363,8 @@ void RunPool(const std::string& exe, const std::vector<Job>& jobs,
       Child& c = running[i];
       for (int k = 0; k < 2; ++k) {
         int& fd = k == 0 ? c.out : c.err;
-        if (fd < 0 || (fds[2 * i + static_cast<std::size_t>(k)].revents & (POLLIN | POLLHUP)) == 0) {
+        if (fd < 0 ||
+            (fds[2 * i + static_cast<std::size_t>(k)].revents & (POLLIN | POLLHUP)) == 0) {
           continue;
         }
         const ssize_t n = read(fd, buf, sizeof(buf));
@@ -418,8 +419,8 @@ std::string Runner(const Mpi& mpi) {
 
 void SendResult(const Mpi& mpi, std::size_t job, int code, const std::string& out,
                 const std::string& err) {
-  nlohmann::json j = {{"job", job}, {"code", code}, {"stdout", out}, {"stderr", err},
-                      {"runner", Runner(mpi)}};
+  nlohmann::json j = {
+      {"job", job}, {"code", code}, {"stdout", out}, {"stderr", err}, {"runner", Runner(mpi)}};
   const std::string text = j.dump();
   MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, 0, kTagResult, MPI_COMM_WORLD);
 }
@@ -437,9 +438,8 @@ int RunSweep(const SweepState& state) {
   const bool coordinator = mpi.rank == 0;
   const std::string exe = SelfExe();
   // Generated scenarios go to a directory of this process's own, removed at the end.
-  const std::filesystem::path temp =
-      std::filesystem::temp_directory_path() /
-      fmt::format("slipstream-sweep-{}-{}", getpid(), mpi.rank);
+  const std::filesystem::path temp = std::filesystem::temp_directory_path() /
+                                     fmt::format("slipstream-sweep-{}-{}", getpid(), mpi.rank);
   std::filesystem::create_directories(temp);
   struct Cleanup {
     std::filesystem::path dir;
@@ -459,38 +459,38 @@ int RunSweep(const SweepState& state) {
   // reach them (as a count of ~0) rather than leave them waiting.
   std::string coordinator_error;
   if (coordinator) try {
-    // Reject a bad parameter set before its first race (and before creating the database):
-    // `race --check` with each.
-    std::set<std::string> checked;
-    for (const Job& job : jobs) {
-      if (!checked.insert(job.strategy + "|" + job.params).second) continue;
-      std::vector<std::string> args = job.args;
-      args.push_back("--check");
-      const auto [code, out, err] = RunToEnd(exe, args);
-      if (code != 0) {
-        std::string line = err.substr(0, err.find('\n'));
-        if (line.rfind("slipstream: ", 0) == 0) line = line.substr(12);
-        throw InputError(fmt::format("--set '{}' with --strategy {}: {}", job.params,
-                                     job.strategy, line));
+      // Reject a bad parameter set before its first race (and before creating the database):
+      // `race --check` with each.
+      std::set<std::string> checked;
+      for (const Job& job : jobs) {
+        if (!checked.insert(job.strategy + "|" + job.params).second) continue;
+        std::vector<std::string> args = job.args;
+        args.push_back("--check");
+        const auto [code, out, err] = RunToEnd(exe, args);
+        if (code != 0) {
+          std::string line = err.substr(0, err.find('\n'));
+          if (line.rfind("slipstream: ", 0) == 0) line = line.substr(12);
+          throw InputError(
+              fmt::format("--set '{}' with --strategy {}: {}", job.params, job.strategy, line));
+        }
       }
-    }
-    db = std::make_unique<ResultsDb>(state.db);
-    for (std::size_t i = 0; i < jobs.size(); ++i) {
-      switch (db->Claim(jobs[i].key, host, getpid())) {
-        case JobState::kFinished:
-          ++finished_before;
-          break;
-        case JobState::kClaimedByOther:
-          ++claimed_elsewhere;
-          break;
-        default:
-          pending.push_back(i);
+      db = std::make_unique<ResultsDb>(state.db);
+      for (std::size_t i = 0; i < jobs.size(); ++i) {
+        switch (db->Claim(jobs[i].key, host, getpid())) {
+          case JobState::kFinished:
+            ++finished_before;
+            break;
+          case JobState::kClaimedByOther:
+            ++claimed_elsewhere;
+            break;
+          default:
+            pending.push_back(i);
+        }
       }
+    } catch (const std::exception& e) {
+      if (!mpi.active) throw;
+      coordinator_error = e.what();
     }
-  } catch (const std::exception& e) {
-    if (!mpi.active) throw;
-    coordinator_error = e.what();
-  }
   if (mpi.active) {
     constexpr unsigned long long kError = ~0ull;
     unsigned long long count = coordinator_error.empty() ? pending.size() : kError;
@@ -521,8 +521,8 @@ int RunSweep(const SweepState& state) {
   std::string first_failure;
   const auto t0 = std::chrono::steady_clock::now();
   // Rank 0: store a result (its own or a rank's).
-  const auto store = [&](std::size_t job, int code, const std::string& out,
-                         const std::string& err, const std::string& runner) {
+  const auto store = [&](std::size_t job, int code, const std::string& out, const std::string& err,
+                         const std::string& runner) {
     ++done;
     unfinished.erase(job);
     if (code == 0) {
@@ -591,23 +591,24 @@ int RunSweep(const SweepState& state) {
   }
   if (!coordinator) return 0;
   for (const std::size_t job : unfinished) db->Release(jobs[job].key);
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   fmt::print(
       "sweep: {} races in {} ({} scenarios x {} strategy/parameter sets); {} already done, {} "
       "claimed by another sweep, {} run now: {} stored, {} failed{}\n",
-      jobs.size(), state.db, scenarios.size(), jobs.size() / std::max<std::size_t>(1, scenarios.size()),
-      finished_before, claimed_elsewhere, done, stored, failed,
-      mpi.active ? fmt::format(" ({} MPI ranks x {} jobs)", mpi.size, parallel)
-                 : fmt::format(" ({} jobs)", parallel));
+      jobs.size(), state.db, scenarios.size(),
+      jobs.size() / std::max<std::size_t>(1, scenarios.size()), finished_before, claimed_elsewhere,
+      done, stored, failed,
+      mpi.active ? fmt::format(" ({} MPI ranks x --jobs {})", mpi.size, parallel)
+                 : fmt::format(" (--jobs {})", parallel));
   if (done > 0) {
     fmt::print("sweep: wall {:.1f} s, {:.1f} races per minute\n", wall,
                60.0 * static_cast<double>(done) / wall);
   }
   if (!first_failure.empty()) fmt::print(stderr, "sweep: first failure: {}\n", first_failure);
   if (g_stop.load()) {
-    fmt::print(stderr, "sweep: interrupted with {} races left; run the same command again to "
-                       "finish them\n",
+    fmt::print(stderr,
+               "sweep: interrupted with {} races left; run the same command again to "
+               "finish them\n",
                pending.size() - done);
     return 130;
   }
@@ -632,14 +633,15 @@ int RunReport(const SweepState& state) {
     j["versions"] = versions;
     j["sets"] = nlohmann::ordered_json::array();
     for (const SetSummary& s : sets) {
-      j["sets"].push_back({{"strategy", s.strategy},
-                           {"params", s.params},
-                           {"races", s.races},
-                           {"finishRate", s.finish_rate},
-                           {"contactRate", s.contact_rate},
-                           {"meanContacts", s.mean_contacts},
-                           {"meanOvertakes", s.mean_overtakes},
-                           {"timeOverFreeLap", {{"p50", s.p50}, {"p90", s.p90}, {"worst", s.worst}}}});
+      j["sets"].push_back(
+          {{"strategy", s.strategy},
+           {"params", s.params},
+           {"races", s.races},
+           {"finishRate", s.finish_rate},
+           {"contactRate", s.contact_rate},
+           {"meanContacts", s.mean_contacts},
+           {"meanOvertakes", s.mean_overtakes},
+           {"timeOverFreeLap", {{"p50", s.p50}, {"p90", s.p90}, {"worst", s.worst}}}});
     }
     j["comparisons"] = nlohmann::ordered_json::array();
     for (const SetComparison& c : comparisons) {
@@ -661,21 +663,22 @@ int RunReport(const SweepState& state) {
   };
   fmt::print("{}: {} races ({})\n\n", state.db, rows.size(),
              fmt::format("{}", fmt::join(versions, ", ")));
-  fmt::print("| set | races | finished | with contact | contacts/race | overtakes/race | "
-             "time/free p50 | p90 | worst |\n|---|---|---|---|---|---|---|---|---|\n");
+  fmt::print(
+      "| set | races | finished | with contact | contacts/race | overtakes/race | "
+      "time/free p50 | p90 | worst |\n|---|---|---|---|---|---|---|---|---|\n");
   for (const SetSummary& s : sets) {
     fmt::print("| {} | {} | {:.0f} % | {:.0f} % | {:.2f} | {:.2f} | {:.4f} | {:.4f} | {:.4f} |\n",
-               name(s.strategy, s.params), s.races, 100.0 * s.finish_rate,
-               100.0 * s.contact_rate, s.mean_contacts, s.mean_overtakes, s.p50, s.p90, s.worst);
+               name(s.strategy, s.params), s.races, 100.0 * s.finish_rate, 100.0 * s.contact_rate,
+               s.mean_contacts, s.mean_overtakes, s.p50, s.p90, s.worst);
   }
   if (!comparisons.empty()) {
     fmt::print("\nagainst {} (same scenarios, both finished):\n",
                name(sets[0].strategy, sets[0].params));
     for (const SetComparison& c : comparisons) {
-      fmt::print("  {}: {} scenarios, time/free lap {:+.4f} on average, faster on {}, slower on "
-                 "{}; contacts/race {:+.2f}\n",
-                 name(c.strategy, c.params), c.paired, c.mean_delta, c.faster, c.slower,
-                 c.contact_delta);
+      fmt::print(
+          "  {}: {} scenarios, time/free lap {:+.4f} on average, faster on {}, slower on "
+          "{}; contacts/race {:+.2f}\n",
+          name(c.strategy, c.params), c.paired, c.mean_delta, c.faster, c.slower, c.contact_delta);
     }
   }
   return 0;
@@ -701,14 +704,15 @@ Command AddSweepCommand(CLI::App& app) {
                   "a parameter set: comma-separated key=value race options (perception-latency, "
                   "pause-scans, optimized-gate, grip-scale, speed-scale, controller, mpc-solver, "
                   "mpc-weights, lidar), e.g. --set grip-scale=0.87,pause-scans=20; repeat for "
-                  "several sets; none: the defaults")
-      ->take_last();
+                  "several sets; none: the defaults");
   cmd->add_option("--jobs", state->jobs, "races at once (default: the number of cores)")
       ->check(CLI::Range(1, 256));
   cmd->add_option("--db", state->db, "the SQLite results database (created)");
   CLI::App* report = cmd->add_subcommand(
-      "report", "Per strategy/parameter set: finish and contact rates, contacts, time / free "
-                "lap percentiles; and each set against the first on the same scenarios");
+      "report",
+      "Per strategy/parameter set: finish and contact rates, contacts, time / free "
+      "lap percentiles; and each set against the baseline (the default parameters, "
+      "paper strategy) on the same scenarios");
   report->add_option("--db", state->db, "the results database")->required();
   report->add_flag("--json", state->report_json, "print JSON");
   return {cmd, [state, cmd, report]() {

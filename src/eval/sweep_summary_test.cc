@@ -32,9 +32,9 @@ TEST(SweepSummary, NearestRankPercentiles) {
 
 TEST(SweepSummary, RatesAndPercentilesPerSet) {
   const std::vector<RaceRow> rows = {
-      Row("paper", "", "a", 1.00, 0), Row("paper", "", "b", 1.10, 2),
+      Row("paper", "", "a", 1.00, 0),        Row("paper", "", "b", 1.10, 2),
       Row("paper", "", "c", 1.20, 0, false), Row("lanes", "", "a", 1.05, 1),
-      Row("lanes", "", "b", 1.02, 0), Row("lanes", "", "c", 1.30, 0)};
+      Row("lanes", "", "b", 1.02, 0),        Row("lanes", "", "c", 1.30, 0)};
   const std::vector<SetSummary> sets = SummarizeSets(rows);
   ASSERT_EQ(sets.size(), 2u);
   EXPECT_EQ(sets[0].strategy, "paper");
@@ -49,10 +49,9 @@ TEST(SweepSummary, RatesAndPercentilesPerSet) {
 }
 
 TEST(SweepSummary, TheBaselineIsTheDefaultParametersWithThePaperStrategy) {
-  const std::vector<RaceRow> rows = {Row("lanes", "grip-scale=0.9", "a", 1.0, 0),
-                                     Row("lanes", "", "a", 1.0, 0),
-                                     Row("paper", "grip-scale=0.9", "a", 1.0, 0),
-                                     Row("paper", "", "a", 1.0, 0)};
+  const std::vector<RaceRow> rows = {
+      Row("lanes", "grip-scale=0.9", "a", 1.0, 0), Row("lanes", "", "a", 1.0, 0),
+      Row("paper", "grip-scale=0.9", "a", 1.0, 0), Row("paper", "", "a", 1.0, 0)};
   const std::vector<SetSummary> sets = SummarizeSets(rows);
   ASSERT_EQ(sets.size(), 4u);
   EXPECT_EQ(sets[0].strategy + "|" + sets[0].params, "paper|");
@@ -63,9 +62,9 @@ TEST(SweepSummary, TheBaselineIsTheDefaultParametersWithThePaperStrategy) {
 
 TEST(SweepSummary, ComparisonPairsScenarios) {
   const std::vector<RaceRow> rows = {
-      Row("paper", "", "a", 1.00, 0), Row("paper", "", "b", 1.10, 2),
+      Row("paper", "", "a", 1.00, 0),        Row("paper", "", "b", 1.10, 2),
       Row("paper", "", "c", 1.20, 0, false), Row("lanes", "", "a", 1.05, 1),
-      Row("lanes", "", "b", 1.02, 0), Row("lanes", "", "c", 1.30, 0),
+      Row("lanes", "", "b", 1.02, 0),        Row("lanes", "", "c", 1.30, 0),
       Row("lanes", "", "d", 1.00, 0)};  // no baseline race on d: not paired
   const std::vector<SetComparison> c = CompareSets(rows);
   ASSERT_EQ(c.size(), 1u);

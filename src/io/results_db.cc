@@ -26,8 +26,7 @@ CREATE TABLE IF NOT EXISTS claims (
 )sql";
 
 double Now() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
 // A prepared statement, finalized on scope exit.
@@ -102,14 +101,14 @@ ResultsDb::ResultsDb(const std::string& path) : path_(path) {
     Exec("PRAGMA synchronous=NORMAL");
     Exec(kSchema);
     // A file written by something else: the races table must have our columns.
-    Statement check(db_, "SELECT key, scenario_hash, params_hash, time_over_free_lap FROM races "
-                         "LIMIT 0");
+    Statement check(db_,
+                    "SELECT key, scenario_hash, params_hash, time_over_free_lap FROM races "
+                    "LIMIT 0");
     check.Step();
   } catch (const std::exception& e) {
     sqlite3_close(db_);
     db_ = nullptr;
-    throw InputError(
-        fmt::format("{}: not a slipstream results database ({})", path, e.what()));
+    throw InputError(fmt::format("{}: not a slipstream results database ({})", path, e.what()));
   }
 }
 
@@ -142,8 +141,7 @@ JobState ResultsDb::Claim(const std::string& key, const std::string& host, std::
         const double age = Now() - claim.Double(2);
         bool alive = true;
         if (owner_host == host) {
-          alive = owner_pid == pid ||
-                  kill(static_cast<pid_t>(owner_pid), 0) == 0 || errno != ESRCH;
+          alive = owner_pid == pid || kill(static_cast<pid_t>(owner_pid), 0) == 0 || errno != ESRCH;
         } else {
           alive = age < stale_after;
         }
