@@ -5,28 +5,8 @@ set -u
 bin=$1
 src=$2
 shared="$src/../shared/data"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
-
-ok() { passed=$((passed + 1)); }
-bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
-
-# expect_error "needle" args...: exit 2, exactly one stderr line containing needle, nothing on stdout.
-expect_error() {
-  local needle=$1
-  shift
-  "$bin" "$@" >"$tmp/out" 2>"$tmp/err"
-  local rc=$?
-  local lines
-  lines=$(wc -l <"$tmp/err")
-  if [ $rc -ne 2 ] || [ "$lines" -ne 1 ] || ! grep -qF -- "$needle" "$tmp/err" || [ -s "$tmp/out" ]; then
-    bad "slipstream $* -> rc=$rc, stderr: $(cat "$tmp/err")"
-  else
-    ok
-  fi
-}
+# shellcheck source=tests/test_lib.sh
+source "$(dirname "$0")/test_lib.sh"
 
 # Main job: the built-in IMS track.
 if "$bin" track info --json >"$tmp/info.json" && grep -q '"lapLength": 407' "$tmp/info.json" &&

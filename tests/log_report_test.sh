@@ -6,12 +6,8 @@
 set -u
 bin=$1
 src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
-ok() { passed=$((passed + 1)); }
-bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
+# shellcheck source=tests/test_lib.sh
+source "$(dirname "$0")/test_lib.sh"
 run_node() {  # run_node WHAT script args...: a node test script must pass
   local what=$1
   shift
@@ -60,17 +56,6 @@ if grep -q '"interrupted": true' "$tmp/int.json" && grep -q '"interrupted":true'
 run_node "interrupted MCAP log" "$src/web/test/mcap_log_test.mjs" "$tmp/int.mcap" "$tmp/int.json" --partial
 
 # 4. Bad log options: one line naming the option or file, exit 2, nothing written.
-expect_error() {
-  local needle=$1
-  shift
-  "$bin" "$@" >"$tmp/o" 2>"$tmp/e"
-  local rc=$?
-  if [ $rc -ne 2 ] || [ "$(wc -l <"$tmp/e")" -ne 1 ] || ! grep -qF -- "$needle" "$tmp/e"; then
-    bad "slipstream $* -> rc=$rc, stderr: $(cat "$tmp/e")"
-  else
-    ok
-  fi
-}
 expect_error "/nonexistent-dir/x.mcap: cannot write" race --log /nonexistent-dir/x.mcap
 expect_error "--log $tmp/x.txt: expected a .mcap file" race --log "$tmp/x.txt"
 expect_error "--report $tmp/x.mcap: expected a .html file" race --report "$tmp/x.mcap"

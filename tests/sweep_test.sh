@@ -4,12 +4,8 @@
 # Usage: sweep_test.sh PATH/TO/slipstream
 set -u
 bin=$1
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
-ok() { passed=$((passed + 1)); }
-bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
+# shellcheck source=tests/test_lib.sh
+source "$(dirname "$0")/test_lib.sh"
 rows() { sqlite3 "$1" "SELECT COUNT(*) FROM races"; }
 for tool in sqlite3 mpirun; do
   command -v $tool >/dev/null || { echo "FAIL: $tool missing: run scripts/setup.sh"; exit 1; }
@@ -85,17 +81,6 @@ if ASAN_OPTIONS=detect_leaks=0 OMPI_MCA_mpi_warn_on_fork=0 mpirun --allow-run-as
   grep -q "(2 MPI ranks x --jobs 1)" "$tmp/m.out"; then ok; else bad "mpirun -np 2: $(cat "$tmp/m.out")"; fi
 
 # 6. Bad input: one line naming the option, exit 2, no race run.
-expect_error() {
-  local needle=$1
-  shift
-  "$bin" "$@" >"$tmp/o" 2>"$tmp/e"
-  local rc=$?
-  if [ $rc -ne 2 ] || [ "$(wc -l <"$tmp/e")" -ne 1 ] || ! grep -qF -- "$needle" "$tmp/e"; then
-    bad "slipstream $* -> rc=$rc, stderr: $(cat "$tmp/e")"
-  else
-    ok
-  fi
-}
 expect_error "--set 'speed=3': unknown key 'speed'" sweep --generate 1 --set speed=3 --db "$tmp/x.sqlite"
 expect_error "--set 'grip-scale': 'grip-scale' is not key=value" sweep --generate 1 --set grip-scale --db "$tmp/x.sqlite"
 expect_error "--set 'grip-scale=9' with --strategy paper: --grip-scale: Value 9 not in range" sweep --generate 1 --set grip-scale=9 --db "$tmp/x.sqlite"
