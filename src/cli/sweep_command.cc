@@ -310,8 +310,9 @@ class Progress {
     const std::string eta_text = done > 0 ? Duration(eta) : "?";
     if (tty_) {
       const std::size_t width = 30, filled = width * done / total_;
-      fmt::print(stderr, "\r[{}{}] {}/{} races, {} running, ETA {}   ", std::string(filled, '#'),
-                 std::string(width - filled, '.'), done, total_, running, eta_text);
+      fmt::print(stderr, "\r[{}{}] {}/{} races, {} running here, ETA {}   ",
+                 std::string(filled, '#'), std::string(width - filled, '.'), done, total_, running,
+                 eta_text);
       if (done == total_) fmt::print(stderr, "\n");
     } else if (done * 10 / total_ != last_tenth_ || done == total_) {
       last_tenth_ = done * 10 / total_;
@@ -330,8 +331,8 @@ class Progress {
 // Returns early (killing the children) when a stop is requested or on_result returns false.
 template <typename OnResult, typename Poll>
 void RunPool(const std::string& exe, const std::vector<Job>& jobs,
-             const std::vector<std::size_t>& indices, int parallel, OnResult on_result,
-             Poll poll_other) {
+             const std::vector<std::size_t>& indices, int parallel, std::size_t& running_now,
+             OnResult on_result, Poll poll_other) {
   std::vector<Child> running;
   std::size_t next = 0;
   bool stopping = false;
@@ -341,6 +342,7 @@ void RunPool(const std::string& exe, const std::vector<Job>& jobs,
       const std::size_t job = indices[next++];
       running.push_back(Spawn(exe, jobs[job].args, job));
     }
+    running_now = running.size();
     if (stopping) {
       for (Child& c : running) {
         kill(c.pid, SIGTERM);
@@ -380,6 +382,7 @@ void RunPool(const std::string& exe, const std::vector<Job>& jobs,
     for (auto it = done.rbegin(); it != done.rend(); ++it) {
       Child c = std::move(running[*it]);
       running.erase(running.begin() + static_cast<long>(*it));
+      running_now = running.size();
       int status = 0;
       waitpid(c.pid, &status, 0);
       const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
@@ -515,7 +518,7 @@ int RunSweep(const SweepState& state) {
   std::signal(SIGINT, OnStopSignal);
   std::signal(SIGTERM, OnStopSignal);
   Progress progress(pending.size(), coordinator);
-  std::size_t done = 0, failed = 0, stored = 0;
+  std::size_t done = 0, failed = 0, stored = 0, running_now = 0;
   int ranks_done = 1;
   std::set<std::size_t> unfinished(pending.begin(), pending.end());
   std::string first_failure;
@@ -541,7 +544,7 @@ int RunSweep(const SweepState& state) {
                                     jobs[job].strategy, code, err.substr(0, err.find('\n')));
       }
     }
-    progress.Update(done, 0);
+    progress.Update(done, running_now);
   };
   const auto receive = [&] {
     if (!mpi.active || !coordinator) return;
@@ -567,7 +570,7 @@ int RunSweep(const SweepState& state) {
   };
   progress.Update(0, 0);
   RunPool(
-      exe, jobs, mine, parallel,
+      exe, jobs, mine, parallel, running_now,
       [&](std::size_t job, int code, const std::string& out, const std::string& err) {
         if (coordinator) {
           store(job, code, out, err, Runner(mpi));
