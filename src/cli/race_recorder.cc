@@ -196,7 +196,7 @@ void RaceRecorder::OnStep(const World& world) {
   const auto every_report =
       std::max<long long>(1, std::llround(scenario_->odometry_rate / kSampleRate));
   const bool report_sample = samples_++ % every_report == 0;
-  if (report_sample) {
+  if (report_sample && !paths_.report.empty()) {
     cars_["t"].push_back(Round(t, 0.001));
     cars_["x"][0].push_back(Round(e.x, 0.01));
     cars_["y"][0].push_back(Round(e.y, 0.01));
@@ -289,20 +289,24 @@ void RaceRecorder::OnPerception(const msgs::PointCloud& cloud, const EgoPose2& e
   }
   // The report keeps the points in the crop box: map-frame offsets from the ego in decimetres
   // (the box reaches 100 m, far inside int16) and the lane mask.
+  const bool report = !paths_.report.empty();
   std::vector<std::int16_t> in_box;
   const double c = std::cos(ego.yaw), s = std::sin(ego.yaw);
   for (std::size_t k = 0; k < cropped.size(); ++k) {
     const std::uint32_t i = cropped[k];
     const std::uint8_t lane = k < mask.size() ? mask[k] : 0;
     points_[i].lane = lane;
+    if (!report) continue;
     const double dx = c * base[i].x - s * base[i].y, dy = s * base[i].x + c * base[i].y;
     in_box.insert(in_box.end(), {static_cast<std::int16_t>(std::lround(10.0 * dx)),
                                  static_cast<std::int16_t>(std::lround(10.0 * dy)),
                                  static_cast<std::int16_t>(lane)});
   }
-  scan_point_stamps_.push_back(cloud.stamp);
-  scan_points_.push_back(
-      {{"x", Round(ego.x, 0.01)}, {"y", Round(ego.y, 0.01)}, {"p", Base64(in_box)}});
+  if (report) {
+    scan_point_stamps_.push_back(cloud.stamp);
+    scan_points_.push_back(
+        {{"x", Round(ego.x, 0.01)}, {"y", Round(ego.y, 0.01)}, {"p", Base64(in_box)}});
+  }
   if (mcap_) {
     ros2::EncodePointCloud2(cdr_, cloud.stamp, "base_link", points_);
     WriteMcap(ch_.points, cloud.stamp);
@@ -316,6 +320,16 @@ void RaceRecorder::OnPlan(const ScanRecord& r) {
                             r.delivered, r.counts[0], r.counts[1], r.counts[2], selected, effective,
                             reason, r.lead_present ? 1 : 0, r.lead_present ? r.lead_gap : 0.0,
                             r.lead_present ? r.lead_speed : 0.0, r.compute_time);
+  if (!paths_.report.empty()) AddReportScan(r, reason);
+  if (!mcap_) return;
+  ros2::EncodeLaneOccupancy(cdr_, r.stamp, r.counts, r.compute_time);
+  WriteMcap(ch_.occupancy, r.delivered);
+  ros2::EncodeLaneDecision(cdr_, r.stamp, selected, effective, reason, r.lead_present, r.lead_gap,
+                           r.lead_speed);
+  WriteMcap(ch_.decision, r.delivered);
+}
+
+void RaceRecorder::AddReportScan(const ScanRecord& r, const std::string& reason) {
   scans_["t"].push_back(Round(r.stamp, 0.001));
   scans_["outer"].push_back(r.counts[0]);
   scans_["center"].push_back(r.counts[1]);
@@ -337,12 +351,6 @@ void RaceRecorder::OnPlan(const ScanRecord& r) {
     }
   }
   scans_["points"].push_back(std::move(points));
-  if (!mcap_) return;
-  ros2::EncodeLaneOccupancy(cdr_, r.stamp, r.counts, r.compute_time);
-  WriteMcap(ch_.occupancy, r.delivered);
-  ros2::EncodeLaneDecision(cdr_, r.stamp, selected, effective, reason, r.lead_present, r.lead_gap,
-                           r.lead_speed);
-  WriteMcap(ch_.decision, r.delivered);
 }
 
 void RaceRecorder::OnControl(const msgs::Odometry& odometry, const msgs::Trajectory& trajectory,
@@ -352,8 +360,10 @@ void RaceRecorder::OnControl(const msgs::Odometry& odometry, const msgs::Traject
   planned_speed_ = speed;
   command_steering_ = command.steering_angle;
   command_accel_ = command.acceleration;
-  control_["t"].push_back(Round(record.stamp, 0.001));
-  control_["computeUs"].push_back(Round(1e6 * record.compute_time, 0.1));
+  if (!paths_.report.empty()) {
+    control_["t"].push_back(Round(record.stamp, 0.001));
+    control_["computeUs"].push_back(Round(1e6 * record.compute_time, 0.1));
+  }
   if (!mcap_) return;
   ros2::EncodeAckermannCommand(cdr_, command, 0.0, speed);
   WriteMcap(ch_.command, record.stamp);

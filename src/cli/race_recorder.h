@@ -58,6 +58,7 @@ class RaceRecorder : public AgentObserver {
 
  private:
   void WriteMcap(std::uint16_t channel, double t);
+  void AddReportScan(const ScanRecord& record, const std::string& reason);
   void WriteStaticMarkers();
 
   const Track* track_;

@@ -718,10 +718,9 @@ Command AddSweepCommand(CLI::App& app) {
       "paper strategy) on the same scenarios");
   report->add_option("--db", state->db, "the results database")->required();
   report->add_flag("--json", state->report_json, "print JSON");
-  return {cmd, [state, cmd, report]() {
+  return {cmd, [state, report]() {
             if (report->parsed()) return RunReport(*state);
             if (state->db.empty()) throw InputError("sweep: --db FILE is required");
-            (void)cmd;
             return RunSweep(*state);
           }};
 }
