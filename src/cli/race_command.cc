@@ -16,7 +16,6 @@
 #include "cli/race_recorder.h"
 #include "cli/score_json.h"
 #include "common/input_error.h"
-#include "common/text_file.h"
 #include "io/scenario_yaml.h"
 #include "io/vehicle_limits.h"
 #include "sim/lidar.h"

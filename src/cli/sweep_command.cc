@@ -210,7 +210,6 @@ struct Child {
   int out = -1, err = -1;
   std::string stdout_text, stderr_text;
   std::size_t job = 0;
-  std::chrono::steady_clock::time_point started;
 };
 
 Child Spawn(const std::string& exe, const std::vector<std::string>& args, std::size_t job) {
@@ -228,7 +227,6 @@ Child Spawn(const std::string& exe, const std::vector<std::string>& args, std::s
   argv.push_back(nullptr);
   Child c;
   c.job = job;
-  c.started = std::chrono::steady_clock::now();
   const int rc = posix_spawn(&c.pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   close(out[1]);
@@ -237,24 +235,6 @@ Child Spawn(const std::string& exe, const std::vector<std::string>& args, std::s
   c.out = out[0];
   c.err = err[0];
   return c;
-}
-
-// Runs `args` to completion: exit status, stdout, stderr.
-std::tuple<int, std::string, std::string> RunToEnd(const std::string& exe,
-                                                   const std::vector<std::string>& args) {
-  Child c = Spawn(exe, args, 0);
-  char buf[4096];
-  for (int* fd : {&c.out, &c.err}) {
-    ssize_t n;
-    while ((n = read(*fd, buf, sizeof(buf))) > 0) {
-      (fd == &c.out ? c.stdout_text : c.stderr_text).append(buf, static_cast<std::size_t>(n));
-    }
-    close(*fd);
-  }
-  int status = 0;
-  waitpid(c.pid, &status, 0);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), c.stdout_text,
-          c.stderr_text};
 }
 
 RaceRow RowOf(const Job& job, const nlohmann::json& j, const std::string& runner) {
@@ -389,6 +369,24 @@ void RunPool(const std::string& exe, const std::vector<Job>& jobs,
       if (!on_result(c.job, code, c.stdout_text, c.stderr_text)) stopping = true;
     }
   }
+}
+
+// Runs `args` to completion through the same pool (both pipes drained as they fill): exit status,
+// stdout, stderr.
+std::tuple<int, std::string, std::string> RunToEnd(const std::string& exe,
+                                                   const std::vector<std::string>& args) {
+  std::vector<Job> one(1);
+  one[0].args = args;
+  std::tuple<int, std::string, std::string> result{-1, "", ""};
+  std::size_t running = 0;
+  RunPool(
+      exe, one, {0}, 1, running,
+      [&](std::size_t, int code, const std::string& out, const std::string& err) {
+        result = {code, out, err};
+        return true;
+      },
+      [] {});
+  return result;
 }
 
 }  // namespace
