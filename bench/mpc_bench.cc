@@ -1,14 +1,121 @@
-// The MPC's solve per control step, N = 30 and 50: constrained (ADMM, warm-started) and
-// unconstrained (Cholesky), against the explicit-inverse formulation (dense prediction matrices,
-// dense products, U = −H⁻¹ f; Autoware.AI's "unconstraint" solver) in the same run. The problem:
-// the AV-21 at 40 m/s, 1.5 m off a 250 m arc, 0.05 rad of heading error, as in a lane change.
+// The MPC's solve per control step, N = 30 and 50, constrained (ADMM) and unconstrained
+// (Cholesky), against the explicit-inverse formulation (dense prediction matrices, dense products,
+// U = −H⁻¹ f; Autoware.AI's "unconstraint" solver) in the same run, on two kinds of problem:
+// - race: 20 s of the training race's control steps (t = 20..40 s: the outer lane, the switch to
+//   the optimized line, turn 1), replayed in order through one controller, so that each solve is
+//   warm-started from the last as in the race (at the wrap-around one solve starts from a stale
+//   warm start);
+// - lane-change: one problem (the AV-21 at 40 m/s, 1.5 m off a 250 m arc, 0.05 rad of heading
+//   error) solved cold each time — no warm start, the worst case of the constrained solver.
 #include <cmath>
+#include <memory>
 
 #include "bench/bench_registry.h"
 #include "control/mpc.h"
+#include "io/scenario_yaml.h"
+#include "io/vehicle_limits.h"
+#include "sim/lidar.h"
+#include "sim/simulation.h"
+#include "stack/agent.h"
 
 namespace slipstream::bench {
 namespace {
+
+struct ControlStep {
+  msgs::Odometry odometry;
+  msgs::Trajectory trajectory;
+  double last_steering = 0.0;
+};
+
+// The controller's inputs at each control step of the race, as the stack gave them.
+class ControlRecorder : public AgentObserver {
+ public:
+  ControlRecorder(double from, double to) : from_(from), to_(to) {}
+  void OnControl(const msgs::Odometry& odometry, const msgs::Trajectory& trajectory,
+                 const msgs::ControlCommand& command, const ControlRecord& /*record*/) override {
+    if (odometry.stamp >= from_ && odometry.stamp < to_) {
+      steps.push_back({odometry, trajectory, last_steering_});
+    }
+    last_steering_ = command.steering_angle;
+  }
+  std::vector<ControlStep> steps;
+
+ private:
+  double from_, to_, last_steering_ = 0.0;
+};
+
+class AgentDriver : public EgoDriver {
+ public:
+  explicit AgentDriver(Agent& agent) : agent_(&agent) {}
+  msgs::ControlCommand Drive(const msgs::Odometry& odometry) override {
+    return agent_->OnOdometry(odometry);
+  }
+  void OnPointCloud(const msgs::PointCloud& cloud) override { agent_->OnPointCloud(cloud); }
+
+ private:
+  Agent* agent_;
+};
+
+struct RaceProblems {
+  MpcParams mpc;  // the race's controller parameters, N = 30
+  std::vector<ControlStep> steps;
+};
+
+// The race's stack, wired to the car as `slipstream race` wires it (default options).
+const RaceProblems& Race() {
+  static const std::unique_ptr<RaceProblems> race = [] {
+    auto r = std::make_unique<RaceProblems>();
+    const LoadedScenario loaded = LoadScenario("aichallenge2021-train");
+    const VehicleParams& vehicle = loaded.scenario.vehicle;
+    StackParams params;
+    params.mpc.model.wheelbase = vehicle.Wheelbase();
+    params.mpc.max_steering = vehicle.max_steering_angle;
+    params.mpc.max_steering_rate = vehicle.max_steering_rate;
+    params.mpc.max_speed = vehicle.max_speed;
+    params.mpc.limits = SpeedProfileParamsOf(vehicle);
+    const StackLanes lanes =
+        BuildStackLanes(loaded.track, SpeedProfileParamsOf(vehicle), vehicle.width, params);
+    Agent agent(loaded.track, lanes, params);
+    ControlRecorder recorder(20.0, 40.0);
+    agent.set_observer(&recorder);
+    AgentDriver driver(agent);
+    LidarSimulator lidar(loaded.track, LidarPreset("competition"));
+    Scenario scenario = loaded.scenario;
+    scenario.time_limit = 40.0;
+    RunOptions options;
+    options.lidar = &lidar;
+    RunRace(loaded.track, scenario, driver, options);
+    r->mpc = params.mpc;
+    r->steps = std::move(recorder.steps);
+    return r;
+  }();
+  return *race;
+}
+
+void Replay(benchmark::State& state, int horizon, MpcSolver solver, bool explicit_inverse) {
+  const RaceProblems& race = Race();
+  MpcParams params = race.mpc;
+  params.horizon = horizon;
+  params.solver = solver;
+  MpcController mpc(params);
+  double build = 0.0, solve = 0.0, iterations = 0.0;
+  long long n = 0;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const ControlStep& step = race.steps[i++ % race.steps.size()];
+    const MpcResult r = mpc.Control(step.odometry, step.trajectory, step.last_steering);
+    benchmark::DoNotOptimize(r.command);
+    if (explicit_inverse) benchmark::DoNotOptimize(mpc.ReferenceExplicitInverse().data());
+    build += r.build_time;
+    solve += r.solve_time;
+    iterations += r.qp_iterations;
+    ++n;
+  }
+  state.counters["steps"] = static_cast<double>(race.steps.size());
+  state.counters["build_us"] = 1e6 * build / static_cast<double>(n);
+  state.counters["qp_us"] = 1e6 * solve / static_cast<double>(n);
+  state.counters["qp_iterations"] = iterations / static_cast<double>(n);
+}
 
 msgs::Trajectory Arc() {
   msgs::Trajectory t;
@@ -24,7 +131,7 @@ msgs::Trajectory Arc() {
   return t;
 }
 
-msgs::Odometry Ego() {
+msgs::Odometry LaneChangeEgo() {
   msgs::Odometry o;
   o.x = 0.5;
   o.y = -1.5;
@@ -33,40 +140,24 @@ msgs::Odometry Ego() {
   return o;
 }
 
-void Solve(benchmark::State& state, int horizon, MpcSolver solver) {
+void LaneChange(benchmark::State& state, int horizon, MpcSolver solver, bool explicit_inverse) {
   MpcParams params;
   params.horizon = horizon;
   params.solver = solver;
   MpcController mpc(params);
   const msgs::Trajectory trajectory = Arc();
-  const msgs::Odometry ego = Ego();
-  double build = 0.0, solve = 0.0, iterations = 0.0;
+  const msgs::Odometry ego = LaneChangeEgo();
+  double iterations = 0.0;
   long long n = 0;
   for (auto _ : state) {
+    mpc.Reset();
     const MpcResult r = mpc.Control(ego, trajectory, 0.01);
     benchmark::DoNotOptimize(r.command);
-    build += r.build_time;
-    solve += r.solve_time;
+    if (explicit_inverse) benchmark::DoNotOptimize(mpc.ReferenceExplicitInverse().data());
     iterations += r.qp_iterations;
     ++n;
   }
-  state.counters["build_us"] = 1e6 * build / static_cast<double>(n);
-  state.counters["qp_us"] = 1e6 * solve / static_cast<double>(n);
   state.counters["qp_iterations"] = iterations / static_cast<double>(n);
-}
-
-void ExplicitInverse(benchmark::State& state, int horizon) {
-  MpcParams params;
-  params.horizon = horizon;
-  params.solver = MpcSolver::kUnconstrained;
-  MpcController mpc(params);
-  const msgs::Trajectory trajectory = Arc();
-  const msgs::Odometry ego = Ego();
-  for (auto _ : state) {
-    // The same linearization, then the dense build and the inverse.
-    mpc.Control(ego, trajectory, 0.01);
-    benchmark::DoNotOptimize(mpc.ReferenceExplicitInverse().data());
-  }
 }
 
 }  // namespace
@@ -74,15 +165,25 @@ void ExplicitInverse(benchmark::State& state, int horizon) {
 void RegisterMpcBenchmarks(std::vector<BenchmarkCase>& cases) {
   for (const int n : {30, 50}) {
     const std::string base = "mpc/n" + std::to_string(n);
-    cases.push_back({base + "/constrained", base + "/explicit-inverse",
-                     "box on a, steering, steering rate and speed; ADMM warm-started",
-                     [n](benchmark::State& s) { Solve(s, n, MpcSolver::kConstrained); }});
-    cases.push_back({base + "/unconstrained", base + "/explicit-inverse",
-                     "Cholesky of the condensed Hessian",
-                     [n](benchmark::State& s) { Solve(s, n, MpcSolver::kUnconstrained); }});
-    cases.push_back({base + "/explicit-inverse", "",
-                     "our linearization + the dense build and U = -H^-1 f",
-                     [n](benchmark::State& s) { ExplicitInverse(s, n); }});
+    const std::string race = base + "/race";
+    cases.push_back({race + "/constrained", race + "/explicit-inverse",
+                     "training-race steps in order; box on a, steering, steering rate and speed; "
+                     "ADMM warm-started from the last step (target N=30: <= 100 us)",
+                     [n](benchmark::State& s) { Replay(s, n, MpcSolver::kConstrained, false); }});
+    cases.push_back({race + "/unconstrained", race + "/explicit-inverse",
+                     "training-race steps; Cholesky of the condensed Hessian",
+                     [n](benchmark::State& s) { Replay(s, n, MpcSolver::kUnconstrained, false); }});
+    cases.push_back({race + "/explicit-inverse", "",
+                     "training-race steps; our linearization + the dense build and U = -H^-1 f",
+                     [n](benchmark::State& s) { Replay(s, n, MpcSolver::kUnconstrained, true); }});
+    const std::string lane = base + "/lane-change";
+    cases.push_back(
+        {lane + "/constrained-cold", lane + "/explicit-inverse",
+         "one lane-change problem, ADMM from no warm start each time",
+         [n](benchmark::State& s) { LaneChange(s, n, MpcSolver::kConstrained, false); }});
+    cases.push_back(
+        {lane + "/explicit-inverse", "", "one lane-change problem; the dense build and U = -H^-1 f",
+         [n](benchmark::State& s) { LaneChange(s, n, MpcSolver::kUnconstrained, true); }});
   }
 }
 

@@ -52,29 +52,41 @@ AdmmSummary AdmmQpSolver::Solve(const DenseQp& qp, Eigen::VectorXd& x, Eigen::Ve
   }
   hessian_ = column_scale_.asDiagonal() * qp.hessian * column_scale_.asDiagonal();
   linear_ = column_scale_.cwiseProduct(qp.linear);
-  // C's non-zeros, column-scaled, each row then scaled to unit norm.
-  row_scale_.resize(m);
-  row_start_.assign(1, 0);
-  column_.clear();
-  value_.clear();
   for (Eigen::Index i = 0; i < m; ++i) {
     if (!(qp.lower[i] <= qp.upper[i])) {
       summary.message = "lower bound above upper bound in constraint row " + std::to_string(i);
       return summary;
     }
-    const std::size_t begin = value_.size();
+  }
+  // C's non-zeros in compressed rows. An MPC solves the same C (or one of the same pattern) step
+  // after step: the scan of the dense C for its pattern, the costliest part of the setup, runs
+  // only when C differs from the last solve's.
+  if (c_.rows() != m || c_.cols() != n || c_ != qp.constraints) {
+    c_ = qp.constraints;
+    row_start_.assign(1, 0);
+    column_.clear();
+    raw_value_.clear();
+    for (Eigen::Index i = 0; i < m; ++i) {
+      for (Eigen::Index j = 0; j < n; ++j) {
+        const double c = qp.constraints(i, j);
+        if (c == 0.0) continue;
+        column_.push_back(static_cast<int>(j));
+        raw_value_.push_back(c);
+      }
+      row_start_.push_back(static_cast<int>(raw_value_.size()));
+    }
+    value_.resize(raw_value_.size());
+  }
+  // Column-scaled, then each row to unit norm.
+  row_scale_.resize(m);
+  for (Eigen::Index i = 0; i < m; ++i) {
     double norm2 = 0.0;
-    for (Eigen::Index j = 0; j < n; ++j) {
-      const double c = qp.constraints(i, j);
-      if (c == 0.0) continue;
-      const double v = c * column_scale_[j];
-      column_.push_back(static_cast<int>(j));
-      value_.push_back(v);
-      norm2 += v * v;
+    for (int e = row_start_[i]; e < row_start_[i + 1]; ++e) {
+      value_[e] = raw_value_[e] * column_scale_[column_[e]];
+      norm2 += value_[e] * value_[e];
     }
     row_scale_[i] = norm2 > 0.0 ? 1.0 / std::sqrt(norm2) : 1.0;
-    for (std::size_t e = begin; e < value_.size(); ++e) value_[e] *= row_scale_[i];
-    row_start_.push_back(static_cast<int>(value_.size()));
+    for (int e = row_start_[i]; e < row_start_[i + 1]; ++e) value_[e] *= row_scale_[i];
   }
   lower_ = row_scale_.cwiseProduct(qp.lower);
   upper_ = row_scale_.cwiseProduct(qp.upper);
@@ -92,25 +104,23 @@ AdmmSummary AdmmQpSolver::Solve(const DenseQp& qp, Eigen::VectorXd& x, Eigen::Ve
   if (!(rho_ > 0.0)) rho_ = options_.rho;
   double rho = rho_;
   const double sigma = options_.sigma, alpha = options_.alpha;
-  // CᵀC does not depend on ρ: once per solve, however often ρ changes.
+  // CᵀC does not depend on ρ: once per solve, however often ρ changes. Only its lower triangle:
+  // the Cholesky reads nothing else (a row's columns are ascending, so b ≤ a is below the
+  // diagonal), and the MPC's cumulative speed rows make this the costliest loop of the setup.
   ctc_.setZero(n, n);
   for (Eigen::Index i = 0; i < m; ++i) {
     for (int a = row_start_[i]; a < row_start_[i + 1]; ++a) {
-      for (int b = row_start_[i]; b < row_start_[i + 1]; ++b) {
+      for (int b = row_start_[i]; b <= a; ++b) {
         ctc_(column_[a], column_[b]) += value_[a] * value_[b];
       }
     }
   }
   const auto factor = [&] {
-    kkt_ = hessian_ + rho * ctc_;
+    kkt_ = hessian_ + rho * ctc_;  // correct in its lower triangle, all that LLT reads
     kkt_.diagonal().array() += sigma;
     llt_.compute(kkt_);
     ++summary.factorizations;
-    if (llt_.info() != Eigen::Success) return false;
-    // The explicit inverse, once per factorization: each iteration's solve becomes one dense
-    // (vectorized) product instead of two latency-bound triangular solves — the inverse costs
-    // about what 15 iterations of solves would, and a solve runs 20 to 60.
-    return true;
+    return llt_.info() == Eigen::Success;
   };
   if (!factor()) {
     summary.message = "H + σI + ρCᵀC is not positive definite";
@@ -120,30 +130,38 @@ AdmmSummary AdmmQpSolver::Solve(const DenseQp& qp, Eigen::VectorXd& x, Eigen::Ve
   rhs_.resize(n);
   hx_.resize(n);
   cty_.resize(n);
-  z_tilde_.resize(m);
-  relaxed_.resize(m);
   cx_.resize(m);
   Eigen::VectorXd& x_tilde = x_tilde_;
-  Eigen::VectorXd& z_tilde = z_tilde_;
-  Eigen::VectorXd& relaxed = relaxed_;
   Eigen::VectorXd& rhs = rhs_;
   Eigen::VectorXd& cx = cx_;
   Eigen::VectorXd& hx = hx_;
   Eigen::VectorXd& cty = cty_;
+  const int* start = row_start_.data();
+  const int* column = column_.data();
+  const double* value = value_.data();
   summary.status = AdmmStatus::kMaxIterations;
   for (summary.iterations = 1; summary.iterations <= options_.max_iterations;
        ++summary.iterations) {
-    relaxed = rho * z - y;
+    // OSQP's iteration (Stellato et al. 2020, Algorithm 1), its vector steps fused into one pass
+    // over C's rows before the solve and one after:
+    //   (H + σI + ρCᵀC) x̃ = σx − f + Cᵀ(ρz − y),  z̃ = C x̃,
+    //   x ← αx̃ + (1−α)x,  z⁺ = Π(αz̃ + (1−α)z + y/ρ),  y ← y + ρ(αz̃ + (1−α)z − z⁺).
     rhs = sigma * x - linear_;
-    MultiplyTransposed(row_start_, column_, value_, relaxed, cty);
-    rhs += cty;
+    for (Eigen::Index i = 0; i < m; ++i) {
+      const double w = rho * z[i] - y[i];
+      for (int e = start[i]; e < start[i + 1]; ++e) rhs[column[e]] += value[e] * w;
+    }
     x_tilde = rhs;
     llt_.solveInPlace(x_tilde);
-    MultiplyRows(row_start_, column_, value_, x_tilde, z_tilde);
+    for (Eigen::Index i = 0; i < m; ++i) {
+      double z_tilde = 0.0;
+      for (int e = start[i]; e < start[i + 1]; ++e) z_tilde += value[e] * x_tilde[column[e]];
+      const double relaxed = alpha * z_tilde + (1.0 - alpha) * z[i];
+      const double projected = std::clamp(relaxed + y[i] / rho, lower_[i], upper_[i]);
+      y[i] += rho * (relaxed - projected);
+      z[i] = projected;
+    }
     x = alpha * x_tilde + (1.0 - alpha) * x;
-    relaxed = alpha * z_tilde + (1.0 - alpha) * z;
-    z = (relaxed + y / rho).cwiseMax(lower_).cwiseMin(upper_);
-    y += rho * (relaxed - z);
     if (summary.iterations % 5 == 0 || summary.iterations == options_.max_iterations) {
       // OSQP's stopping rule: absolute plus relative to the size of the terms.
       MultiplyRows(row_start_, column_, value_, x, cx);

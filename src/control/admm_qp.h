@@ -43,24 +43,28 @@ struct AdmmSummary {
 /// H + σI + ρ CᵀC per solve, then triangular solves and products with C only. C comes dense but
 /// is kept as compressed rows inside (the MPC's rows are bounds, differences and cumulative sums:
 /// under a tenth of C is non-zero), so CᵀC and the two products per iteration cost its non-zeros.
-/// Warm-startable: keep x, z, y between solves (shifted by one step for a receding horizon).
+/// Warm-startable: keep x, z, y between solves (moved on in time for a receding horizon).
 class AdmmQpSolver {
  public:
   explicit AdmmQpSolver(AdmmOptions options = {}) : options_(options) {}
   /// x (n), z (m, the constraint values) and y (m, multipliers) are the start and the result;
   /// resized and zeroed when their sizes do not match the problem.
   AdmmSummary Solve(const DenseQp& qp, Eigen::VectorXd& x, Eigen::VectorXd& z, Eigen::VectorXd& y);
+  /// The next solve starts from options.rho again (the penalty is otherwise kept between solves).
+  void ResetPenalty() { rho_ = 0.0; }
 
  private:
   AdmmOptions options_;
   double rho_ = 0.0;
   // Work buffers, kept so that a solve allocates nothing after the first of its size.
   Eigen::MatrixXd hessian_, ctc_, kkt_;
-  // The scaled C in compressed sparse rows: row i is entries [row_start_[i], row_start_[i + 1]).
+  // C in compressed sparse rows: row i is entries [row_start_[i], row_start_[i + 1]); the
+  // pattern and raw values are those of c_, the last C solved; value_ holds them scaled.
+  Eigen::MatrixXd c_;
   std::vector<int> row_start_, column_;
-  std::vector<double> value_;
+  std::vector<double> raw_value_, value_;
   Eigen::VectorXd column_scale_, row_scale_, linear_, lower_, upper_;
-  Eigen::VectorXd x_tilde_, z_tilde_, relaxed_, rhs_, cx_, hx_, cty_;
+  Eigen::VectorXd x_tilde_, rhs_, cx_, hx_, cty_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
 };
 

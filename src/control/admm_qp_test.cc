@@ -74,6 +74,27 @@ TEST(AdmmQpTest, AWarmStartFromTheSolutionStopsAtOnce) {
   EXPECT_LT(warm.iterations, cold.iterations);
 }
 
+TEST(AdmmQpTest, OneSolverFollowsAChangedConstraintMatrix) {
+  // The solver keeps C's sparsity from one solve to the next; a different C must be read anew.
+  DenseQp qp;
+  qp.hessian = Eigen::Matrix2d::Identity();
+  qp.linear = Eigen::Vector2d(-4.0, -4.0);
+  qp.constraints = Eigen::Matrix2d::Identity();
+  qp.lower = Eigen::Vector2d(-1.0, -1.0);
+  qp.upper = Eigen::Vector2d(1.0, 1.0);
+  AdmmQpSolver solver({.max_iterations = 5000, .tolerance = 1e-8});
+  Eigen::VectorXd x, z, y;
+  ASSERT_EQ(solver.Solve(qp, x, z, y).status, AdmmStatus::kSolved);
+  EXPECT_NEAR(x[0], 1.0, 1e-5);
+  EXPECT_NEAR(x[1], 1.0, 1e-5);
+  // Now x0 + x1 ≤ 1 and x1 ≥ −1: the optimum is (0.5, 0.5).
+  qp.constraints << 1.0, 1.0, 0.0, 1.0;
+  x.resize(0);
+  ASSERT_EQ(solver.Solve(qp, x, z, y).status, AdmmStatus::kSolved);
+  EXPECT_NEAR(x[0], 0.5, 1e-5);
+  EXPECT_NEAR(x[1], 0.5, 1e-5);
+}
+
 TEST(AdmmQpTest, RejectsInconsistentProblems) {
   DenseQp qp;
   qp.hessian = Eigen::Matrix2d::Identity();

@@ -14,14 +14,21 @@ double Seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_cloc
   return std::chrono::duration<double>(b - a).count();
 }
 
-// Shifts a receding-horizon vector made of `groups` blocks of `count` entries of `width` each by
-// one entry (the last one repeated).
-void ShiftWarmStart(Eigen::VectorXd& v, int groups, int count, int width) {
-  for (int g = 0; g < groups; ++g) {
-    const int base = g * count * width;
-    for (int k = 0; k + 1 < count; ++k) {
-      for (int w = 0; w < width; ++w) v[base + k * width + w] = v[base + (k + 1) * width + w];
+// Moves a receding-horizon vector made of `groups` blocks of `count` entries of `width` each on by
+// `steps` steps (≥ 0, fractional: linear interpolation between neighbours; the last entry is held).
+void ShiftWarmStart(Eigen::VectorXd& v, int groups, int count, int width, double steps) {
+  while (steps > 0.0) {
+    const double fraction = std::min(steps, 1.0);
+    for (int g = 0; g < groups; ++g) {
+      const int base = g * count * width;
+      for (int k = 0; k + 1 < count; ++k) {
+        for (int w = 0; w < width; ++w) {
+          double& here = v[base + k * width + w];
+          here += fraction * (v[base + (k + 1) * width + w] - here);
+        }
+      }
     }
+    steps -= fraction;
   }
 }
 
@@ -79,6 +86,16 @@ MpcController::MpcController(const MpcParams& params) : params_(params), admm_(p
   qp_.constraints = Eigen::MatrixXd::Zero(4 * n, 2 * n);
   qp_.lower = Eigen::VectorXd::Zero(4 * n);
   qp_.upper = Eigen::VectorXd::Zero(4 * n);
+}
+
+void MpcController::Reset() {
+  x_.resize(0);
+  z_.resize(0);
+  y_.resize(0);
+  understeer_ = 0.0;
+  last_acceleration_ = 0.0;
+  last_stamp_ = 0.0;
+  admm_.ResetPenalty();
 }
 
 bool MpcController::SampleReference(const msgs::Odometry& odom, const msgs::Trajectory& traj) {
@@ -309,14 +326,19 @@ MpcResult MpcController::Control(const msgs::Odometry& odometry, const msgs::Tra
     llt_.solveInPlace(u);
     u = -u;
   } else {
-    // Receding horizon: the last solution moved on by one step. (Reusing it unshifted — the
-    // controller runs at 50 Hz, 0.2 of a step — stopped ADMM after ~5 iterations at a solution
-    // accurate to its tolerance but worse to drive with: the race took 114 s instead of 103.)
+    // Receding horizon: the last solution moved on by the time since it was computed, in steps of
+    // dt (the controller runs at 50 Hz, a fifth of a 0.1 s step). A whole-step shift at every call
+    // ran 29 ADMM iterations per step in the training race, this 20 (race 102.63 s, was 103.04).
+    // Reusing it unshifted stopped ADMM after ~5 iterations at a solution accurate to its
+    // tolerance but stale to drive with: the race took 114 s.
     if (x_.size() == 2 * n) {
-      ShiftWarmStart(x_, 1, n, 2);
-      ShiftWarmStart(z_, 4, n, 1);
-      ShiftWarmStart(y_, 4, n, 1);
+      const double steps =
+          std::clamp((odometry.stamp - last_stamp_) / params_.dt, 0.0, static_cast<double>(n));
+      ShiftWarmStart(x_, 1, n, 2, steps);
+      ShiftWarmStart(z_, 4, n, 1, steps);
+      ShiftWarmStart(y_, 4, n, 1, steps);
     }
+    last_stamp_ = odometry.stamp;
     const AdmmSummary summary = admm_.Solve(qp_, x_, z_, y_);
     result.qp_iterations = summary.iterations;
     if (summary.status == AdmmStatus::kInvalidInput) {

@@ -95,6 +95,9 @@ class MpcController {
   /// `last_steering` is the steering commanded last (the start of the rate constraint).
   MpcResult Control(const msgs::Odometry& odometry, const msgs::Trajectory& trajectory,
                     double last_steering);
+  /// Forgets the warm start, the understeer estimate and the last command: the next call starts
+  /// cold, as after construction (a restart, a jump of the car).
+  void Reset();
   const MpcParams& params() const { return params_; }
   double understeer() const { return understeer_; }
   /// The last call's reference x̄_0 .. x̄_N.
@@ -133,6 +136,7 @@ class MpcController {
   double last_steering_ = 0.0;
   double understeer_ = 0.0;
   double last_acceleration_ = 0.0;
+  double last_stamp_ = 0.0;    // of the last solve, for the warm start's shift
   Eigen::MatrixXd su_;         // 4N × 2N prediction of the inputs (lower block-triangular)
   Eigen::VectorXd free_;       // 4N, the free response
   Eigen::VectorXd x_, z_, y_;  // warm start

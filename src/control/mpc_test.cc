@@ -134,7 +134,9 @@ TEST(MpcTest, ClosedLoopOnTheModelConvergesToAnArc) {
         circle.points.push_back(
             {radius * std::sin(a), radius - radius * std::cos(a), a, kappa, 40.0, 0.0});
       }
-      const MpcResult r = mpc.Control(At(s.x, s.y, s.yaw, s.speed), circle, u.steering);
+      msgs::Odometry odometry = At(s.x, s.y, s.yaw, s.speed);
+      odometry.stamp = 0.01 * step;  // the warm start moves on by the time since the last call
+      const MpcResult r = mpc.Control(odometry, circle, u.steering);
       ASSERT_NE(r.status, MpcStatus::kBadReference) << r.message;
       u = {r.command.acceleration, r.command.steering_angle};
     }
@@ -145,6 +147,20 @@ TEST(MpcTest, ClosedLoopOnTheModelConvergesToAnArc) {
   (void)n;
   EXPECT_LT(std::abs(lateral_error), 0.1);
   EXPECT_NEAR(s.speed, 40.0, 0.5);
+}
+
+TEST(MpcTest, ResetStartsOverAsAFreshController) {
+  MpcController used(MpcParams{});
+  used.Control(At(0, -3.0, 0.1, 30.0), Arc(1.0 / 150.0, 45.0), 0.02);
+  used.Control(At(1.0, -2.5, 0.08, 31.0), Arc(1.0 / 150.0, 45.0), 0.02);
+  used.Reset();
+  MpcController fresh(MpcParams{});
+  const msgs::Odometry ego = At(0.5, -1.5, -0.05, 40.0);
+  const MpcResult a = used.Control(ego, Arc(1.0 / 250.0, 42.0), 0.01);
+  const MpcResult b = fresh.Control(ego, Arc(1.0 / 250.0, 42.0), 0.01);
+  EXPECT_EQ(a.qp_iterations, b.qp_iterations);
+  EXPECT_EQ(a.command.acceleration, b.command.acceleration);
+  EXPECT_EQ(a.command.steering_angle, b.command.steering_angle);
 }
 
 TEST(MpcTest, GripLimitsStopAccelerationInACornerAtTheLimit) {
