@@ -162,6 +162,24 @@ else bad "two races of the same scenario differ"; fi
 if grep -q '"hasFinished": 1' "$tmp/race1.json" && grep -q '"contacts": 0' "$tmp/race1.json"; then ok
 else bad "the training race did not finish without contact: $(head -12 "$tmp/race1.json")"; fi
 if "$bin" race --no-npcs --controller pure-pursuit | grep -q "^free lap"; then ok; else bad "race --no-npcs"; fi
+# The free-lap cache: the second race reads the free lap the first stored, and scores the same.
+if "$bin" race --free-lap-cache "$tmp/flc" --json >"$tmp/flc1.json" &&
+   "$bin" race --free-lap-cache "$tmp/flc" --json >"$tmp/flc2.json"; then ok; else bad "race --free-lap-cache"; fi
+if grep -q '"freeLapCached": false' "$tmp/flc1.json" && grep -q '"freeLapCached": true' "$tmp/flc2.json" &&
+   [ "$(ls "$tmp/flc" | wc -l)" -eq 1 ]; then ok; else bad "free-lap cache not used: $(ls "$tmp/flc")"; fi
+if diff <(grep -v -E "$clock|freeLapCached" "$tmp/race1.json") <(grep -v -E "$clock|freeLapCached" "$tmp/flc2.json") >/dev/null; then ok
+else bad "a race with a cached free lap differs from one that ran it"; fi
+# A generated scenario has the training start and other NPCs: the same entry.
+"$bin" scenario generate --seed 3 --out "$tmp/g3.yaml" >/dev/null 2>&1
+if "$bin" race --scenario "$tmp/g3.yaml" --free-lap-cache "$tmp/flc" --json | grep -q '"freeLapCached": true'; then ok
+else bad "a generated scenario (same start, other NPCs) did not share the cached free lap"; fi
+if "$bin" race --free-lap-cache "$tmp/flc" --grip-scale 0.75 --json | grep -q '"freeLapCached": false'; then ok
+else bad "other race options reused a cached free lap"; fi
+for f in "$tmp/flc"/*.json; do echo "not json" >"$f"; done
+expect_error "not a free-lap cache entry (not JSON); delete it" race --free-lap-cache "$tmp/flc"
+touch "$tmp/flc-file"
+expect_error "--free-lap-cache $tmp/flc-file: cannot create the directory" race --free-lap-cache "$tmp/flc-file"
+
 if "$bin" race --scenario blind-zone --json | grep -q '"npcs": 2'; then ok; else bad "race blind-zone"; fi
 if "$bin" race --help | grep -q -- "--perception-latency"; then ok; else bad "race --help"; fi
 expect_error "--perception-latency 'soon': expected seconds >= 0 or 'measured'" race --perception-latency soon

@@ -24,6 +24,13 @@ if "$bin" sweep --generate 2 --seed 1 --strategy paper,lanes --jobs 2 --db "$tmp
 if [ "$(rows "$tmp/a.sqlite")" = 4 ]; then ok; else bad "4 rows expected, got $(rows "$tmp/a.sqlite")"; fi
 if [ "$(sqlite3 "$tmp/a.sqlite" "SELECT COUNT(DISTINCT strategy) || ' ' || COUNT(DISTINCT scenario_hash) || ' ' || MIN(seed) || ' ' || MAX(seed) || ' ' || SUM(has_finished) FROM races")" = "2 2 1 2 4" ]; then ok; else bad "row contents"; fi
 if sqlite3 "$tmp/a.sqlite" "SELECT version, params_hash, time, free_lap_time, wall_time FROM races" | grep -q '^slipstream 0\.'; then ok; else bad "version column"; fi
+# The free laps: one per strategy (the generated scenarios share the start), kept beside the db,
+# and the same as when every race runs its own.
+if [ "$(ls "$tmp/a.sqlite.free-laps" | wc -l)" = 2 ]; then ok; else bad "free-lap cache: $(ls "$tmp/a.sqlite.free-laps")"; fi
+"$bin" sweep --generate 2 --seed 1 --strategy paper,lanes --jobs 2 --db "$tmp/nc.sqlite" --no-free-lap-cache >/dev/null 2>&1
+if [ ! -e "$tmp/nc.sqlite.free-laps" ] && diff <(sqlite3 "$tmp/a.sqlite" "SELECT key, time, free_lap_time FROM races ORDER BY key") \
+     <(sqlite3 "$tmp/nc.sqlite" "SELECT key, time, free_lap_time FROM races ORDER BY key") >/dev/null; then ok
+else bad "--no-free-lap-cache gave other rows"; fi
 # Rerun: nothing left to do.
 "$bin" sweep --generate 2 --seed 1 --strategy paper,lanes --jobs 2 --db "$tmp/a.sqlite" >"$tmp/a2.out" 2>&1
 if grep -q "4 already done, 0 claimed by another sweep, 0 run now" "$tmp/a2.out" && [ "$(rows "$tmp/a.sqlite")" = 4 ]; then ok; else bad "rerun: $(cat "$tmp/a2.out")"; fi

@@ -2,20 +2,26 @@
 // publisher → MPC) racing a scenario in the simulator, with the free lap of the same car and stack
 // alone for comparison.
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "cli/commands.h"
 #include "cli/race_recorder.h"
 #include "cli/score_json.h"
 #include "common/input_error.h"
+#include "common/text_file.h"
+#include "io/results_db.h"
 #include "io/scenario_yaml.h"
 #include "io/vehicle_limits.h"
 #include "sim/lidar.h"
@@ -88,6 +94,7 @@ struct RaceState {
   double speed_scale = 1.0;
   double grip_scale = 0.8;
   bool no_npcs = false;
+  std::string free_lap_cache;
   bool json = false;
   bool check = false;
   std::string trace;
@@ -163,6 +170,109 @@ RaceRun RunOnce(const LoadedScenario& loaded, const Scenario& scenario, const St
   return run;
 }
 
+// The free lap (the same car and stack alone from the same start) depends on the track, the ego's
+// start, the car, the simulation settings, the stack's options and this build, not on the NPCs:
+// races that share those — a sweep's generated scenarios all do — can share one. The key hashes
+// all of them: the scenario as written without its name and NPCs, the content of each file it
+// names (built-in data is part of the build), the race options and the version. The seed only
+// where it can matter: it draws the odometry noise and the LiDAR's range noise and dropout.
+std::string FreeLapKey(const LoadedScenario& loaded, const RaceState& state) {
+  ScenarioSpec spec = loaded.spec;
+  spec.name.clear();
+  spec.npcs.clear();
+  const LidarConfig lidar = LidarPreset(state.lidar);
+  const OdometryNoise& noise = spec.odometry_noise;
+  const bool noisy = noise.position > 0.0 || noise.yaw > 0.0 || noise.speed > 0.0 ||
+                     lidar.range_noise > 0.0 || lidar.dropout > 0.0;
+  if (!noisy) spec.seed = 0;
+  // The version names the commit the build was configured at, not uncommitted changes or a rebuild
+  // since: the executable's size and modification time stand for the build itself.
+  std::string text = std::string(SLIPSTREAM_VERSION) + "\n";
+  try {
+    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe");
+    text += fmt::format("{} {} {}\n", exe.string(), std::filesystem::file_size(exe),
+                        std::filesystem::last_write_time(exe).time_since_epoch().count());
+  } catch (const std::filesystem::filesystem_error& e) {
+    throw InputError(fmt::format("--free-lap-cache: cannot identify this build: {}", e.what()));
+  }
+  text += FormatScenarioYaml(spec) + "\n";
+  const auto builtin = BuiltinScenarioNames();
+  if (std::find(builtin.begin(), builtin.end(), state.scenario) == builtin.end()) {
+    const std::filesystem::path dir = std::filesystem::path(state.scenario).parent_path();
+    for (const std::string& ref : {spec.map, spec.track, spec.vehicle}) {
+      if (ref.empty() || ref.starts_with("builtin:")) continue;
+      const std::filesystem::path path =
+          std::filesystem::path(ref).is_absolute() ? std::filesystem::path(ref) : dir / ref;
+      text += ref + " " + StableHash(ReadTextFile(path.string())) + "\n";
+    }
+  }
+  text += fmt::format(
+      "strategy={} controller={} solver={} weights={} lidar={} latency={} pause_scans={} "
+      "optimized_gate={:.17g} speed_scale={:.17g} grip_scale={:.17g}\n",
+      state.strategy, state.controller, state.solver, state.weights, state.lidar, state.latency,
+      state.pause_scans, state.optimized_gate, state.speed_scale, state.grip_scale);
+  return StableHash(text);
+}
+
+// A cache entry: {"key", "version", "freeLapTime", "hasFinished", "simTime"}. Read strictly: a file
+// that is not one is an error naming it, not a silent re-run.
+std::optional<RaceRun> ReadFreeLap(const std::filesystem::path& path, const std::string& key) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return std::nullopt;
+  const std::string text = ReadTextFile(path.string());
+  const auto fail = [&](const std::string& why) {
+    return InputError(
+        fmt::format("{}: not a free-lap cache entry ({}); delete it", path.string(), why));
+  };
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception&) {
+    throw fail("not JSON");
+  }
+  if (!j.is_object() || !j.contains("key") || !j["key"].is_string() || j["key"] != key) {
+    throw fail("its key does not match its name");
+  }
+  for (const char* field : {"freeLapTime", "simTime"}) {
+    if (!j.contains(field) || !j[field].is_number() || !std::isfinite(j[field].get<double>()) ||
+        j[field].get<double>() < 0.0) {
+      throw fail(fmt::format("{} must be a number >= 0", field));
+    }
+  }
+  if (!j.contains("hasFinished") || !j["hasFinished"].is_boolean()) {
+    throw fail("hasFinished must be true or false");
+  }
+  RaceRun run;
+  run.result.score.time = j["freeLapTime"].get<double>();
+  run.result.score.has_finished = j["hasFinished"].get<bool>();
+  run.result.sim_time = j["simTime"].get<double>();
+  return run;
+}
+
+// Written to a temporary file and renamed: parallel races of a sweep may write the same entry, and
+// a reader never sees half of one.
+void WriteFreeLap(const std::filesystem::path& path, const std::string& key, const RaceRun& run) {
+  const nlohmann::ordered_json j = {{"key", key},
+                                    {"version", SLIPSTREAM_VERSION},
+                                    {"freeLapTime", run.result.score.time},
+                                    {"hasFinished", run.result.score.has_finished},
+                                    {"simTime", run.result.sim_time}};
+  const std::filesystem::path tmp =
+      path.string() + fmt::format(".tmp{}", static_cast<long>(::getpid()));
+  {
+    std::ofstream out(tmp);
+    out << j.dump(2) << "\n";
+    if (!out)
+      throw InputError(fmt::format("{}: cannot write the free-lap cache entry", tmp.string()));
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    throw InputError(
+        fmt::format("{}: cannot write the free-lap cache entry: {}", path.string(), ec.message()));
+  }
+}
+
 nlohmann::ordered_json LatencyJson(const Latency& l) {
   return {{"mean", l.mean}, {"p99", l.p99}, {"max", l.max}, {"samples", l.samples}};
 }
@@ -221,8 +331,30 @@ int Run(const RaceState& state) {
   g_stop_requested.store(false);
   std::signal(SIGINT, RequestStop);
   std::signal(SIGTERM, RequestStop);
-  const RaceRun free_lap =
-      RunOnce(loaded, alone, lanes, params, state.lidar, state.no_npcs ? recorder.get() : nullptr);
+  // The cache holds repeatable free laps only: not with --no-npcs (the free lap is the run, with
+  // its logs) and not with a measured perception latency.
+  const bool cacheable =
+      !state.free_lap_cache.empty() && !state.no_npcs && state.latency != "measured";
+  std::filesystem::path cache_path;
+  std::string cache_key;
+  std::optional<RaceRun> cached;
+  if (cacheable) {
+    std::error_code ec;
+    std::filesystem::create_directories(state.free_lap_cache, ec);
+    if (ec || !std::filesystem::is_directory(state.free_lap_cache)) {
+      throw InputError(fmt::format("--free-lap-cache {}: cannot create the directory: {}",
+                                   state.free_lap_cache, ec ? ec.message() : "not a directory"));
+    }
+    cache_key = FreeLapKey(loaded, state);
+    cache_path = std::filesystem::path(state.free_lap_cache) / (cache_key + ".json");
+    cached = ReadFreeLap(cache_path, cache_key);
+  }
+  const RaceRun free_lap = cached ? *cached
+                                  : RunOnce(loaded, alone, lanes, params, state.lidar,
+                                            state.no_npcs ? recorder.get() : nullptr);
+  if (cacheable && !cached && !free_lap.result.interrupted) {
+    WriteFreeLap(cache_path, cache_key, free_lap);
+  }
   const RaceRun race =
       state.no_npcs || free_lap.result.interrupted
           ? free_lap
@@ -236,6 +368,7 @@ int Run(const RaceState& state) {
   nlohmann::ordered_json j = ScoreJson(score);
   j["freeLapTime"] = free_lap.result.score.has_finished ? free_time : 0.0;
   j["timeOverFreeLap"] = free_lap.result.score.has_finished ? score.time / free_time : 0.0;
+  if (cacheable) j["freeLapCached"] = cached.has_value();
   j["scenario"] = loaded.scenario.name;
   j["strategy"] = state.strategy;
   j["controller"] = state.controller;
@@ -280,8 +413,8 @@ int Run(const RaceState& state) {
              state.controller, state.lidar, state.no_npcs ? ", no NPCs" : "");
   PrintScoreTable(score);
   if (free_lap.result.score.has_finished) {
-    fmt::print("free lap     {:.4f} s (the same car and stack alone); race / free lap = {:.4f}\n",
-               free_time, score.time / free_time);
+    fmt::print("free lap     {:.4f} s (the same car and stack alone{}); race / free lap = {:.4f}\n",
+               free_time, cached ? ", from the cache" : "", score.time / free_time);
   } else {
     fmt::print("free lap     did not finish\n");
   }
@@ -296,9 +429,11 @@ int Run(const RaceState& state) {
              state.controller == "mpc" ? fmt::format(", {:.1f} QP iterations, {} not converged",
                                                      race.mean_qp_iterations, race.qp_not_converged)
                                        : "");
-  fmt::print("wall         {:.2f} s for {:.1f} s simulated (race and free lap)\n",
-             j["wallTime"].get<double>(),
-             race.result.sim_time + (state.no_npcs ? 0.0 : free_lap.result.sim_time));
+  fmt::print("wall         {:.2f} s for {:.1f} s simulated ({})\n", j["wallTime"].get<double>(),
+             race.result.sim_time + (state.no_npcs || cached ? 0.0 : free_lap.result.sim_time),
+             state.no_npcs ? "the free lap"
+             : cached      ? "the race; the free lap from the cache"
+                           : "race and free lap");
   if (recorder) {
     for (const auto& [kind, path, bytes] : recorder->written()) {
       fmt::print("{:<12} {} ({:.1f} MB)\n", kind, path, 1e-6 * static_cast<double>(bytes));
@@ -351,6 +486,10 @@ Command AddRaceCommand(CLI::App& app) {
                   "planned speed = this x each line's speed profile (default 1)")
       ->check(CLI::Range(0.3, 1.2));
   cmd->add_flag("--no-npcs", state->no_npcs, "the free lap alone");
+  cmd->add_option("--free-lap-cache", state->free_lap_cache,
+                  "directory of free laps already run (created): the free lap is read from it when "
+                  "this track, start, car, options and build have one, else run and stored (sweep "
+                  "uses <db>.free-laps); not used with --no-npcs or a measured latency");
   cmd->add_option("--out", state->out_dir,
                   "write everything into this directory (created): race.mcap, report.html, "
                   "ego.csv, scans.csv");

@@ -58,6 +58,7 @@ struct SweepState {
   std::vector<std::string> sets;
   int jobs = 0;
   std::string db;
+  bool no_free_lap_cache = false;
   bool report_json = false;
 };
 
@@ -196,6 +197,12 @@ std::vector<Job> Jobs(const SweepState& state, const std::vector<ScenarioJob>& s
         job.key = StableHash(scenario.hash + "|" + strategy + "|" + params + "|" + Version());
         job.args = {"race", "--scenario", scenario.path, "--strategy", strategy};
         job.args.insert(job.args.end(), args.begin(), args.end());
+        // Races that share a track, start, car and stack share their free lap (race computes
+        // the key): the generated scenarios differ in their NPCs only, so a sweep runs the free
+        // lap once per strategy and set instead of once per race.
+        if (!state.no_free_lap_cache) {
+          job.args.insert(job.args.end(), {"--free-lap-cache", state.db + ".free-laps"});
+        }
         job.args.push_back("--json");
         jobs.push_back(std::move(job));
       }
@@ -709,6 +716,9 @@ Command AddSweepCommand(CLI::App& app) {
   cmd->add_option("--jobs", state->jobs, "races at once (default: the number of cores)")
       ->check(CLI::Range(1, 256));
   cmd->add_option("--db", state->db, "the SQLite results database (created)");
+  cmd->add_flag("--no-free-lap-cache", state->no_free_lap_cache,
+                "run every race's free lap (by default races sharing a track, start, car and "
+                "stack share one, kept in DB.free-laps/)");
   CLI::App* report = cmd->add_subcommand(
       "report",
       "Per strategy/parameter set: finish and contact rates, contacts, time / free "
