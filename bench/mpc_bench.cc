@@ -5,6 +5,7 @@
 //   the optimized line, turn 1), replayed in order through one controller, so that each solve is
 //   warm-started from the last as in the race (at the wrap-around one solve starts from a stale
 //   warm start);
+//   (constrained-dynamic: the same steps through the dynamic bicycle model);
 // - lane-change: one problem (the AV-21 at 40 m/s, 1.5 m off a 250 m arc, 0.05 rad of heading
 //   error) solved cold each time — no warm start, the worst case of the constrained solver.
 #include <cmath>
@@ -73,6 +74,7 @@ const RaceProblems& Race() {
     params.mpc.max_steering_rate = vehicle.max_steering_rate;
     params.mpc.max_speed = vehicle.max_speed;
     params.mpc.limits = SpeedProfileParamsOf(vehicle);
+    params.mpc.dynamic = DynamicBicycleParamsOf(vehicle);
     const StackLanes lanes =
         BuildStackLanes(loaded.track, SpeedProfileParamsOf(vehicle), vehicle.width, params);
     Agent agent(loaded.track, lanes, params);
@@ -92,11 +94,13 @@ const RaceProblems& Race() {
   return *race;
 }
 
-void Replay(benchmark::State& state, int horizon, MpcSolver solver, bool explicit_inverse) {
+void Replay(benchmark::State& state, int horizon, MpcSolver solver, bool explicit_inverse,
+            MpcModel model = MpcModel::kKinematic) {
   const RaceProblems& race = Race();
   MpcParams params = race.mpc;
   params.horizon = horizon;
   params.solver = solver;
+  params.vehicle_model = model;
   MpcController mpc(params);
   double build = 0.0, solve = 0.0, iterations = 0.0;
   long long n = 0;
@@ -170,6 +174,11 @@ void RegisterMpcBenchmarks(std::vector<BenchmarkCase>& cases) {
                      "training-race steps in order; box on a, steering, steering rate and speed; "
                      "ADMM warm-started from the last step (target N=30: <= 100 us)",
                      [n](benchmark::State& s) { Replay(s, n, MpcSolver::kConstrained, false); }});
+    cases.push_back({race + "/constrained-dynamic", race + "/explicit-inverse",
+                     "training-race steps; the dynamic bicycle (6 states) instead of the kinematic",
+                     [n](benchmark::State& s) {
+                       Replay(s, n, MpcSolver::kConstrained, false, MpcModel::kDynamic);
+                     }});
     cases.push_back({race + "/unconstrained", race + "/explicit-inverse",
                      "training-race steps; Cholesky of the condensed Hessian",
                      [n](benchmark::State& s) { Replay(s, n, MpcSolver::kUnconstrained, false); }});

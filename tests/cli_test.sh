@@ -184,6 +184,8 @@ if "$bin" race --scenario blind-zone --json | grep -q '"npcs": 2'; then ok; else
 if "$bin" race --help | grep -q -- "--perception-latency"; then ok; else bad "race --help"; fi
 expect_error "--perception-latency 'soon': expected seconds >= 0 or 'measured'" race --perception-latency soon
 expect_error "--controller: lqr not in" race --controller lqr
+expect_error "--mpc-model: lateral not in" race --mpc-model lateral
+if "$bin" race --mpc-model dynamic --no-npcs --json | grep -q '"hasFinished": 1'; then ok; else bad "race --mpc-model dynamic"; fi
 expect_error "scenario 'nope': not a built-in scenario" race --scenario nope
 
 echo "$passed passed, $failed failed"

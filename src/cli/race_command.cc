@@ -89,6 +89,7 @@ struct RaceState {
   std::string latency = "0.02";
   std::string solver = "constrained";
   std::string weights = "paper";
+  std::string mpc_model = "kinematic";
   int pause_scans = 10;
   double optimized_gate = 25.0;
   double speed_scale = 1.0;
@@ -207,10 +208,10 @@ std::string FreeLapKey(const LoadedScenario& loaded, const RaceState& state) {
     }
   }
   text += fmt::format(
-      "strategy={} controller={} solver={} weights={} lidar={} latency={} pause_scans={} "
+      "strategy={} controller={} solver={} weights={} model={} lidar={} latency={} pause_scans={} "
       "optimized_gate={:.17g} speed_scale={:.17g} grip_scale={:.17g}\n",
-      state.strategy, state.controller, state.solver, state.weights, state.lidar, state.latency,
-      state.pause_scans, state.optimized_gate, state.speed_scale, state.grip_scale);
+      state.strategy, state.controller, state.solver, state.weights, state.mpc_model, state.lidar,
+      state.latency, state.pause_scans, state.optimized_gate, state.speed_scale, state.grip_scale);
   return StableHash(text);
 }
 
@@ -291,6 +292,9 @@ int Run(const RaceState& state) {
   params.mpc.max_steering_rate = vehicle.max_steering_rate;
   params.mpc.max_speed = vehicle.max_speed;
   params.mpc.limits = SpeedProfileParamsOf(vehicle);
+  params.mpc.vehicle_model =
+      state.mpc_model == "dynamic" ? MpcModel::kDynamic : MpcModel::kKinematic;
+  params.mpc.dynamic = DynamicBicycleParamsOf(vehicle);
   params.pure_pursuit.wheelbase = vehicle.Wheelbase();
   params.pure_pursuit.max_steering = vehicle.max_steering_angle;
   params.selector.pause_scans = state.pause_scans;
@@ -466,6 +470,10 @@ Command AddRaceCommand(CLI::App& app) {
   cmd->add_option("--mpc-weights", state->weights,
                   "paper (position, heading -25 %, speed x20; default) or baseline")
       ->check(CLI::IsMember({"paper", "baseline"}));
+  cmd->add_option("--mpc-model", state->mpc_model,
+                  "kinematic (default; Autoware.Auto's) or dynamic (linear-tire bicycle with side "
+                  "slip and yaw rate, from 10 m/s)")
+      ->check(CLI::IsMember({"kinematic", "dynamic"}));
   cmd->add_option("--lidar", state->lidar, "LiDAR preset (default competition)")
       ->check(CLI::IsMember(LidarPresetNames()));
   cmd->add_option("--perception-latency", state->latency,

@@ -40,9 +40,9 @@ namespace slipstream::cli {
 namespace {
 
 // The race options a parameter set may change (`--set key=value` becomes `--key value`).
-const std::set<std::string> kSettable = {"perception-latency", "pause-scans", "optimized-gate",
-                                         "grip-scale",         "speed-scale", "controller",
-                                         "mpc-solver",         "mpc-weights", "lidar"};
+const std::set<std::string> kSettable = {
+    "perception-latency", "pause-scans", "optimized-gate", "grip-scale",  "speed-scale",
+    "controller",         "mpc-model",   "mpc-solver",     "mpc-weights", "lidar"};
 
 std::atomic<bool> g_stop{false};
 extern "C" void OnStopSignal(int signal_number) {
@@ -708,11 +708,12 @@ Command AddSweepCommand(CLI::App& app) {
                   "race every .yaml scenario file in this directory instead");
   cmd->add_option("--strategy", state->strategies,
                   "comma-separated strategies (paper, lanes; default paper)");
-  cmd->add_option("--set", state->sets,
-                  "a parameter set: comma-separated key=value race options (perception-latency, "
-                  "pause-scans, optimized-gate, grip-scale, speed-scale, controller, mpc-solver, "
-                  "mpc-weights, lidar), e.g. --set grip-scale=0.87,pause-scans=20; repeat for "
-                  "several sets; none: the defaults");
+  cmd->add_option(
+      "--set", state->sets,
+      "a parameter set: comma-separated key=value race options (perception-latency, "
+      "pause-scans, optimized-gate, grip-scale, speed-scale, controller, mpc-solver, "
+      "mpc-weights, mpc-model, lidar), e.g. --set grip-scale=0.87,pause-scans=20; repeat for "
+      "several sets; none: the defaults");
   cmd->add_option("--jobs", state->jobs, "races at once (default: the number of cores)")
       ->check(CLI::Range(1, 256));
   cmd->add_option("--db", state->db, "the SQLite results database (created)");

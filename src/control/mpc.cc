@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "control/dynamic_bicycle.h"
 #include "geometry/angles.h"
 
 namespace slipstream {
@@ -50,7 +51,7 @@ std::string Validate(const MpcParams& p) {
   if (!(p.dt > 0.0 && p.dt <= 1.0)) return "dt: must be in (0, 1] s";
   const MpcWeights& w = p.weights;
   for (const double v : {w.lateral, w.longitudinal, w.heading, w.speed, w.acceleration, w.steering,
-                         w.steering_rate}) {
+                         w.steering_rate, w.lateral_velocity, w.yaw_rate}) {
     if (!(v >= 0.0) || !std::isfinite(v)) return "weights: every weight must be a number >= 0";
   }
   if (!(w.acceleration > 0.0 && w.steering > 0.0)) {
@@ -65,6 +66,19 @@ std::string Validate(const MpcParams& p) {
   if (!(p.max_speed > 0.0)) return "max_speed: must be > 0";
   if (!(p.lateral_correction_accel >= 0.0)) return "lateral_correction_accel: must be >= 0";
   if (!(p.input_delay >= 0.0 && p.input_delay <= 1.0)) return "input_delay: must be in [0, 1] s";
+  const DynamicBicycleParams& d = p.dynamic;
+  for (const auto& [name, value] :
+       {std::pair{"dynamic.mass", d.mass}, std::pair{"dynamic.yaw_inertia", d.yaw_inertia},
+        std::pair{"dynamic.cg_to_front_axle", d.cg_to_front_axle},
+        std::pair{"dynamic.cg_to_rear_axle", d.cg_to_rear_axle},
+        std::pair{"dynamic.front_stiffness_per_load", d.front_stiffness_per_load},
+        std::pair{"dynamic.rear_stiffness_per_load", d.rear_stiffness_per_load},
+        std::pair{"dynamic.min_speed", d.min_speed}}) {
+    if (!(value > 0.0) || !std::isfinite(value)) return std::string(name) + ": must be > 0";
+  }
+  if (!(d.downforce_front >= 0.0 && d.downforce_rear >= 0.0)) {
+    return "dynamic.downforce_front/downforce_rear: must be >= 0";
+  }
   return {};
 }
 
@@ -74,13 +88,9 @@ MpcController::MpcController(const MpcParams& params) : params_(params), admm_(p
   reference_input_.resize(static_cast<std::size_t>(n));
   accel_low_.resize(static_cast<std::size_t>(n));
   accel_high_.resize(static_cast<std::size_t>(n));
-  a_.resize(static_cast<std::size_t>(n));
-  b_.resize(static_cast<std::size_t>(n));
-  residual_.resize(static_cast<std::size_t>(n));
-  q_.resize(static_cast<std::size_t>(n));
-  p_.resize(static_cast<std::size_t>(n));
-  su_ = Eigen::MatrixXd::Zero(4 * n, 2 * n);
-  free_ = Eigen::VectorXd::Zero(4 * n);
+  curvature_.resize(static_cast<std::size_t>(n + 1));
+  kinematic_.Resize(n);
+  dynamic_.Resize(n);
   qp_.hessian = Eigen::MatrixXd::Zero(2 * n, 2 * n);
   qp_.linear = Eigen::VectorXd::Zero(2 * n);
   qp_.constraints = Eigen::MatrixXd::Zero(4 * n, 2 * n);
@@ -96,6 +106,28 @@ void MpcController::Reset() {
   last_acceleration_ = 0.0;
   last_stamp_ = 0.0;
   admm_.ResetPenalty();
+}
+
+template <int NX>
+void MpcController::Horizon<NX>::Resize(int n) {
+  const auto count = static_cast<std::size_t>(n);
+  a.resize(count);
+  b.resize(count);
+  residual.resize(count);
+  q.resize(count);
+  p.resize(count);
+  su = Eigen::MatrixXd::Zero(NX * n, 2 * n);
+  free = Eigen::VectorXd::Zero(NX * n);
+}
+
+DynamicVector MpcController::DynamicReference(int k) const {
+  // The reference's lateral velocity and yaw rate: those of steady cornering on its curvature.
+  const BicycleState& r = reference_[static_cast<std::size_t>(k)];
+  const DynamicSteadyState ss =
+      SteadyCornering(r.speed, curvature_[static_cast<std::size_t>(k)], params_.dynamic);
+  DynamicVector x;
+  x << r.x, r.y, r.yaw, r.speed, ss.lateral_velocity, ss.yaw_rate;
+  return x;
 }
 
 bool MpcController::SampleReference(const msgs::Odometry& odom, const msgs::Trajectory& traj) {
@@ -139,14 +171,19 @@ bool MpcController::SampleReference(const msgs::Odometry& odom, const msgs::Traj
   const double dt = params_.dt;
   double curvature = 0.0, speed_ref = 0.0;
   sample(s, odom.yaw, reference_[0], curvature, speed_ref);
+  curvature_[0] = curvature;
   // The speed reference starts at the ego's speed and follows the trajectory's within the
   // acceleration limits, so the linearization holds from a standing start too.
   double v = std::max(0.0, odom.linear_x);
   reference_[0].speed = v;
   for (int k = 0; k < n; ++k) {
     const auto ku = static_cast<std::size_t>(k);
-    reference_input_[ku].steering =
-        std::atan(params_.model.wheelbase * curvature) + understeer_ * v * v * curvature;
+    // Feedforward: the model's own steady-state steering on the curvature, plus the understeer it
+    // does not explain (estimated online).
+    const double model_steering = use_dynamic_
+                                      ? SteadyCornering(v, curvature, params_.dynamic).steering
+                                      : std::atan(params_.model.wheelbase * curvature);
+    reference_input_[ku].steering = model_steering + understeer_ * v * v * curvature;
     double low = params_.min_acceleration, high = params_.max_acceleration;
     if (params_.use_grip_limits) {
       const LinePoint here{1.0, curvature, 0.0, 0.0};
@@ -158,6 +195,7 @@ bool MpcController::SampleReference(const msgs::Odometry& odom, const msgs::Traj
     s += std::max(v, 0.5) * dt;
     double next_speed = 0.0;
     sample(s, reference_[ku].yaw, reference_[ku + 1], curvature, next_speed);
+    curvature_[ku + 1] = curvature;
     const double v_next = std::clamp(next_speed, v + low * dt, v + high * dt);
     reference_input_[ku].acceleration = (v_next - v) / dt;
     reference_[ku + 1].speed = v_next;
@@ -166,36 +204,52 @@ bool MpcController::SampleReference(const msgs::Odometry& odom, const msgs::Traj
   return true;
 }
 
-void MpcController::Condense(const BicycleVector& x0_error, double last_steering) {
+template <int NX>
+void MpcController::Condense(Horizon<NX>& hz, double last_steering) {
+  using Vector = Eigen::Matrix<double, NX, 1>;
+  using Matrix = Eigen::Matrix<double, NX, NX>;
   const int n = params_.horizon;
   const double dt = params_.dt;
   const MpcWeights& w = params_.weights;
-  BicycleVector free = x0_error;
-  su_.setZero();
+  Vector free = hz.x0_error;
+  hz.su.setZero();
   for (int k = 0; k < n; ++k) {
     const auto ku = static_cast<std::size_t>(k);
-    const BicycleLinearization l =
-        Linearize(reference_[ku], reference_input_[ku], params_.model, dt);
-    a_[ku] = l.a;
-    b_[ku] = l.b;
     const BicycleState& r = reference_[ku + 1];
-    residual_[ku] = l.next - BicycleVector(r.x, r.y, r.yaw, r.speed);
-    free = l.a * free + residual_[ku];
-    free_.segment<4>(4 * k) = free;
-    if (k > 0) {
-      su_.block(4 * k, 0, 4, 2 * k).noalias() = l.a * su_.block(4 * (k - 1), 0, 4, 2 * k);
+    if constexpr (NX == 4) {
+      const BicycleLinearization l =
+          Linearize(reference_[ku], reference_input_[ku], params_.model, dt);
+      hz.a[ku] = l.a;
+      hz.b[ku] = l.b;
+      hz.residual[ku] = l.next - BicycleVector(r.x, r.y, r.yaw, r.speed);
+    } else {
+      const DynamicLinearization l =
+          LinearizeDynamic(DynamicReference(k), reference_input_[ku], params_.dynamic, dt);
+      hz.a[ku] = l.a;
+      hz.b[ku] = l.b;
+      hz.residual[ku] = l.next - DynamicReference(k + 1);
     }
-    su_.block<4, 2>(4 * k, 2 * k) = l.b;
+    const Matrix& a = hz.a[ku];
+    free = a * free + hz.residual[ku];
+    hz.free.template segment<NX>(NX * k) = free;
+    if (k > 0) {
+      hz.su.block(NX * k, 0, NX, 2 * k).noalias() = a * hz.su.block(NX * (k - 1), 0, NX, 2 * k);
+    }
+    hz.su.template block<NX, 2>(NX * k, 2 * k) = hz.b[ku];
     // Position error in the reference's frame: longitudinal and lateral weights.
     const double c = std::cos(r.yaw), sn = std::sin(r.yaw);
     Eigen::Matrix2d rot;
     rot << c, sn, -sn, c;
-    Eigen::Matrix4d q = Eigen::Matrix4d::Zero();
-    q.topLeftCorner<2, 2>() =
+    Matrix q = Matrix::Zero();
+    q.template topLeftCorner<2, 2>() =
         rot.transpose() * Eigen::Vector2d(w.longitudinal, w.lateral).asDiagonal() * rot;
     q(2, 2) = w.heading;
     q(3, 3) = w.speed;
-    q_[ku] = q;
+    if constexpr (NX == 6) {
+      q(4, 4) = w.lateral_velocity;
+      q(5, 5) = w.yaw_rate;
+    }
+    hz.q[ku] = q;
   }
   // ½ Σ_k (free_k + Σ_j Su_kj u_j)ᵀ Q_k (…) in O(N²) 4 × 2 blocks instead of O(N³) products
   // (the condensing of Frison & Jørgensen / Axehill): with Φ(k, j) = A_k ⋯ A_{j+1} and
@@ -205,26 +259,27 @@ void MpcController::Condense(const BicycleVector& x0_error, double last_steering
   // g_i = Q_i free_i + A_{i+1}ᵀ g_{i+1}.
   Eigen::MatrixXd& h = qp_.hessian;
   Eigen::VectorXd& f = qp_.linear;
+  Vector g_free = Vector::Zero();
   for (int j = n - 1; j >= 0; --j) {
     const auto ju = static_cast<std::size_t>(j);
     if (j == n - 1) {
-      p_[ju] = q_[ju];
-      g_ = q_[ju] * free_.segment<4>(4 * j);
+      hz.p[ju] = hz.q[ju];
+      g_free = hz.q[ju] * hz.free.template segment<NX>(NX * j);
     } else {
-      const Eigen::Matrix4d& a_next = a_[ju + 1];
-      p_[ju].noalias() = q_[ju] + a_next.transpose() * p_[ju + 1] * a_next;
-      g_ = q_[ju] * free_.segment<4>(4 * j) + a_next.transpose() * g_;
+      const Matrix& a_next = hz.a[ju + 1];
+      hz.p[ju].noalias() = hz.q[ju] + a_next.transpose() * hz.p[ju + 1] * a_next;
+      g_free = hz.q[ju] * hz.free.template segment<NX>(NX * j) + a_next.transpose() * g_free;
     }
-    f.segment<2>(2 * j).noalias() = b_[ju].transpose() * g_;
+    f.segment<2>(2 * j).noalias() = hz.b[ju].transpose() * g_free;
   }
   for (int j = 0; j < n; ++j) {
     const auto ju = static_cast<std::size_t>(j);
-    Eigen::Matrix<double, 4, 2> g = p_[ju] * b_[ju];
-    h.block<2, 2>(2 * j, 2 * j).noalias() = b_[ju].transpose() * g;
+    Eigen::Matrix<double, NX, 2> g = hz.p[ju] * hz.b[ju];
+    h.block<2, 2>(2 * j, 2 * j).noalias() = hz.b[ju].transpose() * g;
     for (int i = j - 1; i >= 0; --i) {
       const auto iu = static_cast<std::size_t>(i);
-      g = a_[iu + 1].transpose() * g;
-      const Eigen::Matrix2d hij = b_[iu].transpose() * g;
+      g = hz.a[iu + 1].transpose() * g;
+      const Eigen::Matrix2d hij = hz.b[iu].transpose() * g;
       h.block<2, 2>(2 * i, 2 * j) = hij;
       h.block<2, 2>(2 * j, 2 * i) = hij.transpose();
     }
@@ -270,8 +325,8 @@ void MpcController::Condense(const BicycleVector& x0_error, double last_steering
     if (k > 0) cm(2 * n + k, 2 * k - 1) = -1.0;
     qp_.lower[2 * n + k] = -rate - (u.steering - before);
     qp_.upper[2 * n + k] = rate - (u.steering - before);
-    cm.row(3 * n + k) = su_.row(4 * k + 3);
-    const double v_free = reference_[ku + 1].speed + free_[4 * k + 3];
+    cm.row(3 * n + k) = hz.su.row(NX * k + 3);
+    const double v_free = reference_[ku + 1].speed + hz.free[NX * k + 3];
     qp_.lower[3 * n + k] = -v_free;
     qp_.upper[3 * n + k] = params_.max_speed - v_free;
   }
@@ -284,10 +339,15 @@ MpcResult MpcController::Control(const msgs::Odometry& odometry, const msgs::Tra
   // Understeer from the last command and the yaw rate it produced.
   const double v_now = std::max(0.0, odometry.linear_x);
   const double lateral_accel = v_now * odometry.angular_z;
+  // The dynamic model from its minimum speed up (its slip angles are singular at rest).
+  use_dynamic_ = params_.vehicle_model == MpcModel::kDynamic && v_now >= params_.dynamic.min_speed;
   if (params_.understeer_adaptation > 0.0 && v_now > 10.0 && std::abs(lateral_accel) > 2.0) {
-    const double kinematic = std::atan(params_.model.wheelbase * odometry.angular_z / v_now);
+    const double curvature_now = odometry.angular_z / v_now;
+    const double model_steering =
+        use_dynamic_ ? SteadyCornering(v_now, curvature_now, params_.dynamic).steering
+                     : std::atan(params_.model.wheelbase * odometry.angular_z / v_now);
     const double estimate =
-        std::clamp((last_steering - kinematic) / lateral_accel, 0.0, params_.max_understeer);
+        std::clamp((last_steering - model_steering) / lateral_accel, 0.0, params_.max_understeer);
     understeer_ += params_.understeer_adaptation * (estimate - understeer_);
   }
   // Dead-time compensation: where the car will be when this command takes effect.
@@ -309,10 +369,17 @@ MpcResult MpcController::Control(const msgs::Odometry& odometry, const msgs::Tra
     return result;
   }
   const BicycleState& r0 = reference_[0];
-  x0_error_ = BicycleVector(start.x - r0.x, start.y - r0.y, WrapAngle(start.yaw - r0.yaw),
-                            start.linear_x - r0.speed);
   last_steering_ = last_steering;
-  Condense(x0_error_, last_steering);
+  if (use_dynamic_) {
+    const DynamicVector x0 = DynamicReference(0);
+    dynamic_.x0_error << start.x - r0.x, start.y - r0.y, WrapAngle(start.yaw - r0.yaw),
+        start.linear_x - r0.speed, odometry.linear_y - x0[4], odometry.angular_z - x0[5];
+    Condense(dynamic_, last_steering);
+  } else {
+    kinematic_.x0_error = BicycleVector(start.x - r0.x, start.y - r0.y,
+                                        WrapAngle(start.yaw - r0.yaw), start.linear_x - r0.speed);
+    Condense(kinematic_, last_steering);
+  }
   const auto t1 = std::chrono::steady_clock::now();
   result.build_time = Seconds(t0, t1);
 
@@ -369,39 +436,50 @@ MpcResult MpcController::Control(const msgs::Odometry& odometry, const msgs::Tra
 }
 
 std::vector<BicycleState> MpcController::Predicted() const {
+  return use_dynamic_ ? Predicted(dynamic_) : Predicted(kinematic_);
+}
+
+template <int NX>
+std::vector<BicycleState> MpcController::Predicted(const Horizon<NX>& hz) const {
   std::vector<BicycleState> predicted;
-  if (u_.size() != su_.cols()) return predicted;
-  const Eigen::VectorXd x = free_ + su_ * u_;
+  if (u_.size() != hz.su.cols()) return predicted;
+  const Eigen::VectorXd x = hz.free + hz.su * u_;
   for (int k = 0; k < params_.horizon; ++k) {
     const BicycleState& r = reference_[static_cast<std::size_t>(k + 1)];
     predicted.push_back(
-        {r.x + x[4 * k], r.y + x[4 * k + 1], r.yaw + x[4 * k + 2], r.speed + x[4 * k + 3]});
+        {r.x + x[NX * k], r.y + x[NX * k + 1], r.yaw + x[NX * k + 2], r.speed + x[NX * k + 3]});
   }
   return predicted;
 }
 
 Eigen::VectorXd MpcController::ReferenceExplicitInverse() const {
+  return use_dynamic_ ? ExplicitInverse(dynamic_) : ExplicitInverse(kinematic_);
+}
+
+template <int NX>
+Eigen::VectorXd MpcController::ExplicitInverse(const Horizon<NX>& hz) const {
   const int n = params_.horizon;
   const MpcWeights& w = params_.weights;
   // Dense prediction: Su(k, j) = A_k ⋯ A_{j+1} B_j, each block its own product.
-  Eigen::MatrixXd su = Eigen::MatrixXd::Zero(4 * n, 2 * n);
-  Eigen::MatrixXd sx = Eigen::MatrixXd::Zero(4 * n, 4);
-  Eigen::VectorXd sc = Eigen::VectorXd::Zero(4 * n);
+  Eigen::MatrixXd su = Eigen::MatrixXd::Zero(NX * n, 2 * n);
+  Eigen::MatrixXd sx = Eigen::MatrixXd::Zero(NX * n, NX);
+  Eigen::VectorXd sc = Eigen::VectorXd::Zero(NX * n);
   for (int k = 0; k < n; ++k) {
     for (int j = 0; j <= k; ++j) {
-      Eigen::Matrix<double, 4, 2> block = b_[static_cast<std::size_t>(j)];
-      for (int i = j + 1; i <= k; ++i) block = a_[static_cast<std::size_t>(i)] * block;
-      su.block<4, 2>(4 * k, 2 * j) = block;
-      Eigen::Vector4d c = residual_[static_cast<std::size_t>(j)];
-      for (int i = j + 1; i <= k; ++i) c = a_[static_cast<std::size_t>(i)] * c;
-      sc.segment<4>(4 * k) += c;
+      Eigen::Matrix<double, NX, 2> block = hz.b[static_cast<std::size_t>(j)];
+      for (int i = j + 1; i <= k; ++i) block = hz.a[static_cast<std::size_t>(i)] * block;
+      su.block<NX, 2>(NX * k, 2 * j) = block;
+      Eigen::Matrix<double, NX, 1> c = hz.residual[static_cast<std::size_t>(j)];
+      for (int i = j + 1; i <= k; ++i) c = hz.a[static_cast<std::size_t>(i)] * c;
+      sc.segment<NX>(NX * k) += c;
     }
-    Eigen::Matrix4d phi = Eigen::Matrix4d::Identity();
-    for (int i = 0; i <= k; ++i) phi = a_[static_cast<std::size_t>(i)] * phi;
-    sx.block<4, 4>(4 * k, 0) = phi;
+    Eigen::Matrix<double, NX, NX> phi = Eigen::Matrix<double, NX, NX>::Identity();
+    for (int i = 0; i <= k; ++i) phi = hz.a[static_cast<std::size_t>(i)] * phi;
+    sx.block<NX, NX>(NX * k, 0) = phi;
   }
-  Eigen::MatrixXd qbar = Eigen::MatrixXd::Zero(4 * n, 4 * n);
-  for (int k = 0; k < n; ++k) qbar.block<4, 4>(4 * k, 4 * k) = q_[static_cast<std::size_t>(k)];
+  Eigen::MatrixXd qbar = Eigen::MatrixXd::Zero(NX * n, NX * n);
+  for (int k = 0; k < n; ++k)
+    qbar.block<NX, NX>(NX * k, NX * k) = hz.q[static_cast<std::size_t>(k)];
   Eigen::MatrixXd rbar = Eigen::MatrixXd::Zero(2 * n, 2 * n);
   Eigen::MatrixXd d = Eigen::MatrixXd::Zero(n, 2 * n);  // steering differences
   Eigen::VectorXd d0 = Eigen::VectorXd::Zero(n);
@@ -415,7 +493,7 @@ Eigen::VectorXd MpcController::ReferenceExplicitInverse() const {
   }
   const Eigen::MatrixXd h = su.transpose() * qbar * su + rbar + w.steering_rate * d.transpose() * d;
   const Eigen::VectorXd f =
-      su.transpose() * qbar * (sx * x0_error_ + sc) + w.steering_rate * d.transpose() * d0;
+      su.transpose() * qbar * (sx * hz.x0_error + sc) + w.steering_rate * d.transpose() * d0;
   return -(h.inverse() * f);
 }
 

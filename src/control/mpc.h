@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "control/admm_qp.h"
+#include "control/dynamic_bicycle.h"
 #include "control/kinematic_bicycle.h"
 #include "msgs/control_command.h"
 #include "msgs/odometry.h"
@@ -21,7 +22,9 @@ struct MpcWeights {
   double speed = 0.5;                ///< per (m/s)²
   double acceleration = 0.05;        ///< per (m/s²)² of deviation from the reference's
   double steering = 1.0;  ///< per rad² of deviation from the reference's (curvature feedforward)
-  double steering_rate = 50.0;  ///< per (rad/step)²
+  double steering_rate = 50.0;    ///< per (rad/step)²
+  double lateral_velocity = 0.0;  ///< per (m/s)² of base_link's side slip (dynamic model only)
+  double yaw_rate = 0.0;          ///< per (rad/s)² (dynamic model only)
 };
 
 /// Our baseline tuning (the weights above).
@@ -35,12 +38,20 @@ enum class MpcSolver {
   kConstrained,    ///< box on a and δ, steering rate and speed, by ADMM, warm-started
 };
 
+enum class MpcModel {
+  kKinematic,  ///< kinematic bicycle (x, y, ψ, v): Autoware.Auto's model
+  kDynamic,    ///< dynamic bicycle with linear tires (x, y, ψ, v, u_y, r), kinematic below its min
+               ///< speed
+};
+
 struct MpcParams {
   int horizon = 30;  ///< N steps
   double dt = 0.1;   ///< s per step
   MpcWeights weights = PaperWeights();
   MpcSolver solver = MpcSolver::kConstrained;
-  BicycleParams model;
+  BicycleParams model;  ///< the kinematic model (and the wheelbase the feedforward uses)
+  MpcModel vehicle_model = MpcModel::kKinematic;
+  DynamicBicycleParams dynamic;    ///< the dynamic model's car
   double min_acceleration = -9.0;  ///< m/s²
   double max_acceleration = 6.0;
   double max_steering = 0.279;      ///< rad
@@ -117,28 +128,42 @@ class MpcController {
   Eigen::VectorXd ReferenceExplicitInverse() const;
 
  private:
+  // The prediction over the horizon for a model of NX states: A_k, B_k, residuals, weights, the
+  // condensing's cost-to-go, the input-to-state prediction and the free response.
+  template <int NX>
+  struct Horizon {
+    std::vector<Eigen::Matrix<double, NX, NX>> a, q, p;
+    std::vector<Eigen::Matrix<double, NX, 2>> b;
+    std::vector<Eigen::Matrix<double, NX, 1>> residual;  // next(x̄_k, ū_k) − x̄_{k+1}
+    Eigen::MatrixXd su;                                  // NX N × 2N, lower block-triangular
+    Eigen::VectorXd free;                                // NX N
+    Eigen::Matrix<double, NX, 1> x0_error;
+    void Resize(int n);
+  };
+
   bool SampleReference(const msgs::Odometry& odometry, const msgs::Trajectory& trajectory);
-  void Condense(const BicycleVector& x0_error, double last_steering);
+  DynamicVector DynamicReference(int k) const;
+  template <int NX>
+  void Condense(Horizon<NX>& horizon, double last_steering);
+  template <int NX>
+  std::vector<BicycleState> Predicted(const Horizon<NX>& horizon) const;
+  template <int NX>
+  Eigen::VectorXd ExplicitInverse(const Horizon<NX>& horizon) const;
 
   MpcParams params_;
   AdmmQpSolver admm_;
   DenseQp qp_;
   std::vector<BicycleState> reference_;         // N + 1
   std::vector<BicycleInput> reference_input_;   // N
+  std::vector<double> curvature_;               // N + 1, the reference's
   std::vector<double> accel_low_, accel_high_;  // N, per-step acceleration bounds
-  std::vector<Eigen::Matrix4d> a_;
-  std::vector<Eigen::Matrix<double, 4, 2>> b_;
-  std::vector<BicycleVector> residual_;  // x̄_k + dt f(x̄_k, ū_k) − x̄_{k+1}
-  std::vector<Eigen::Matrix4d> q_;       // per predicted state
-  std::vector<Eigen::Matrix4d> p_;       // cost-to-go of the condensing recursion
-  Eigen::Vector4d g_;
-  BicycleVector x0_error_;
+  Horizon<4> kinematic_;
+  Horizon<6> dynamic_;
+  bool use_dynamic_ = false;  // the last call's model
   double last_steering_ = 0.0;
   double understeer_ = 0.0;
   double last_acceleration_ = 0.0;
   double last_stamp_ = 0.0;    // of the last solve, for the warm start's shift
-  Eigen::MatrixXd su_;         // 4N × 2N prediction of the inputs (lower block-triangular)
-  Eigen::VectorXd free_;       // 4N, the free response
   Eigen::VectorXd x_, z_, y_;  // warm start
   Eigen::VectorXd u_;          // the last solution
   Eigen::LLT<Eigen::MatrixXd> llt_;

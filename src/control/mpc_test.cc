@@ -84,6 +84,78 @@ TEST(MpcTest, UnconstrainedSolutionEqualsTheExplicitInverseFormulation) {
             1e-6 * (1.0 + u_cholesky.lpNorm<Eigen::Infinity>()));
 }
 
+TEST(MpcTest, DynamicModelUnconstrainedSolutionEqualsTheExplicitInverseFormulation) {
+  MpcParams params;
+  params.solver = MpcSolver::kUnconstrained;
+  params.vehicle_model = MpcModel::kDynamic;
+  MpcController mpc(params);
+  msgs::Odometry ego = At(2.0, -0.8, 0.05, 30.0);
+  ego.linear_y = -0.3;
+  ego.angular_z = 0.2;
+  ASSERT_EQ(mpc.Control(ego, Arc(1.0 / 120.0, 42.0), 0.01).status, MpcStatus::kOk);
+  const DenseQp& qp = mpc.last_qp();
+  const Eigen::VectorXd u_cholesky = -qp.hessian.llt().solve(qp.linear);
+  const Eigen::VectorXd u_inverse = mpc.ReferenceExplicitInverse();
+  EXPECT_LT((u_cholesky - u_inverse).lpNorm<Eigen::Infinity>(),
+            1e-6 * (1.0 + u_cholesky.lpNorm<Eigen::Infinity>()));
+  // Its own predicted states: the pose part of a six-state prediction.
+  EXPECT_EQ(mpc.Predicted().size(), static_cast<std::size_t>(params.horizon));
+}
+
+TEST(MpcTest, DynamicModelBelowItsMinimumSpeedIsTheKinematicOne) {
+  MpcParams kinematic;
+  MpcParams dynamic = kinematic;
+  dynamic.vehicle_model = MpcModel::kDynamic;
+  MpcController a(kinematic), b(dynamic);
+  const msgs::Odometry slow = At(0.0, -0.5, 0.02, 0.5 * dynamic.dynamic.min_speed);
+  const MpcResult ra = a.Control(slow, Arc(1.0 / 150.0, 40.0), 0.0);
+  const MpcResult rb = b.Control(slow, Arc(1.0 / 150.0, 40.0), 0.0);
+  EXPECT_EQ(ra.command.acceleration, rb.command.acceleration);
+  EXPECT_EQ(ra.command.steering_angle, rb.command.steering_angle);
+}
+
+TEST(MpcTest, DynamicModelClosedLoopHoldsAnArcOnItsModel) {
+  // The dynamic MPC driving its own model (RK4 at 200 Hz, commands at 50 Hz) from 2 m off a 200 m
+  // arc: it settles on the arc with the model's side slip and yaw rate.
+  MpcParams params;
+  params.use_grip_limits = false;
+  params.vehicle_model = MpcModel::kDynamic;
+  MpcController mpc(params);
+  const double radius = 200.0, kappa = 1.0 / radius;
+  msgs::Trajectory circle;
+  circle.spacing = 1.0;
+  DynamicVector s;
+  s << 0.0, -2.0, 0.0, 35.0, 0.0, 0.0;
+  BicycleInput u{0.0, 0.0};
+  const double h = 0.005;
+  for (int step = 0; step < 2000; ++step) {
+    if (step % 4 == 0) {
+      const double angle = std::atan2(s[0], radius - s[1]);
+      circle.points.clear();
+      for (int i = 0; i < 180; ++i) {
+        const double a = angle + i / radius;
+        circle.points.push_back(
+            {radius * std::sin(a), radius - radius * std::cos(a), a, kappa, 40.0, 0.0});
+      }
+      msgs::Odometry odometry = At(s[0], s[1], s[2], s[3]);
+      odometry.linear_y = s[4];
+      odometry.angular_z = s[5];
+      odometry.stamp = h * step;
+      const MpcResult r = mpc.Control(odometry, circle, u.steering);
+      ASSERT_NE(r.status, MpcStatus::kBadReference) << r.message;
+      u = {r.command.acceleration, r.command.steering_angle};
+    }
+    const DynamicVector k1 = DynamicDerivative(s, u, params.dynamic);
+    const DynamicVector k2 = DynamicDerivative(s + 0.5 * h * k1, u, params.dynamic);
+    const DynamicVector k3 = DynamicDerivative(s + 0.5 * h * k2, u, params.dynamic);
+    const DynamicVector k4 = DynamicDerivative(s + h * k3, u, params.dynamic);
+    s += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  }
+  EXPECT_LT(std::abs(std::hypot(s[0], s[1] - radius) - radius), 0.1);
+  EXPECT_NEAR(s[3], 40.0, 0.5);
+  EXPECT_NEAR(s[5], s[3] * kappa, 0.01);
+}
+
 TEST(MpcTest, ConstrainedSolutionRespectsEveryLimit) {
   MpcParams params;
   MpcController mpc(params);
@@ -193,6 +265,9 @@ TEST(MpcTest, RejectsBadParametersByName) {
   p.weights.steering = 0.0;
   EXPECT_EQ(Validate(p),
             "weights: acceleration and steering must be > 0 (the QP must be strictly convex)");
+  p = {};
+  p.dynamic.yaw_inertia = 0.0;
+  EXPECT_EQ(Validate(p), "dynamic.yaw_inertia: must be > 0");
   MpcController mpc(MpcParams{});
   EXPECT_EQ(mpc.Control(At(0, 0, 0, 10), msgs::Trajectory{}, 0.0).status, MpcStatus::kBadReference);
 }

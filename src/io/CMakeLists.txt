@@ -1,7 +1,7 @@
 slipstream_library(io
   SOURCES yaml_reader.cc vehicle_yaml.cc vehicle_limits.cc scenario_yaml.cc pcd.cc mcap_writer.cc
           ros2_messages.cc race_report.cc results_db.cc
-  DEPS slipstream_sim slipstream_raceline slipstream_track slipstream_data slipstream_common yaml-cpp fmt::fmt
+  DEPS slipstream_sim slipstream_raceline slipstream_control slipstream_track slipstream_data slipstream_common yaml-cpp fmt::fmt
        PkgConfig::ZSTD PkgConfig::LZ4 ZLIB::ZLIB slipstream_report_assets nlohmann_json::nlohmann_json
        SQLite::SQLite3)
 

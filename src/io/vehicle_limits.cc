@@ -20,4 +20,18 @@ SpeedProfileParams SpeedProfileParamsOf(const VehicleParams& v) {
   return p;
 }
 
+DynamicBicycleParams DynamicBicycleParamsOf(const VehicleParams& v) {
+  DynamicBicycleParams p;
+  p.mass = v.mass;
+  p.yaw_inertia = v.yaw_inertia;
+  p.cg_to_front_axle = v.cg_to_front_axle;
+  p.cg_to_rear_axle = v.cg_to_rear_axle;
+  // d/dα [μ F_z sin(C atan(Bα − E(Bα − atan Bα)))] at α = 0 is μ F_z B C.
+  p.front_stiffness_per_load = v.friction * v.front_tire.stiffness_b * v.front_tire.shape_c;
+  p.rear_stiffness_per_load = v.friction * v.rear_tire.stiffness_b * v.rear_tire.shape_c;
+  p.downforce_front = 0.5 * v.air_density * v.downforce_front;
+  p.downforce_rear = 0.5 * v.air_density * v.downforce_rear;
+  return p;
+}
+
 }  // namespace slipstream

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "control/dynamic_bicycle.h"
 #include "raceline/speed_profile.h"
 #include "sim/vehicle_params.h"
 
@@ -9,5 +10,9 @@ namespace slipstream {
 /// governor, reduced to a point mass (the tire curves, yaw dynamics and load transfer are not in
 /// a speed profile). The one place where the planner's idea of a car meets the simulator's.
 SpeedProfileParams SpeedProfileParamsOf(const VehicleParams& vehicle);
+
+/// The MPC's dynamic bicycle of a simulated car: mass, yaw inertia, axles, downforce, and each
+/// axle's cornering stiffness per unit load, the slope of its Pacejka curve at zero slip (μ B C).
+DynamicBicycleParams DynamicBicycleParamsOf(const VehicleParams& vehicle);
 
 }  // namespace slipstream
