@@ -1,10 +1,14 @@
 #!/usr/bin/env bash
 # The README's race tables: the training scenario and generated scenarios (seeds 1..N) raced by
-# the default stack, at the paper's two perception latencies. Usage:
-#   scripts/race_study.sh [PATH/TO/slipstream] [N]
+# the default stack (or the stack with the race options given after N), at the paper's two
+# perception latencies. Usage:
+#   scripts/race_study.sh [PATH/TO/slipstream] [N] [race options...]
+#   e.g. scripts/race_study.sh build/slipstream 20 --mpc-model dynamic --grip-scale 0.9
 set -euo pipefail
 bin=${1:-build/slipstream}
 count=${2:-20}
+shift $(($# < 2 ? $# : 2))
+extra=("$@")
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
@@ -23,13 +27,13 @@ for latency in 0.02 0.7; do
   echo
   echo "| scenario | finished | contacts | overtakes | time | track-limit | free lap | time / free lap |"
   echo "|---|---|---|---|---|---|---|---|"
-  "$bin" race --perception-latency "$latency" --json >"$tmp/r.json"
+  "$bin" race "${extra[@]}" --perception-latency "$latency" --json >"$tmp/r.json"
   row aichallenge2021-train "$tmp/r.json"
-  "$bin" race --scenario blind-zone --perception-latency "$latency" --json >"$tmp/r.json"
+  "$bin" race "${extra[@]}" --scenario blind-zone --perception-latency "$latency" --json >"$tmp/r.json"
   row blind-zone "$tmp/r.json"
   for seed in $(seq 1 "$count"); do
     "$bin" scenario generate --seed "$seed" --out "$tmp/s$seed.yaml" >/dev/null 2>&1
-    "$bin" race --scenario "$tmp/s$seed.yaml" --perception-latency "$latency" --json >"$tmp/r.json"
+    "$bin" race "${extra[@]}" --scenario "$tmp/s$seed.yaml" --perception-latency "$latency" --json >"$tmp/r.json"
     row "seed $seed" "$tmp/r.json"
   done
 done
