@@ -213,6 +213,8 @@ void MpcController::Condense(Horizon<NX>& hz, double last_steering) {
   const MpcWeights& w = params_.weights;
   Vector free = hz.x0_error;
   hz.su.setZero();
+  DynamicVector dynamic_here;  // x̄_k of the dynamic model, carried to the next step
+  if constexpr (NX == 6) dynamic_here = DynamicReference(0);
   for (int k = 0; k < n; ++k) {
     const auto ku = static_cast<std::size_t>(k);
     const BicycleState& r = reference_[ku + 1];
@@ -224,10 +226,12 @@ void MpcController::Condense(Horizon<NX>& hz, double last_steering) {
       hz.residual[ku] = l.next - BicycleVector(r.x, r.y, r.yaw, r.speed);
     } else {
       const DynamicLinearization l =
-          LinearizeDynamic(DynamicReference(k), reference_input_[ku], params_.dynamic, dt);
+          LinearizeDynamic(dynamic_here, reference_input_[ku], params_.dynamic, dt);
+      const DynamicVector dynamic_next = DynamicReference(k + 1);
       hz.a[ku] = l.a;
       hz.b[ku] = l.b;
-      hz.residual[ku] = l.next - DynamicReference(k + 1);
+      hz.residual[ku] = l.next - dynamic_next;
+      dynamic_here = dynamic_next;
     }
     const Matrix& a = hz.a[ku];
     free = a * free + hz.residual[ku];

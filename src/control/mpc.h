@@ -95,10 +95,11 @@ struct MpcResult {
   double solve_time = 0.0;  ///< s, the QP
 };
 
-/// Linear time-varying MPC on the kinematic bicycle (the model of Autoware.Auto's mpc_controller):
-/// the reference is the trajectory sampled in time at its own speeds, the model linearized along
-/// it, the states eliminated (condensed QP in the 2N inputs; the block-triangular structure of
-/// the prediction matrix is used directly, O(N³) with 4 × 2 blocks instead of dense products).
+/// Linear time-varying MPC on the kinematic bicycle (the model of Autoware.Auto's mpc_controller)
+/// or the dynamic one (params.vehicle_model): the reference is the trajectory sampled in time at
+/// its own speeds, the model linearized along it, the states eliminated (condensed QP in the 2N
+/// inputs, whatever the model; the block structure of the prediction is used directly, O(N²)
+/// NX × 2 blocks instead of dense products).
 /// Buffers and the warm start are kept between calls: no allocation after the first call.
 class MpcController {
  public:
