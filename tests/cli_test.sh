@@ -182,6 +182,9 @@ expect_error "--free-lap-cache $tmp/flc-file: cannot create the directory" race 
 
 if "$bin" race --scenario blind-zone --json | grep -q '"npcs": 2'; then ok; else bad "race blind-zone"; fi
 if "$bin" race --help | grep -q -- "--perception-latency"; then ok; else bad "race --help"; fi
+# The version is the build's commit (git describe), written at build time.
+if "$bin" --version | grep -qE '^slipstream 0\.[0-9]+\.[0-9]+\+([0-9a-f]{7,}|unknown)(-dirty)?$'; then ok
+else bad "--version: $("$bin" --version)"; fi
 expect_error "--perception-latency 'soon': expected seconds >= 0 or 'measured'" race --perception-latency soon
 expect_error "--controller: lqr not in" race --controller lqr
 expect_error "--mpc-model: lateral not in" race --mpc-model lateral

@@ -7,11 +7,17 @@ target_link_libraries(slipstream PRIVATE slipstream_track slipstream_io slipstre
                       nlohmann_json::nlohmann_json MPI::MPI_CXX)
 # The executable sits at build/slipstream.
 set_target_properties(slipstream PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-# The version rows of `slipstream sweep` carry: the project's and the commit it was configured at.
-execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE slipstream_commit OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT slipstream_commit)
-  set(slipstream_commit "unknown")
-endif()
-target_compile_definitions(slipstream PRIVATE
-    SLIPSTREAM_VERSION="${PROJECT_VERSION}+${slipstream_commit}")
+# The version `slipstream --version`, the sweep's rows and the free-lap cache carry: the project's
+# and the commit the build was made from (git describe: "-dirty" with uncommitted changes to
+# tracked files), written at build time rather than at configure time, so that a rebuild after a
+# commit does not keep the old commit.
+set(slipstream_generated ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_target(slipstream_version
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -DOUTPUT=${slipstream_generated}/slipstream_version.h
+            -DPROJECT_VERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/write_version.cmake
+    BYPRODUCTS ${slipstream_generated}/slipstream_version.h
+    COMMENT "slipstream version from git describe" VERBATIM)
+file(MAKE_DIRECTORY ${slipstream_generated})
+add_dependencies(slipstream slipstream_version)
+target_include_directories(slipstream PRIVATE ${slipstream_generated})

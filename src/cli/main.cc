@@ -8,12 +8,13 @@
 
 #include "cli/commands.h"
 #include "common/input_error.h"
+#include "slipstream_version.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
       "slipstream: an autonomous-racing stack and race simulator (the winning entry of the 3rd "
       "Japan Automotive AI Challenge, rebuilt in C++)"};
-  app.set_version_flag("--version", "slipstream 0.1.0");
+  app.set_version_flag("--version", "slipstream " SLIPSTREAM_VERSION);
   app.require_subcommand(1);
   const std::vector<slipstream::cli::Command> commands = {
       slipstream::cli::AddTrackCommand(app),

@@ -26,6 +26,7 @@
 #include "io/vehicle_limits.h"
 #include "sim/lidar.h"
 #include "sim/simulation.h"
+#include "slipstream_version.h"
 #include "stack/agent.h"
 
 namespace slipstream::cli {
@@ -186,8 +187,8 @@ std::string FreeLapKey(const LoadedScenario& loaded, const RaceState& state) {
   const bool noisy = noise.position > 0.0 || noise.yaw > 0.0 || noise.speed > 0.0 ||
                      lidar.range_noise > 0.0 || lidar.dropout > 0.0;
   if (!noisy) spec.seed = 0;
-  // The version names the commit the build was configured at, not uncommitted changes or a rebuild
-  // since: the executable's size and modification time stand for the build itself.
+  // The version names the commit, and with uncommitted changes only "-dirty", not which: the
+  // executable's size and modification time stand for the build itself.
   std::string text = std::string(SLIPSTREAM_VERSION) + "\n";
   try {
     const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe");

@@ -33,6 +33,7 @@
 #include "io/results_db.h"
 #include "io/scenario_yaml.h"
 #include "sim/scenario_generator.h"
+#include "slipstream_version.h"
 
 extern char** environ;
 
