@@ -69,12 +69,7 @@ const RaceProblems& Race() {
     const LoadedScenario loaded = LoadScenario("aichallenge2021-train");
     const VehicleParams& vehicle = loaded.scenario.vehicle;
     StackParams params;
-    params.mpc.model.wheelbase = vehicle.Wheelbase();
-    params.mpc.max_steering = vehicle.max_steering_angle;
-    params.mpc.max_steering_rate = vehicle.max_steering_rate;
-    params.mpc.max_speed = vehicle.max_speed;
-    params.mpc.limits = SpeedProfileParamsOf(vehicle);
-    params.mpc.dynamic = DynamicBicycleParamsOf(vehicle);
+    ApplyVehicle(vehicle, params.mpc);
     const StackLanes lanes =
         BuildStackLanes(loaded.track, SpeedProfileParamsOf(vehicle), vehicle.width, params);
     Agent agent(loaded.track, lanes, params);

@@ -288,14 +288,9 @@ int Run(const RaceState& state) {
       state.solver == "constrained" ? MpcSolver::kConstrained : MpcSolver::kUnconstrained;
   params.mpc.weights = state.weights == "paper" ? PaperWeights() : BaselineWeights();
   const VehicleParams& vehicle = loaded.scenario.vehicle;
-  params.mpc.model.wheelbase = vehicle.Wheelbase();
-  params.mpc.max_steering = vehicle.max_steering_angle;
-  params.mpc.max_steering_rate = vehicle.max_steering_rate;
-  params.mpc.max_speed = vehicle.max_speed;
-  params.mpc.limits = SpeedProfileParamsOf(vehicle);
+  ApplyVehicle(vehicle, params.mpc);
   params.mpc.vehicle_model =
       state.mpc_model == "dynamic" ? MpcModel::kDynamic : MpcModel::kKinematic;
-  params.mpc.dynamic = DynamicBicycleParamsOf(vehicle);
   params.pure_pursuit.wheelbase = vehicle.Wheelbase();
   params.pure_pursuit.max_steering = vehicle.max_steering_angle;
   params.selector.pause_scans = state.pause_scans;

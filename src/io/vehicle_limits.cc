@@ -34,4 +34,13 @@ DynamicBicycleParams DynamicBicycleParamsOf(const VehicleParams& v) {
   return p;
 }
 
+void ApplyVehicle(const VehicleParams& v, MpcParams& mpc) {
+  mpc.model.wheelbase = v.Wheelbase();
+  mpc.max_steering = v.max_steering_angle;
+  mpc.max_steering_rate = v.max_steering_rate;
+  mpc.max_speed = v.max_speed;
+  mpc.limits = SpeedProfileParamsOf(v);
+  mpc.dynamic = DynamicBicycleParamsOf(v);
+}
+
 }  // namespace slipstream

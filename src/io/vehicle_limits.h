@@ -1,6 +1,7 @@
 #pragma once
 
 #include "control/dynamic_bicycle.h"
+#include "control/mpc.h"
 #include "raceline/speed_profile.h"
 #include "sim/vehicle_params.h"
 
@@ -14,5 +15,10 @@ SpeedProfileParams SpeedProfileParamsOf(const VehicleParams& vehicle);
 /// The MPC's dynamic bicycle of a simulated car: mass, yaw inertia, axles, downforce, and each
 /// axle's cornering stiffness per unit load, the slope of its Pacejka curve at zero slip (μ B C).
 DynamicBicycleParams DynamicBicycleParamsOf(const VehicleParams& vehicle);
+
+/// What the MPC takes from the car: its wheelbase, steering travel and rate, speed governor, the
+/// speed-profile limits (grip bounds per step) and the dynamic model. Weights, solver and model
+/// choice stay as they are.
+void ApplyVehicle(const VehicleParams& vehicle, MpcParams& mpc);
 
 }  // namespace slipstream
