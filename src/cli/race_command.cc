@@ -91,6 +91,8 @@ struct RaceState {
   std::string solver = "constrained";
   std::string weights = "paper";
   std::string mpc_model = "kinematic";
+  std::string nudge = "on";
+  double nudge_clearance = LateralNudgeParams{}.clearance;
   int pause_scans = 10;
   double optimized_gate = 25.0;
   double speed_scale = 1.0;
@@ -210,9 +212,11 @@ std::string FreeLapKey(const LoadedScenario& loaded, const RaceState& state) {
   }
   text += fmt::format(
       "strategy={} controller={} solver={} weights={} model={} lidar={} latency={} pause_scans={} "
-      "optimized_gate={:.17g} speed_scale={:.17g} grip_scale={:.17g}\n",
+      "optimized_gate={:.17g} speed_scale={:.17g} grip_scale={:.17g} nudge={} "
+      "nudge_clearance={:.17g}\n",
       state.strategy, state.controller, state.solver, state.weights, state.mpc_model, state.lidar,
-      state.latency, state.pause_scans, state.optimized_gate, state.speed_scale, state.grip_scale);
+      state.latency, state.pause_scans, state.optimized_gate, state.speed_scale, state.grip_scale,
+      state.nudge, state.nudge_clearance);
   return StableHash(text);
 }
 
@@ -293,6 +297,8 @@ int Run(const RaceState& state) {
       state.mpc_model == "dynamic" ? MpcModel::kDynamic : MpcModel::kKinematic;
   params.pure_pursuit.wheelbase = vehicle.Wheelbase();
   params.pure_pursuit.max_steering = vehicle.max_steering_angle;
+  params.nudge.enabled = state.nudge == "on";
+  params.nudge.clearance = state.nudge_clearance;
   params.selector.pause_scans = state.pause_scans;
   params.selector.optimized_gate = state.optimized_gate;
   params.selector.use_optimized = state.strategy == "paper";
@@ -373,6 +379,7 @@ int Run(const RaceState& state) {
   j["strategy"] = state.strategy;
   j["controller"] = state.controller;
   j["lidar"] = state.lidar;
+  j["nudge"] = state.nudge;
   j["perception"] = {{"latency", LatencyJson(race.perception)},
                      {"latencyMode", state.latency == "measured" ? "measured" : "fixed"},
                      {"scans", race.perception.samples},
@@ -470,6 +477,15 @@ Command AddRaceCommand(CLI::App& app) {
                   "kinematic (default; Autoware.Auto's) or dynamic (linear-tire bicycle with side "
                   "slip and yaw rate, from 10 m/s)")
       ->check(CLI::IsMember({"kinematic", "dynamic"}));
+  cmd->add_option(
+         "--nudge", state->nudge,
+         "on (default): shift the path up to 2 m sideways, within the track, away from a car "
+         "that reaches into the lane; off: the paper's lanes as they are")
+      ->check(CLI::IsMember({"on", "off"}));
+  cmd->add_option("--nudge-clearance", state->nudge_clearance,
+                  "metres from the ego's centre line the nudge keeps to any point of another car "
+                  "(default 2: half the car's width and a metre)")
+      ->check(CLI::Range(0.5, 5.0));
   cmd->add_option("--lidar", state->lidar, "LiDAR preset (default competition)")
       ->check(CLI::IsMember(LidarPresetNames()));
   cmd->add_option("--perception-latency", state->latency,

@@ -110,7 +110,7 @@ RaceRecorder::RaceRecorder(const Track& track, const Scenario& scenario, const S
       "lateral_error\n";
   scan_rows_ =
       "stamp,delivered,outer,center,inner,selected,effective,reason,lead_present,lead_gap,"
-      "lead_speed,compute_time\n";
+      "lead_speed,compute_time,nudge,nudge_offset\n";
   nlohmann::json names = {"ego"}, lengths = {scenario.vehicle.length},
                  widths = {scenario.vehicle.width};
   for (const Npc& npc : scenario.npcs) {
@@ -316,10 +316,11 @@ void RaceRecorder::OnPerception(const msgs::PointCloud& cloud, const EgoPose2& e
 void RaceRecorder::OnPlan(const ScanRecord& r) {
   const std::string selected = ToString(r.selected), effective = ToString(r.effective),
                     reason = ToString(r.reason);
-  scan_rows_ += fmt::format("{:.3f},{:.3f},{},{},{},{},{},{},{},{:.3f},{:.3f},{:.6f}\n", r.stamp,
-                            r.delivered, r.counts[0], r.counts[1], r.counts[2], selected, effective,
-                            reason, r.lead_present ? 1 : 0, r.lead_present ? r.lead_gap : 0.0,
-                            r.lead_present ? r.lead_speed : 0.0, r.compute_time);
+  scan_rows_ += fmt::format("{:.3f},{:.3f},{},{},{},{},{},{},{},{:.3f},{:.3f},{:.6f},{},{:.3f}\n",
+                            r.stamp, r.delivered, r.counts[0], r.counts[1], r.counts[2], selected,
+                            effective, reason, r.lead_present ? 1 : 0,
+                            r.lead_present ? r.lead_gap : 0.0, r.lead_present ? r.lead_speed : 0.0,
+                            r.compute_time, ToString(r.nudge), r.nudge_offset);
   if (!paths_.report.empty()) AddReportScan(r, reason);
   if (!mcap_) return;
   ros2::EncodeLaneOccupancy(cdr_, r.stamp, r.counts, r.compute_time);

@@ -42,8 +42,9 @@ namespace {
 
 // The race options a parameter set may change (`--set key=value` becomes `--key value`).
 const std::set<std::string> kSettable = {
-    "perception-latency", "pause-scans", "optimized-gate", "grip-scale",  "speed-scale",
-    "controller",         "mpc-model",   "mpc-solver",     "mpc-weights", "lidar"};
+    "perception-latency", "pause-scans", "optimized-gate", "grip-scale",
+    "speed-scale",        "controller",  "mpc-model",      "mpc-solver",
+    "mpc-weights",        "lidar",       "nudge",          "nudge-clearance"};
 
 std::atomic<bool> g_stop{false};
 extern "C" void OnStopSignal(int signal_number) {
@@ -709,12 +710,12 @@ Command AddSweepCommand(CLI::App& app) {
                   "race every .yaml scenario file in this directory instead");
   cmd->add_option("--strategy", state->strategies,
                   "comma-separated strategies (paper, lanes; default paper)");
-  cmd->add_option(
-      "--set", state->sets,
-      "a parameter set: comma-separated key=value race options (perception-latency, "
-      "pause-scans, optimized-gate, grip-scale, speed-scale, controller, mpc-solver, "
-      "mpc-weights, mpc-model, lidar), e.g. --set grip-scale=0.87,pause-scans=20; repeat for "
-      "several sets; none: the defaults");
+  cmd->add_option("--set", state->sets,
+                  "a parameter set: comma-separated key=value race options (perception-latency, "
+                  "pause-scans, optimized-gate, grip-scale, speed-scale, controller, mpc-solver, "
+                  "mpc-weights, mpc-model, lidar, nudge, nudge-clearance), e.g. --set "
+                  "grip-scale=0.87,pause-scans=20; repeat for "
+                  "several sets; none: the defaults");
   cmd->add_option("--jobs", state->jobs, "races at once (default: the number of cores)")
       ->check(CLI::Range(1, 256));
   cmd->add_option("--db", state->db, "the SQLite results database (created)");

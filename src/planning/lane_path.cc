@@ -22,6 +22,7 @@ LanePath MakeLanePath(const Track& track, std::string name, std::span<const Vec2
   path.spacing = line.s.size() > 1 ? line.s[1] - line.s[0] : 1.0;
   path.lap_time = line.lap_time;
   path.track_s = line.track_s;
+  path.track_d = line.track_d;
   path.points.resize(line.s.size());
   for (std::size_t i = 0; i < line.s.size(); ++i) {
     msgs::TrajectoryPoint& q = path.points[i];

@@ -15,6 +15,7 @@ struct LanePath {
   std::string name;
   std::vector<msgs::TrajectoryPoint> points;  ///< closed: the last joins the first
   std::vector<double> track_s;                ///< centerline s beside each point
+  std::vector<double> track_d;  ///< m, each point's offset from the centerline (left > 0)
   double spacing = 1.0;
   double lap_time = 0.0;  ///< of the speed profile
 };

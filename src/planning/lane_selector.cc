@@ -43,7 +43,7 @@ LaneDecision SelectLane(const LaneSelectorState& state, const LaneSelectorInput&
   const auto occupied = [&](EgoLane l) { return in.counts[Index(l)] > p.occupied_above; };
   const auto empty = [&](EgoLane l) {
     return in.counts[Index(l)] <= p.empty_at_most &&
-           in.previous_counts[Index(l)] <= p.empty_at_most;
+           in.previous_counts[Index(l)] <= p.empty_at_most && !in.no_room[Index(l)];
   };
   bool all_clear = true;
   for (const int c : in.counts) all_clear = all_clear && c <= p.empty_at_most;
@@ -57,7 +57,10 @@ LaneDecision SelectLane(const LaneSelectorState& state, const LaneSelectorInput&
     out.reason = reason;
   };
 
-  if (occupied(s)) {
+  // The nudge refines "occupied": a car it passes within the lane does not make the ego leave it,
+  // and one it cannot pass makes the ego leave even below θ_o (a car between two lanes).
+  const bool line_blocked = in.no_room[Index(state.lane)] && in.previous_no_room[Index(state.lane)];
+  if ((occupied(s) && !in.passable) || line_blocked) {
     if (state.pause_left > 0) {
       out.state.pause_left = state.pause_left - 1;
       out.state.blocked_scans = state.blocked_scans + 1;
@@ -65,6 +68,11 @@ LaneDecision SelectLane(const LaneSelectorState& state, const LaneSelectorInput&
       return out;
     }
     std::vector<EgoLane> candidates;
+    if (state.lane == EgoLane::kOptimized && !occupied(s) && !in.no_room[Index(s)]) {
+      // The optimized line runs into a car the nudge cannot pass, the lane the ego is in does
+      // not: that lane, a step of a few metres, before any lane across.
+      candidates.push_back(s);
+    }
     if (s == EgoLane::kCenter) {
       // Both sides; the emptier first.
       const bool inner_first =
@@ -79,7 +87,7 @@ LaneDecision SelectLane(const LaneSelectorState& state, const LaneSelectorInput&
       }
     }
     for (const EgoLane t : candidates) {
-      if (empty(t)) {
+      if (t == s || empty(t)) {
         switch_to(t, LaneDecisionReason::kSwitch);
         return out;
       }
@@ -95,7 +103,8 @@ LaneDecision SelectLane(const LaneSelectorState& state, const LaneSelectorInput&
     return out;
   }
   if (p.use_optimized && state.lane != EgoLane::kOptimized &&
-      out.state.clear_scans >= p.clear_scans_for_optimized && in.time >= p.optimized_gate) {
+      out.state.clear_scans >= p.clear_scans_for_optimized && in.time >= p.optimized_gate &&
+      !in.no_room[Index(EgoLane::kOptimized)]) {
     switch_to(EgoLane::kOptimized, LaneDecisionReason::kToOptimized);
   }
   return out;

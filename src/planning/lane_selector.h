@@ -43,6 +43,16 @@ struct LaneSelectorInput {
   /// The lane nearest the ego (decides for it while on the optimized line).
   EgoLane nearest_lane = EgoLane::kCenter;
   double time = 0.0;  ///< s since the start
+  /// From the lateral nudge (false without it, the paper's rules): the car that fills the
+  /// effective lane's count is passed by shifting the path within the lane, so the lane is not
+  /// left for it.
+  bool passable = false;
+  /// From the lateral nudge, per line (indexed by EgoLane): a car is so near that line that no
+  /// shift within the track clears it — not a line to switch to, however empty its count, and
+  /// for the selected line a reason to leave it (when it was so in the previous scan too: a stray
+  /// return lasts one scan), however low the effective lane's count.
+  std::array<bool, 4> no_room{};
+  std::array<bool, 4> previous_no_room{};  ///< the scan before
 };
 
 enum class LaneDecisionReason {
@@ -64,12 +74,15 @@ std::string ToString(LaneDecisionReason reason);
 
 /// One scan of the state machine. With s the effective lane (the selected lane, or the nearest
 /// lane while on the optimized line):
-/// - if s is occupied, switch to a target t that is empty in this scan and the previous one; from
+/// - if s is occupied (and not passable) or the selected line is no_room in this scan and the
+///   previous, switch to a target t
+///   that is empty in this scan and the previous one (and not no_room) — first s itself when the
+///   optimized line is no_room and s is neither occupied nor no_room; from
 ///   the center both sides are candidates (the emptier first), from a side lane the center first,
 ///   and the far side only while the center is not occupied; none empty: blocked;
 /// - after a switch, no switch for pause_scans scans;
 /// - after clear_scans_for_optimized scans with every lane empty (and past the gate), to the
-///   optimized line.
+///   optimized line (unless it is no_room).
 LaneDecision SelectLane(const LaneSelectorState& state, const LaneSelectorInput& input,
                         const LaneSelectorParams& params);
 

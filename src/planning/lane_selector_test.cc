@@ -11,7 +11,12 @@ constexpr EgoLane kOuter = EgoLane::kOuter, kCenter = EgoLane::kCenter, kInner =
 // Counts in lane order outer, center, inner; the previous scan the same unless given.
 LaneSelectorInput Scan(std::array<int, 3> counts, std::array<int, 3> previous,
                        EgoLane nearest = kCenter, double time = 100.0) {
-  return {counts, previous, nearest, time};
+  LaneSelectorInput in;
+  in.counts = counts;
+  in.previous_counts = previous;
+  in.nearest_lane = nearest;
+  in.time = time;
+  return in;
 }
 LaneSelectorInput Scan(std::array<int, 3> counts) { return Scan(counts, counts); }
 
@@ -113,6 +118,61 @@ TEST(LaneSelectorTest, OnTheOptimizedLineTheNearestLaneDecides) {
   EXPECT_EQ(d.state.lane, kCenter);
   // Occupied elsewhere only: stay on the optimized line.
   EXPECT_FALSE(SelectLane(In(kOptimized), Scan({20, 0, 0}, {20, 0, 0}, kInner), {}).switched);
+}
+
+TEST(LaneSelectorTest, APassableLaneIsKept) {
+  // The nudge passes the car that fills the outer lane's count: no switch, not blocked.
+  LaneSelectorInput in = Scan({20, 0, 0});
+  in.passable = true;
+  const LaneDecision d = SelectLane(In(kOuter), in, {});
+  EXPECT_FALSE(d.switched);
+  EXPECT_EQ(d.reason, LaneDecisionReason::kKeep);
+  EXPECT_EQ(d.state.blocked_scans, 0);
+}
+
+TEST(LaneSelectorTest, ALineWithNoRoomIsNoTarget) {
+  // The center is empty by its count but a car reaches into it beyond any shift: across to the
+  // inner lane instead (the center is not occupied by count, so crossing it is allowed).
+  LaneSelectorInput in = Scan({20, 0, 0});
+  in.no_room[static_cast<std::size_t>(kCenter)] = true;
+  LaneDecision d = SelectLane(In(kOuter), in, {});
+  EXPECT_TRUE(d.switched);
+  EXPECT_EQ(d.state.lane, kInner);
+  // Neither: blocked.
+  in.no_room[static_cast<std::size_t>(kInner)] = true;
+  d = SelectLane(In(kOuter), in, {});
+  EXPECT_FALSE(d.switched);
+  EXPECT_EQ(d.reason, LaneDecisionReason::kBlocked);
+  // All clear by count and past the gate, but the optimized line has no room: stay in the lane.
+  LaneSelectorState s = In(kOuter);
+  s.clear_scans = 10;
+  LaneSelectorInput clear = Scan({0, 0, 0});
+  EXPECT_TRUE(SelectLane(s, clear, {}).switched);
+  clear.no_room[static_cast<std::size_t>(kOptimized)] = true;
+  EXPECT_FALSE(SelectLane(s, clear, {}).switched);
+}
+
+TEST(LaneSelectorTest, ACarTheNudgeCannotPassIsLeftBelowThetaO) {
+  // On the optimized line near the outer lane: a car between it and the track limit gives the
+  // outer lane only 4 points, but no shift clears it: to the center.
+  LaneSelectorInput in = Scan({4, 0, 0}, {4, 0, 0}, kOuter);
+  in.no_room[static_cast<std::size_t>(kOptimized)] = true;
+  in.no_room[static_cast<std::size_t>(kOuter)] = true;
+  // One scan is not enough (a stray return of the ground lasts one).
+  LaneDecision d = SelectLane(In(kOptimized), in, {});
+  EXPECT_FALSE(d.switched);
+  in.previous_no_room = in.no_room;
+  d = SelectLane(In(kOptimized), in, {});
+  EXPECT_TRUE(d.switched);
+  EXPECT_EQ(d.state.lane, kCenter);
+  // Where the outer lane itself has room (the line cuts toward the car, the lane does not), the
+  // ego stays in the lane it is in: a step of a few metres instead of a lane across.
+  in.no_room[static_cast<std::size_t>(kOuter)] = false;
+  d = SelectLane(In(kOptimized), in, {});
+  EXPECT_TRUE(d.switched);
+  EXPECT_EQ(d.state.lane, kOuter);
+  // Without the nudge's word the paper's rule keeps the line.
+  EXPECT_FALSE(SelectLane(In(kOptimized), Scan({4, 0, 0}, {4, 0, 0}, kOuter), {}).switched);
 }
 
 TEST(LaneSelectorTest, ValidatesItsParameters) {

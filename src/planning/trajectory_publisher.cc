@@ -16,7 +16,7 @@ std::string Validate(const TrajectoryPublisherParams& p) {
 
 msgs::Trajectory PublishTrajectory(const LanePath& lane, const Vec2& ego_base, double ego_speed,
                                    const LeadVehicle& lead, const TrajectoryPublisherParams& params,
-                                   long& hint) {
+                                   long& hint, const PathShift& shift) {
   const std::size_t n = lane.points.size();
   const std::size_t start = NearestPathIndex(lane, ego_base, hint);
   hint = static_cast<long>(start);
@@ -41,6 +41,19 @@ msgs::Trajectory PublishTrajectory(const LanePath& lane, const Vec2& ego_base, d
         q.speed = limit;
         q.acceleration = std::min(q.acceleration, limit > cap ? -params.max_decel : 0.0);
       }
+    }
+    if (shift.at_ego != 0.0 || shift.target != 0.0) {
+      // A linear ramp in distance: the ego covers ego_speed / lateral_rate metres per metre of
+      // shift (at least 5 m/s, so that a slow car does not get a step).
+      const double s = static_cast<double>(k) * lane.spacing;
+      const double slope = shift.lateral_rate / std::max(ego_speed, 5.0);
+      const double change = shift.target - shift.at_ego;
+      const double reach = std::min(std::abs(change), slope * s);
+      const double offset = shift.at_ego + std::copysign(reach, change);
+      const double nx = -std::sin(q.yaw), ny = std::cos(q.yaw);
+      q.x += offset * nx;
+      q.y += offset * ny;
+      if (reach < std::abs(change)) q.yaw += std::copysign(std::atan(slope), change);
     }
     out.points[k] = q;
   }

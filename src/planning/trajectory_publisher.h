@@ -27,10 +27,19 @@ struct TrajectoryPublisherParams {
 
 std::string Validate(const TrajectoryPublisherParams& params);
 
+/// A sideways shift of the published path (the lateral nudge): `at_ego` where the ego is, ramping
+/// at `lateral_rate` (m/s at the ego's speed) to `target` and holding it. Zero: the lane itself.
+struct PathShift {
+  double at_ego = 0.0;        ///< m, > 0 to the left of the lane
+  double target = 0.0;        ///< m
+  double lateral_rate = 1.5;  ///< m/s
+};
+
 /// The selected lane's waypoints ahead of the ego with that lane's speed profile, capped behind a
-/// lead car. `hint` keeps the search O(1) along the lap (in/out, −1 for the first call).
+/// lead car, and shifted sideways by `shift`. `hint` keeps the search O(1) along the lap (in/out,
+/// −1 for the first call).
 msgs::Trajectory PublishTrajectory(const LanePath& lane, const Vec2& ego_base, double ego_speed,
                                    const LeadVehicle& lead, const TrajectoryPublisherParams& params,
-                                   long& hint);
+                                   long& hint, const PathShift& shift = {});
 
 }  // namespace slipstream

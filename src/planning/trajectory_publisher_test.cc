@@ -60,6 +60,29 @@ TEST(TrajectoryPublisherTest, SlowsBehindALeadCar) {
   EXPECT_GT(free.points.back().speed, 30.0);
 }
 
+TEST(TrajectoryPublisherTest, AShiftRampsAtTheLateralRateAndHolds) {
+  const Track track = fixtures::OvalTrack({});
+  const LanePath lane = OvalCenterline(track);
+  long hint = -1, plain_hint = -1;
+  const Vec2 ego = track.ToMap(100.0, 0.0);
+  // From 0.2 m left at the ego to 1 m right, at 1.5 m/s and 30 m/s: 0.05 m per metre, reached
+  // after 24 m.
+  const PathShift shift{.at_ego = 0.2, .target = -1.0, .lateral_rate = 1.5};
+  const msgs::Trajectory t = PublishTrajectory(lane, ego, 30.0, {}, {}, hint, shift);
+  const msgs::Trajectory plain = PublishTrajectory(lane, ego, 30.0, {}, {}, plain_hint);
+  ASSERT_EQ(t.points.size(), plain.points.size());
+  for (std::size_t k = 0; k < t.points.size(); ++k) {
+    const double expected = std::max(-1.0, 0.2 - 0.05 * static_cast<double>(k));
+    const FrenetPoint on_lane = track.ToFrenet({plain.points[k].x, plain.points[k].y});
+    const double d = track.ToFrenet({t.points[k].x, t.points[k].y}, on_lane.s).d;
+    EXPECT_NEAR(d - on_lane.d, expected, 1e-3) << k;  // the sampled lane is not the frame exactly
+    // Heading: turned right by atan(0.05) on the ramp, the lane's after it; speeds unchanged.
+    const double turn = expected > -1.0 + 1e-9 ? -std::atan(0.05) : 0.0;
+    EXPECT_NEAR(t.points[k].yaw - plain.points[k].yaw, turn, 1e-12) << k;
+    EXPECT_EQ(t.points[k].speed, plain.points[k].speed);
+  }
+}
+
 TEST(TrajectoryPublisherTest, ALaneOffTheTrackIsAnInputError) {
   const Track track = fixtures::CircleTrack({.radius = 100.0, .width = 5.0});
   std::vector<Vec2> points;

@@ -2,8 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "common/input_error.h"
 #include "raceline/lap_time_search.h"
@@ -24,6 +26,7 @@ std::string Validate(const StackParams& p) {
   if (std::string e = Validate(p.perception); !e.empty()) return "perception." + e;
   if (std::string e = Validate(p.selector); !e.empty()) return "selector." + e;
   if (std::string e = Validate(p.publisher); !e.empty()) return "publisher." + e;
+  if (std::string e = Validate(p.nudge); !e.empty()) return "nudge." + e;
   if (std::string e = Validate(p.mpc); !e.empty()) return "mpc." + e;
   if (!(p.lanes.speed_scale > 0.0 && p.lanes.speed_scale <= 1.5)) {
     return "lanes.speed_scale: must be in (0, 1.5]";
@@ -68,6 +71,7 @@ Agent::Agent(const Track& track, const StackLanes& lanes, const StackParams& par
       lanes_(&lanes),
       params_(params),
       perception_(track, lanes.layout, params.perception),
+      frenet_(track.frame()),
       mpc_(params.mpc) {
   selector_state_.lane = EgoLane::kOuter;
 }
@@ -89,6 +93,32 @@ void Agent::OnPointCloud(const msgs::PointCloud& cloud) {
       if (mask[i] & (1u << lane)) out.nearest_ahead[lane] = std::min(out.nearest_ahead[lane], p.x);
     }
   }
+  if (params_.nudge.enabled) {
+    // Onto the track now, from the pose the scan was taken at (the ego moves on during the
+    // latency; the track does not).
+    const FrenetPoint ego_track = track_->ToFrenet({ego.x, ego.y});
+    out.ego_x = ego.x;
+    out.ego_y = ego.y;
+    out.ego_s = ego_track.s;
+    out.ego_d = ego_track.d;
+    const double c = std::cos(ego.yaw), sn = std::sin(ego.yaw);
+    out.obstacles.reserve(cropped.size());
+    const LateralNudgeParams& nudge = params_.nudge;
+    for (const std::uint32_t i : cropped) {
+      const Vec3& p = points[i];
+      // Far outside the window the nudge and the gap keeping look at (a few metres of slack for
+      // the difference between the heading and the track).
+      if (p.x < -nudge.range_behind - 5.0 || p.x > nudge.range_ahead + 5.0) continue;
+      const Vec2 p_map{ego.x + c * p.x - sn * p.y, ego.y + sn * p.x + c * p.y};
+      const std::optional<FrenetPoint> q = frenet_.Project(p_map, ego_track.s + p.x);
+      // Off the track, or at its limits, is the wall, not a car (the NPCs stay on the track).
+      if (!q || q->d > track_->WidthLeft(q->s) - nudge.edge_band ||
+          q->d < nudge.edge_band - track_->WidthRight(q->s)) {
+        continue;
+      }
+      out.obstacles.push_back({p.x, *q});
+    }
+  }
   out.record.stamp = cloud.stamp;
   out.record.compute_time = Since(t0);
   if (observer_ != nullptr) observer_->OnPerception(cloud, ego, perception_);
@@ -108,19 +138,45 @@ void Agent::Plan(const PerceptionOutput& output) {
   const double d = track_->ToFrenet({odometry_.x, odometry_.y}).d;
   input.nearest_lane = NearestLane(lanes_->layout, d);
   const EgoLane before = selector_state_.lane;
+  if (params_.nudge.enabled) {
+    // Each line against this scan's cars: the selected one may be passed by a shift, a target
+    // with no room is none.
+    for (std::size_t line = 0; line < 4; ++line) {
+      const double previous = line == Index(before) ? nudge_target_ : 0.0;
+      const NudgeStatus status = NudgeAgainst(line, output, previous).status;
+      input.no_room[line] = status == NudgeStatus::kNoRoom;
+      input.previous_no_room[line] = previous_no_room_[line];
+      previous_no_room_[line] = input.no_room[line];
+      if (line == Index(before)) input.passable = status == NudgeStatus::kShifted;
+    }
+  }
   const LaneDecision decision = SelectLane(selector_state_, input, params_.selector);
   selector_state_ = decision.state;
-  if (selector_state_.lane != before) path_hints_[Index(selector_state_.lane)] = -1;
+  if (selector_state_.lane != before) {
+    path_hints_[Index(selector_state_.lane)] = -1;
+    // The shift was against the old line; the lane change itself moves the car.
+    nudge_target_ = nudge_at_ego_ = 0.0;
+  }
 
   // The car ahead: in the lane being followed, or in the lane the ego is still in while it changes
-  // lanes (the nearer of the two).
+  // lanes (the nearer of the two). With the nudge: in the shifted path's corridor or the ego's.
   const EgoLane target =
       selector_state_.lane == EgoLane::kOptimized ? input.nearest_lane : selector_state_.lane;
   EgoLane follow = target;
-  double gap = output.nearest_ahead[Index(target)];
-  if (output.nearest_ahead[Index(input.nearest_lane)] < gap) {
-    follow = input.nearest_lane;
-    gap = output.nearest_ahead[Index(follow)];
+  double gap = INFINITY;
+  if (params_.nudge.enabled) {
+    const std::size_t line = Index(selector_state_.lane);
+    const NudgeResult nudge = NudgeAgainst(line, output, nudge_target_);
+    nudge_target_ = nudge.offset;
+    record.nudge = nudge.status;
+    follow = selector_state_.lane;
+    gap = LeadGap(output);
+  } else {
+    gap = output.nearest_ahead[Index(target)];
+    if (output.nearest_ahead[Index(input.nearest_lane)] < gap) {
+      follow = input.nearest_lane;
+      gap = output.nearest_ahead[Index(follow)];
+    }
   }
   const double v_ego = std::max(0.0, odometry_.linear_x);
   if (std::isfinite(gap)) {
@@ -144,8 +200,92 @@ void Agent::Plan(const PerceptionOutput& output) {
   record.lead_present = lead_.present;
   record.lead_gap = lead_.gap;
   record.lead_speed = lead_.speed;
+  record.nudge_offset = nudge_target_;
   scans_.push_back(record);
   if (observer_ != nullptr) observer_->OnPlan(record);
+}
+
+NudgeResult Agent::NudgeAgainst(std::size_t line, const PerceptionOutput& output, double previous) {
+  const LanePath& path = lanes_->paths[line];
+  const LateralNudgeParams& p = params_.nudge;
+  const double track_length = track_->Length();
+  const auto ahead_of = [&](double s) { return std::remainder(s - output.ego_s, track_length); };
+  // The line's offset from the centerline over the window, by distance ahead along the track,
+  // and the room to the track limits over it.
+  const auto n = static_cast<long>(path.points.size());
+  const auto at =
+      static_cast<long>(NearestPathIndex(path, {output.ego_x, output.ego_y}, nudge_hints_[line]));
+  nudge_hints_[line] = at;
+  const long behind = static_cast<long>(std::ceil(p.range_behind / path.spacing)) + 2;
+  const long ahead = static_cast<long>(std::ceil(p.range_ahead / path.spacing)) + 2;
+  window_ahead_.clear();
+  window_d_.clear();
+  double room_left = INFINITY, room_right = -INFINITY;
+  for (long k = -behind; k <= ahead; ++k) {
+    const auto i = static_cast<std::size_t>(((at + k) % n + n) % n);
+    const double a = ahead_of(path.track_s[i]);
+    if (!window_ahead_.empty() && a <= window_ahead_.back()) continue;
+    window_ahead_.push_back(a);
+    window_d_.push_back(path.track_d[i]);
+    const double s = path.track_s[i];
+    room_left = std::min(room_left, track_->WidthLeft(s) - p.limit_margin - path.track_d[i]);
+    room_right = std::max(room_right, p.limit_margin - track_->WidthRight(s) - path.track_d[i]);
+  }
+  const auto line_d = [&](double a) {
+    const auto it = std::lower_bound(window_ahead_.begin(), window_ahead_.end(), a);
+    if (it == window_ahead_.begin()) return window_d_.front();
+    if (it == window_ahead_.end()) return window_d_.back();
+    const auto j = static_cast<std::size_t>(it - window_ahead_.begin());
+    const double u = (a - window_ahead_[j - 1]) / (window_ahead_[j] - window_ahead_[j - 1]);
+    return window_d_[j - 1] + u * (window_d_[j] - window_d_[j - 1]);
+  };
+  relative_.clear();
+  for (const ObstaclePoint& o : output.obstacles) {
+    const double a = ahead_of(o.track.s);
+    relative_.push_back({a, o.track.d - line_d(a)});
+  }
+  ego_lateral_ = output.ego_d - line_d(0.0);
+  NudgeInput in;
+  in.points = relative_;
+  in.room_left = room_left;
+  in.room_right = room_right;
+  in.previous_offset = previous;
+  if (line == Index(selector_state_.lane)) {
+    // The controller's error beside the path it was given, while it follows that path (not while
+    // it changes lanes), at most max_tracking_offset.
+    const double error = ego_lateral_ - nudge_at_ego_;
+    if (std::abs(error) < p.lead_half_width) {
+      in.tracking_offset = std::clamp(error, -p.max_tracking_offset, p.max_tracking_offset);
+    }
+  }
+  return ComputeNudge(in, p);
+}
+
+double Agent::LeadGap(const PerceptionOutput& output) const {
+  // The nearest point in front within the corridor of the path as published (the shift at the
+  // ego ramping to the target), or of the ego's own line while it is more than the corridor
+  // away from that path (changing lanes). relative_ and ego_lateral_ are against the selected
+  // line (NudgeAgainst).
+  const LateralNudgeParams& p = params_.nudge;
+  const bool off_path = std::abs(ego_lateral_ - nudge_at_ego_) >= p.lead_half_width;
+  const double slope = p.lateral_rate / std::max(odometry_.linear_x, 5.0);
+  const double change = nudge_target_ - nudge_at_ego_;
+  double gap = INFINITY;
+  int in_corridor = 0;
+  for (std::size_t k = 0; k < relative_.size(); ++k) {
+    const double x = output.obstacles[k].x_base;
+    const double a = relative_[k].ahead;
+    if (x <= 0.0 || a > p.range_ahead) continue;
+    const double lateral = relative_[k].lateral;
+    const double shifted =
+        nudge_at_ego_ + std::copysign(std::min(std::abs(change), slope * std::max(a, 0.0)), change);
+    if (std::abs(lateral - shifted) < p.lead_half_width ||
+        (off_path && std::abs(lateral - ego_lateral_) < p.lead_half_width)) {
+      ++in_corridor;
+      gap = std::min(gap, x);
+    }
+  }
+  return in_corridor >= p.min_points ? gap : INFINITY;
 }
 
 msgs::ControlCommand Agent::OnOdometry(const msgs::Odometry& odometry) {
@@ -164,9 +304,15 @@ msgs::ControlCommand Agent::OnOdometry(const msgs::Odometry& odometry) {
     // Where the lead is now, at its estimated speed since the scan.
     lead.gap -= (v_ego - lead.speed) * std::max(0.0, odometry.stamp - lead_stamp_);
   }
+  // The shift at the ego follows the target at the lateral rate, as the published ramp does.
+  const double step =
+      params_.nudge.lateral_rate * std::max(0.0, odometry.stamp - last_control_stamp_);
+  last_control_stamp_ = odometry.stamp;
+  nudge_at_ego_ += std::clamp(nudge_target_ - nudge_at_ego_, -step, step);
+  const PathShift shift{nudge_at_ego_, nudge_target_, params_.nudge.lateral_rate};
   const msgs::Trajectory trajectory =
       PublishTrajectory(lanes_->paths[lane], {odometry.x, odometry.y}, v_ego, lead,
-                        params_.publisher, path_hints_[lane]);
+                        params_.publisher, path_hints_[lane], shift);
   ControlRecord record;
   record.stamp = odometry.stamp;
   const double last_steering = command_.steering_angle;

@@ -7,12 +7,14 @@
 
 #include "control/mpc.h"
 #include "control/pure_pursuit.h"
+#include "geometry/sampled_frenet.h"
 #include "msgs/control_command.h"
 #include "msgs/odometry.h"
 #include "msgs/point_cloud.h"
 #include "perception/pipeline.h"
 #include "planning/lane_path.h"
 #include "planning/lane_selector.h"
+#include "planning/lateral_nudge.h"
 #include "planning/trajectory_publisher.h"
 #include "raceline/speed_profile.h"
 #include "stack/delay_queue.h"
@@ -27,6 +29,7 @@ struct StackParams {
   PerceptionParams perception;
   LaneSelectorParams selector;
   TrajectoryPublisherParams publisher;
+  LateralNudgeParams nudge;
   LanePathOptions lanes;
   ControllerKind controller = ControllerKind::kMpc;
   MpcParams mpc;
@@ -66,6 +69,8 @@ struct ScanRecord {
   LaneDecisionReason reason = LaneDecisionReason::kKeep;
   bool lead_present = false;
   double lead_gap = 0.0, lead_speed = 0.0;
+  NudgeStatus nudge = NudgeStatus::kClear;
+  double nudge_offset = 0.0;  ///< m, the path's shift to the left of the selected line
 };
 
 struct ControlRecord {
@@ -110,16 +115,30 @@ class Agent {
   void set_observer(AgentObserver* observer) { observer_ = observer; }
 
  private:
+  /// A non-ground point in the crop box: its distance ahead in the base frame and its place on
+  /// the track, for the gap keeping and the nudge after the latency.
+  struct ObstaclePoint {
+    double x_base = 0.0;
+    FrenetPoint track;
+  };
   struct PerceptionOutput {
     ScanRecord record;
     std::array<double, 3> nearest_ahead{};  // m, per lane; +inf when none
+    double ego_x = 0.0, ego_y = 0.0;        // the ego when the scan was taken (map)
+    double ego_s = 0.0, ego_d = 0.0;        // and on the track
+    std::vector<ObstaclePoint> obstacles;   // only with the nudge enabled
   };
   void Plan(const PerceptionOutput& output);
+  /// The nudge against one of the four lines (relative_ and ego_lateral_ are left against it).
+  NudgeResult NudgeAgainst(std::size_t line, const PerceptionOutput& output, double previous);
+  /// The gap to the nearest obstacle point ahead in the published path's corridor (+inf: none).
+  double LeadGap(const PerceptionOutput& output) const;
 
   const Track* track_;
   const StackLanes* lanes_;
   StackParams params_;
   PerceptionPipeline perception_;
+  SampledFrenet frenet_;  // the obstacle points onto the track, for the nudge
   MpcController mpc_;
   PurePursuitState pure_pursuit_state_;
   LaneSelectorState selector_state_;
@@ -129,6 +148,14 @@ class Agent {
   LeadVehicle lead_;
   double lead_stamp_ = -1.0;
   EgoLane lead_lane_ = EgoLane::kOuter;
+  double nudge_target_ = 0.0;  // m, from the latest scan
+  double nudge_at_ego_ = 0.0;  // m, moving toward the target at the lateral rate
+  double last_control_stamp_ = 0.0;
+  std::array<long, 4> nudge_hints_{-1, -1, -1, -1};
+  std::array<bool, 4> previous_no_room_{};
+  std::vector<double> window_ahead_, window_d_;  // NudgeAgainst's scratch
+  std::vector<PathPoint> relative_;
+  double ego_lateral_ = 0.0;
   std::array<long, 4> path_hints_{-1, -1, -1, -1};
   msgs::ControlCommand command_;
   double next_control_ = 0.0;
