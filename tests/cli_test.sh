@@ -190,12 +190,12 @@ expect_error "--controller: lqr not in" race --controller lqr
 expect_error "--mpc-model: lateral not in" race --mpc-model lateral
 if "$bin" race --mpc-model dynamic --no-npcs --json | grep -q '"hasFinished": 1'; then ok; else bad "race --mpc-model dynamic"; fi
 expect_error "scenario 'nope': not a built-in scenario" race --scenario nope
-# The lateral nudge: on by default, shifting the path in the training race (npc5 between two
-# lanes at 22 s); off is the paper's stack, and says so.
-"$bin" race --out "$tmp/nudge" --json >"$tmp/nudge.json"
+# The lateral nudge shifts the path in the training race (npc5 between two lanes at 22 s); off,
+# the default, is the paper's stack, and says so.
+"$bin" race --nudge on --out "$tmp/nudge" --json >"$tmp/nudge.json"
 if grep -q '"nudge": "on"' "$tmp/nudge.json" && grep -q ',shifted,' "$tmp/nudge/scans.csv"; then ok
-else bad "race: the nudge is on by default and shifts the path in the training race"; fi
-if "$bin" race --nudge off --no-npcs --json | grep -q '"nudge": "off"'; then ok; else bad "race --nudge off"; fi
+else bad "race --nudge on: shifts the path in the training race"; fi
+if "$bin" race --no-npcs --json | grep -q '"nudge": "off"'; then ok; else bad "race: nudge off by default"; fi
 expect_error "--nudge: sometimes not in {on,off}" race --nudge sometimes
 expect_error "--nudge-clearance: Value 0.1 not in range" race --nudge-clearance 0.1
 

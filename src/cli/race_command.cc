@@ -91,7 +91,7 @@ struct RaceState {
   std::string solver = "constrained";
   std::string weights = "paper";
   std::string mpc_model = "kinematic";
-  std::string nudge = "on";
+  std::string nudge = "off";
   double nudge_clearance = LateralNudgeParams{}.clearance;
   int pause_scans = 10;
   double optimized_gate = 25.0;

@@ -36,6 +36,9 @@ struct LateralNudgeParams {
   double max_offset = 2.0;
   /// m/s: how fast the shift moves sideways (the path ramps to it over ego speed / this metres).
   double lateral_rate = 1.5;
+  /// m/s: after a lane switch the new line's path starts at the car and ramps to the line at this
+  /// rate (a 4.4 m lane change in 1.5 s); 0: the path steps to the new line (the paper's).
+  double lane_change_rate = 3.0;
   /// The path is shifted only when at least this many points are within the clearance of it: a car
   /// 50 m ahead gives the competition LiDAR a handful, a stray return of the ground or the wall
   /// comes one or two at a time.

@@ -154,7 +154,7 @@ void Agent::Plan(const PerceptionOutput& output) {
   selector_state_ = decision.state;
   if (selector_state_.lane != before) {
     path_hints_[Index(selector_state_.lane)] = -1;
-    // The shift was against the old line; the lane change itself moves the car.
+    // The shift was against the old line.
     nudge_target_ = nudge_at_ego_ = 0.0;
   }
 
@@ -168,6 +168,12 @@ void Agent::Plan(const PerceptionOutput& output) {
     const std::size_t line = Index(selector_state_.lane);
     const NudgeResult nudge = NudgeAgainst(line, output, nudge_target_);
     nudge_target_ = nudge.offset;
+    if (selector_state_.lane != before && params_.nudge.lane_change_rate > 0.0) {
+      // The new line's path starts where the car is and ramps over to the line at the lane-change
+      // rate, instead of a step of a lane's width that the MPC closes at its limits.
+      nudge_at_ego_ = ego_lateral_;
+      changing_lanes_ = true;
+    }
     record.nudge = nudge.status;
     follow = selector_state_.lane;
     gap = LeadGap(output);
@@ -305,11 +311,12 @@ msgs::ControlCommand Agent::OnOdometry(const msgs::Odometry& odometry) {
     lead.gap -= (v_ego - lead.speed) * std::max(0.0, odometry.stamp - lead_stamp_);
   }
   // The shift at the ego follows the target at the lateral rate, as the published ramp does.
-  const double step =
-      params_.nudge.lateral_rate * std::max(0.0, odometry.stamp - last_control_stamp_);
+  if (changing_lanes_ && std::abs(nudge_target_ - nudge_at_ego_) < 0.05) changing_lanes_ = false;
+  const double rate = changing_lanes_ ? params_.nudge.lane_change_rate : params_.nudge.lateral_rate;
+  const double step = rate * std::max(0.0, odometry.stamp - last_control_stamp_);
   last_control_stamp_ = odometry.stamp;
   nudge_at_ego_ += std::clamp(nudge_target_ - nudge_at_ego_, -step, step);
-  const PathShift shift{nudge_at_ego_, nudge_target_, params_.nudge.lateral_rate};
+  const PathShift shift{nudge_at_ego_, nudge_target_, rate};
   const msgs::Trajectory trajectory =
       PublishTrajectory(lanes_->paths[lane], {odometry.x, odometry.y}, v_ego, lead,
                         params_.publisher, path_hints_[lane], shift);

@@ -151,6 +151,7 @@ class Agent {
   double nudge_target_ = 0.0;  // m, from the latest scan
   double nudge_at_ego_ = 0.0;  // m, moving toward the target at the lateral rate
   double last_control_stamp_ = 0.0;
+  bool changing_lanes_ = false;  // the shift ramps from the car to a new line
   std::array<long, 4> nudge_hints_{-1, -1, -1, -1};
   std::array<bool, 4> previous_no_room_{};
   std::vector<double> window_ahead_, window_d_;  // NudgeAgainst's scratch
