@@ -136,6 +136,8 @@ TEST(LateralNudgeTest, ValidateNamesTheField) {
   EXPECT_EQ(Validate(LateralNudgeParams{.lateral_rate = -1.0}), "lateral_rate: must be > 0 m/s");
   EXPECT_EQ(Validate(LateralNudgeParams{.max_offset = -0.1}), "max_offset: must be >= 0 m");
   EXPECT_EQ(Validate(LateralNudgeParams{.min_points = 0}), "min_points: must be >= 1");
+  EXPECT_EQ(Validate(LateralNudgeParams{.lane_change_rate = -1.0}),
+            "lane_change_rate: must be >= 0 m/s");
 }
 
 }  // namespace
