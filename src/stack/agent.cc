@@ -100,7 +100,6 @@ void Agent::OnPointCloud(const msgs::PointCloud& cloud) {
     out.ego_x = ego.x;
     out.ego_y = ego.y;
     out.ego_s = ego_track.s;
-    out.ego_d = ego_track.d;
     const double c = std::cos(ego.yaw), sn = std::sin(ego.yaw);
     out.obstacles.reserve(cropped.size());
     const LateralNudgeParams& nudge = params_.nudge;
@@ -250,7 +249,11 @@ NudgeResult Agent::NudgeAgainst(std::size_t line, const PerceptionOutput& output
     const double a = ahead_of(o.track.s);
     relative_.push_back({a, o.track.d - line_d(a)});
   }
-  ego_lateral_ = output.ego_d - line_d(0.0);
+  // The car's own offset from the line now: the odometry is current, only the points are as old
+  // as the perception latency (0.7 s is 30 m and a lane change).
+  const FrenetPoint ego_now = track_->ToFrenet({odometry_.x, odometry_.y}, output.ego_s);
+  ego_ahead_ = ahead_of(ego_now.s);
+  ego_lateral_ = ego_now.d - line_d(ego_ahead_);
   NudgeInput in;
   in.points = relative_;
   in.room_left = room_left;
@@ -283,8 +286,8 @@ double Agent::LeadGap(const PerceptionOutput& output) const {
     const double a = relative_[k].ahead;
     if (x <= 0.0 || a > p.range_ahead) continue;
     const double lateral = relative_[k].lateral;
-    const double shifted =
-        nudge_at_ego_ + std::copysign(std::min(std::abs(change), slope * std::max(a, 0.0)), change);
+    const double ramp = slope * std::max(a - ego_ahead_, 0.0);
+    const double shifted = nudge_at_ego_ + std::copysign(std::min(std::abs(change), ramp), change);
     if (std::abs(lateral - shifted) < p.lead_half_width ||
         (off_path && std::abs(lateral - ego_lateral_) < p.lead_half_width)) {
       ++in_corridor;

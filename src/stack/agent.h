@@ -125,7 +125,7 @@ class Agent {
     ScanRecord record;
     std::array<double, 3> nearest_ahead{};  // m, per lane; +inf when none
     double ego_x = 0.0, ego_y = 0.0;        // the ego when the scan was taken (map)
-    double ego_s = 0.0, ego_d = 0.0;        // and on the track
+    double ego_s = 0.0;                     // and along the track
     std::vector<ObstaclePoint> obstacles;   // only with the nudge enabled
   };
   void Plan(const PerceptionOutput& output);
@@ -156,7 +156,8 @@ class Agent {
   std::array<bool, 4> previous_no_room_{};
   std::vector<double> window_ahead_, window_d_;  // NudgeAgainst's scratch
   std::vector<PathPoint> relative_;
-  double ego_lateral_ = 0.0;
+  double ego_lateral_ = 0.0;  // the car's offset from the line NudgeAgainst last used, now
+  double ego_ahead_ = 0.0;    // and how far it has come since the scan, along the track
   std::array<long, 4> path_hints_{-1, -1, -1, -1};
   msgs::ControlCommand command_;
   double next_control_ = 0.0;
