@@ -137,17 +137,21 @@ void Agent::Plan(const PerceptionOutput& output) {
   const double d = track_->ToFrenet({odometry_.x, odometry_.y}).d;
   input.nearest_lane = NearestLane(lanes_->layout, d);
   const EgoLane before = selector_state_.lane;
+  std::array<NudgeResult, 4> against{};
   if (params_.nudge.enabled) {
+    // The car now: the odometry is current, only the points are as old as the perception
+    // latency (0.7 s is 30 m and a lane change).
+    ego_now_ = track_->ToFrenet({odometry_.x, odometry_.y}, output.ego_s);
     // Each line against this scan's cars: the selected one may be passed by a shift, a target
-    // with no room is none.
-    for (std::size_t line = 0; line < 4; ++line) {
-      const double previous = line == Index(before) ? nudge_target_ : 0.0;
-      const NudgeStatus status = NudgeAgainst(line, output, previous).status;
-      input.no_room[line] = status == NudgeStatus::kNoRoom;
+    // with no room is none. The selected line last, so that its points stay in relative_.
+    for (std::size_t k = 1; k <= 4; ++k) {
+      const std::size_t line = (Index(before) + k) % 4;
+      against[line] = NudgeAgainst(line, output, line == Index(before) ? nudge_target_ : 0.0);
+      input.no_room[line] = against[line].status == NudgeStatus::kNoRoom;
       input.previous_no_room[line] = previous_no_room_[line];
       previous_no_room_[line] = input.no_room[line];
-      if (line == Index(before)) input.passable = status == NudgeStatus::kShifted;
     }
+    input.passable = against[Index(before)].status == NudgeStatus::kShifted;
   }
   const LaneDecision decision = SelectLane(selector_state_, input, params_.selector);
   selector_state_ = decision.state;
@@ -164,8 +168,10 @@ void Agent::Plan(const PerceptionOutput& output) {
   EgoLane follow = target;
   double gap = INFINITY;
   if (params_.nudge.enabled) {
-    const std::size_t line = Index(selector_state_.lane);
-    const NudgeResult nudge = NudgeAgainst(line, output, nudge_target_);
+    // A new line starts from no shift (nudge_target_ was reset), as the loop above assumed.
+    const NudgeResult nudge = selector_state_.lane == before
+                                  ? against[Index(before)]
+                                  : NudgeAgainst(Index(selector_state_.lane), output, 0.0);
     nudge_target_ = nudge.offset;
     if (selector_state_.lane != before && params_.nudge.lane_change_rate > 0.0) {
       // The new line's path starts where the car is and ramps over to the line at the lane-change
@@ -249,11 +255,8 @@ NudgeResult Agent::NudgeAgainst(std::size_t line, const PerceptionOutput& output
     const double a = ahead_of(o.track.s);
     relative_.push_back({a, o.track.d - line_d(a)});
   }
-  // The car's own offset from the line now: the odometry is current, only the points are as old
-  // as the perception latency (0.7 s is 30 m and a lane change).
-  const FrenetPoint ego_now = track_->ToFrenet({odometry_.x, odometry_.y}, output.ego_s);
-  ego_ahead_ = ahead_of(ego_now.s);
-  ego_lateral_ = ego_now.d - line_d(ego_ahead_);
+  ego_ahead_ = ahead_of(ego_now_.s);
+  ego_lateral_ = ego_now_.d - line_d(ego_ahead_);
   NudgeInput in;
   in.points = relative_;
   in.room_left = room_left;

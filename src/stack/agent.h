@@ -129,7 +129,8 @@ class Agent {
     std::vector<ObstaclePoint> obstacles;   // only with the nudge enabled
   };
   void Plan(const PerceptionOutput& output);
-  /// The nudge against one of the four lines (relative_ and ego_lateral_ are left against it).
+  /// The nudge against one of the four lines (relative_ and ego_lateral_ are left against it;
+  /// ego_now_ must be this scan's).
   NudgeResult NudgeAgainst(std::size_t line, const PerceptionOutput& output, double previous);
   /// The gap to the nearest obstacle point ahead in the published path's corridor (+inf: none).
   double LeadGap(const PerceptionOutput& output) const;
@@ -156,6 +157,7 @@ class Agent {
   std::array<bool, 4> previous_no_room_{};
   std::vector<double> window_ahead_, window_d_;  // NudgeAgainst's scratch
   std::vector<PathPoint> relative_;
+  FrenetPoint ego_now_;       // the car on the track when the latest scan was planned
   double ego_lateral_ = 0.0;  // the car's offset from the line NudgeAgainst last used, now
   double ego_ahead_ = 0.0;    // and how far it has come since the scan, along the track
   std::array<long, 4> path_hints_{-1, -1, -1, -1};
