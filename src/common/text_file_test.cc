@@ -1,6 +1,7 @@
 #include "common/text_file.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <string>
@@ -11,8 +12,9 @@ namespace slipstream {
 namespace {
 
 TEST(TextFile, WritesAndReadsBack) {
-  const std::string path =
-      (std::filesystem::temp_directory_path() / "slipstream_text_file_test.txt").string();
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("slipstream_text_file_test_" + std::to_string(::getpid()) + ".txt"))
+                               .string();
   WriteTextFile(path, "a\nb\n");
   EXPECT_EQ(ReadTextFile(path), "a\nb\n");
   std::filesystem::remove(path);

@@ -1,7 +1,9 @@
 #include "io/mcap_writer.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <lz4frame.h>
+#include <unistd.h>
 #include <zlib.h>
 #include <zstd.h>
 
@@ -58,8 +60,10 @@ std::vector<std::uint8_t> Decompress(const std::string& compression, const std::
 class McapWriterTest : public ::testing::TestWithParam<McapCompression> {};
 
 TEST_P(McapWriterTest, ChunksIndexesAndSummaryAgreeWithTheBytes) {
-  const std::string path =
-      (std::filesystem::temp_directory_path() / "slipstream_mcap_writer_test.mcap").string();
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            fmt::format("slipstream_mcap_writer_test_{}_{}.mcap", ::getpid(),
+                                        static_cast<int>(GetParam())))
+                               .string();
   McapWriterOptions options;
   options.compression = GetParam();
   options.chunk_size = 4096;  // several chunks
@@ -172,8 +176,9 @@ INSTANTIATE_TEST_SUITE_P(Compressions, McapWriterTest,
                                            McapCompression::kNone));
 
 TEST(McapWriter, AnEmptyLogIsStillAValidFile) {
-  const std::string path =
-      (std::filesystem::temp_directory_path() / "slipstream_mcap_empty.mcap").string();
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            fmt::format("slipstream_mcap_empty_{}.mcap", ::getpid()))
+                               .string();
   { McapWriter writer(path); }  // the destructor closes it
   const std::vector<std::uint8_t> bytes = ReadAll(path);
   ASSERT_GT(bytes.size(), 16u);

@@ -1,6 +1,7 @@
 #include "io/scenario_yaml.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <string>
@@ -21,16 +22,24 @@ std::string ParseError(const std::string& text) {
   return "";
 }
 
+// This process's own directory: ctest runs each test in a process of its own, two at a time.
+std::filesystem::path TestDir() {
+  return std::filesystem::temp_directory_path() /
+         ("slipstream_scenario_test_" + std::to_string(::getpid()));
+}
+
 std::string LoadError(const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "slipstream_scenario_test";
+  const auto dir = TestDir();
   std::filesystem::create_directories(dir);
   WriteTextFile((dir / "s.yaml").string(), text);
+  std::string error;
   try {
     LoadScenario((dir / "s.yaml").string());
   } catch (const InputError& e) {
-    return e.what();
+    error = e.what();
   }
-  return "";
+  std::filesystem::remove_all(dir);
+  return error;
 }
 
 TEST(ScenarioYaml, BuiltinTrainingScenario) {
@@ -97,7 +106,7 @@ TEST(ScenarioYaml, StartOffTheTrack) {
 }
 
 TEST(ScenarioYaml, MalformedNpcCsvNamesItsFileAndLine) {
-  const auto dir = std::filesystem::temp_directory_path() / "slipstream_scenario_test";
+  const auto dir = TestDir();
   std::filesystem::create_directories(dir);
   WriteTextFile((dir / "bad.csv").string(),
                 "x,y,z,rx,ry,rz,speed\n1,0,2,0,90,0,5\n4,0,6,0,90,zero,7\n");
