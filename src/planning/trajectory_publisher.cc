@@ -14,6 +14,12 @@ std::string Validate(const TrajectoryPublisherParams& p) {
   return {};
 }
 
+double ShiftAt(const PathShift& shift, double distance, double ego_speed) {
+  const double slope = shift.lateral_rate / std::max(ego_speed, 5.0);
+  const double change = shift.target - shift.at_ego;
+  return shift.at_ego + std::copysign(std::min(std::abs(change), slope * distance), change);
+}
+
 msgs::Trajectory PublishTrajectory(const LanePath& lane, const Vec2& ego_base, double ego_speed,
                                    const LeadVehicle& lead, const TrajectoryPublisherParams& params,
                                    long& hint, const PathShift& shift) {
@@ -43,17 +49,15 @@ msgs::Trajectory PublishTrajectory(const LanePath& lane, const Vec2& ego_base, d
       }
     }
     if (shift.at_ego != 0.0 || shift.target != 0.0) {
-      // A linear ramp in distance: the ego covers ego_speed / lateral_rate metres per metre of
-      // shift (at least 5 m/s, so that a slow car does not get a step).
       const double s = static_cast<double>(k) * lane.spacing;
-      const double slope = shift.lateral_rate / std::max(ego_speed, 5.0);
-      const double change = shift.target - shift.at_ego;
-      const double reach = std::min(std::abs(change), slope * s);
-      const double offset = shift.at_ego + std::copysign(reach, change);
+      const double offset = ShiftAt(shift, s, ego_speed);
       const double nx = -std::sin(q.yaw), ny = std::cos(q.yaw);
       q.x += offset * nx;
       q.y += offset * ny;
-      if (reach < std::abs(change)) q.yaw += std::copysign(std::atan(slope), change);
+      // On the ramp the path turns by its slope.
+      const double slope = shift.lateral_rate / std::max(ego_speed, 5.0);
+      const double change = shift.target - shift.at_ego;
+      if (slope * s < std::abs(change)) q.yaw += std::copysign(std::atan(slope), change);
     }
     out.points[k] = q;
   }

@@ -35,6 +35,11 @@ struct PathShift {
   double lateral_rate = 1.5;  ///< m/s
 };
 
+/// The shift `distance` metres ahead of the ego along the ramp: the ego covers ego_speed /
+/// lateral_rate metres per metre of shift (at least 5 m/s, so that a slow car does not get a
+/// step).
+double ShiftAt(const PathShift& shift, double distance, double ego_speed);
+
 /// The selected lane's waypoints ahead of the ego with that lane's speed profile, capped behind a
 /// lead car, and shifted sideways by `shift`. `hint` keeps the search O(1) along the lap (in/out,
 /// −1 for the first call).

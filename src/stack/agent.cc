@@ -280,8 +280,7 @@ double Agent::LeadGap(const PerceptionOutput& output) const {
   // line (NudgeAgainst).
   const LateralNudgeParams& p = params_.nudge;
   const bool off_path = std::abs(ego_lateral_ - nudge_at_ego_) >= p.lead_half_width;
-  const double slope = p.lateral_rate / std::max(odometry_.linear_x, 5.0);
-  const double change = nudge_target_ - nudge_at_ego_;
+  const PathShift published{nudge_at_ego_, nudge_target_, p.lateral_rate};
   double gap = INFINITY;
   int in_corridor = 0;
   for (std::size_t k = 0; k < relative_.size(); ++k) {
@@ -289,8 +288,7 @@ double Agent::LeadGap(const PerceptionOutput& output) const {
     const double a = relative_[k].ahead;
     if (x <= 0.0 || a > p.range_ahead) continue;
     const double lateral = relative_[k].lateral;
-    const double ramp = slope * std::max(a - ego_ahead_, 0.0);
-    const double shifted = nudge_at_ego_ + std::copysign(std::min(std::abs(change), ramp), change);
+    const double shifted = ShiftAt(published, std::max(a - ego_ahead_, 0.0), odometry_.linear_x);
     if (std::abs(lateral - shifted) < p.lead_half_width ||
         (off_path && std::abs(lateral - ego_lateral_) < p.lead_half_width)) {
       ++in_corridor;
