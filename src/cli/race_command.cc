@@ -479,8 +479,8 @@ Command AddRaceCommand(CLI::App& app) {
       ->check(CLI::IsMember({"kinematic", "dynamic"}));
   cmd->add_option(
          "--nudge", state->nudge,
-         "on (default): shift the path up to 2 m sideways, within the track, away from a car "
-         "that reaches into the lane; off: the paper's lanes as they are")
+         "off (default): the paper's lanes as they are; on: shift the path up to 2 m sideways, "
+         "within the track, away from a car that reaches into the lane")
       ->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--nudge-clearance", state->nudge_clearance,
                   "metres from the ego's centre line the nudge keeps to any point of another car "
