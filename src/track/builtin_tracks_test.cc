@@ -18,13 +18,16 @@ const Track& Ims() {
   return track;
 }
 
-std::vector<Vec2> NpcPath(int index) {
+CsvTable NpcCsv(int index) {
   const std::string path = std::string(SLIPSTREAM_SOURCE_DIR) +
                            "/data/scenarios/aichallenge2021-train/npc" + std::to_string(index) +
                            ".csv";
-  const CsvTable table = ParseNumericCsv(ReadTextFile(path), path);
+  return ParseNumericCsv(ReadTextFile(path), path);
+}
+
+std::vector<Vec2> NpcPath(int index) {
   std::vector<Vec2> points;
-  for (const auto& row : table.rows)
+  for (const auto& row : NpcCsv(index).rows)
     points.push_back({row[0], row[2]});  // Unity (x, z) = map (x, y)
   return points;
 }
@@ -116,6 +119,40 @@ TEST(BuiltinIms, EveryNpcPathLiesInsideTheTrackLimits) {
     // keep more. (The rule is about the base point; this guards against a shifted map frame.)
     EXPECT_GT(min_margin, 0.3) << "npc" << npc;
   }
+}
+
+TEST(BuiltinIms, SurfaceFollowsTheRoadTheNpcsWereRecordedOn) {
+  // The NPC paths were recorded in the competition's simulator: Unity y is the height of each
+  // car's origin on that simulator's road. The map's own node heights jump by up to 1.4 m between
+  // nodes (turn 3 entry); as measured they put the surface up to 1.10 m off these heights (rms
+  // 0.10 m, grades to 9.9 %), smoothed (TrackBuildOptions::surface_smoothing_length) 0.61 m
+  // (rms 0.083 m, grades under 1.5 %).
+  const Track& track = Ims();
+  std::vector<double> residual;
+  for (int npc = 1; npc <= 5; ++npc) {
+    const CsvTable table = NpcCsv(npc);
+    double s_hint = track.ToFrenet({table.rows[0][0], table.rows[0][2]}).s;
+    for (const auto& row : table.rows) {
+      const FrenetPoint f = track.ToFrenet({row[0], row[2]}, s_hint);
+      s_hint = f.s;
+      residual.push_back(row[1] - track.SurfaceHeight(f.s, f.d));
+    }
+  }
+  double mean = 0.0;
+  for (const double r : residual) mean += r / static_cast<double>(residual.size());
+  double sum_sq = 0.0, worst = 0.0;
+  for (const double r : residual) {
+    sum_sq += (r - mean) * (r - mean);
+    worst = std::max(worst, std::abs(r - mean));
+  }
+  EXPECT_NEAR(mean, 0.0, 0.1);  // the cars' origin is on the road (measured -0.03 m)
+  EXPECT_LT(std::sqrt(sum_sq / static_cast<double>(residual.size())), 0.09);
+  EXPECT_LT(worst, 0.7);
+  double steepest = 0.0;
+  for (double s = 0.0; s < track.Length(); s += 0.5) {
+    steepest = std::max(steepest, std::abs(track.Grade(s)));
+  }
+  EXPECT_LT(steepest, 0.02);
 }
 
 TEST(BuiltinIms, NpcsDriveTheirLanes) {

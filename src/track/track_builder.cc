@@ -221,6 +221,24 @@ void CheckOptions(const std::string& name, const TrackBuildOptions& options) {
     Fail(name,
          fmt::format("centerline_tolerance must be >= 0, got {}", options.centerline_tolerance));
   }
+  if (!(options.surface_smoothing_length >= 0.0) ||
+      !std::isfinite(options.surface_smoothing_length)) {
+    Fail(name, fmt::format("surface_smoothing_length must be >= 0, got {}",
+                           options.surface_smoothing_length));
+  }
+}
+
+// TrackBuildOptions::surface_smoothing_length: the smoothing spline's alpha for its kernel
+// half-width (Silverman 1984, eq. 1.3: lambda = (alpha / density)^(1/4), density = 1 / spacing).
+void SmoothSurface(const FrenetFrame& frame, TrackProfile& profile,
+                   const TrackBuildOptions& options) {
+  if (options.surface_smoothing_length <= 0.0) return;
+  const ClosedCurve& curve = frame.curve();
+  std::vector<double> knots(curve.NumKnots());
+  for (std::size_t k = 0; k < knots.size(); ++k) knots[k] = curve.KnotS(k);
+  const double alpha = std::pow(options.surface_smoothing_length, 4) / options.knot_spacing;
+  profile.elevation = SmoothPeriodic(knots, profile.elevation, curve.Length(), alpha);
+  profile.banking = SmoothPeriodic(knots, profile.banking, curve.Length(), alpha);
 }
 
 // Distance t > 0 along the ray o + t dir to the nearest crossing with the closed polyline, searched
@@ -394,6 +412,7 @@ Track BuildTrack(const BoundsSource& source, const TrackBuildOptions& options) {
         MeasureBounds(name, source, CorridorCenter(shape, profile, stretches), options);
   }
   FillLaneCorridor(profile, options.apron_width_ratio);
+  SmoothSurface(shape, profile, options);
   const double max_width =
       std::max(*std::max_element(profile.width_left.begin(), profile.width_left.end()),
                *std::max_element(profile.width_right.begin(), profile.width_right.end()));

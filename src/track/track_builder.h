@@ -26,6 +26,14 @@ struct TrackBuildOptions {
   /// point's lateral shift (centerline input) or measured on the new normals (bounds input). 0 =
   /// interpolate the points exactly.
   double centerline_tolerance = 0.2;
+  /// Maps only: the elevation and banking measured from the boundaries' node heights are smoothed
+  /// along s by a periodic smoothing spline whose equivalent kernel has this half-width, m
+  /// (Silverman 1984: alpha = length⁴ / knot_spacing). A map's `ele` tags are survey points, not a
+  /// road model: IMS's jump by up to 1.4 m between nodes 8.7 m apart at the turn 3 entry, a hump
+  /// the LiDAR sees as an obstacle, while the competition's NPC paths, recorded on the simulator's
+  /// road, rise smoothly there (builtin_tracks_test compares the surface with them). 0 = as
+  /// measured.
+  double surface_smoothing_length = 20.0;
 };
 
 /// A track given as a centerline with widths (TUM reftrack format). All vectors are per point.

@@ -127,6 +127,10 @@ TEST(TrackBuilder, BadOptions) {
             "circle.csv: knot_spacing must be > 0, got 0");
   EXPECT_EQ(ErrorOf(Circle(), {.centerline_tolerance = -1.0}),
             "circle.csv: centerline_tolerance must be >= 0, got -1");
+  EXPECT_EQ(ErrorOf(Circle(), {.surface_smoothing_length = -1.0}),
+            "circle.csv: surface_smoothing_length must be >= 0, got -1");
+  EXPECT_EQ(ErrorOf(Circle(), {.surface_smoothing_length = NAN}),
+            "circle.csv: surface_smoothing_length must be >= 0, got nan");
 }
 
 TEST(TrackBuilder, BoundsSourceMeasuresWidthsAndBanking) {
@@ -148,6 +152,40 @@ TEST(TrackBuilder, BoundsSourceMeasuresWidthsAndBanking) {
     EXPECT_NEAR(track.Banking(s), -std::atan(0.1), 2e-3) << s;
     EXPECT_NEAR(track.Elevation(s), 0.5, 1e-2) << s;
   }
+}
+
+TEST(TrackBuilder, SurfaceSmoothingRemovesASpikeInTheNodeHeights) {
+  // The annulus above, flat, with one outer node 1.4 m high (as IMS's map has at its turn 3
+  // entry): as measured the centerline rises 0.70 m there, with grades of 27 %; smoothed over 20 m,
+  // 0.04 m and 0.1 %, and the rest of the surface keeps its height.
+  BoundsSource source;
+  source.name = "spike";
+  for (int k = 0; k < 90; ++k) {
+    const double a = kTwoPi * k / 90.0;
+    source.left.push_back({45.0 * std::cos(a), 45.0 * std::sin(a), 0.0});
+    source.right.push_back({55.0 * std::cos(a), 55.0 * std::sin(a), k == 45 ? 1.4 : 0.0});
+    source.center.push_back({50.0 * std::cos(a), 50.0 * std::sin(a)});
+  }
+  const auto extremes = [](const Track& track) {
+    double highest = 0.0, steepest = 0.0;
+    for (double s = 0.0; s < track.Length(); s += 0.25) {
+      highest = std::max(highest, track.SurfaceHeight(s, 0.0));
+      steepest = std::max(steepest, std::abs(track.Grade(s)));
+    }
+    return std::pair{highest, steepest};
+  };
+  const Track raw =
+      BuildTrack(source, {.centerline_tolerance = 0.0, .surface_smoothing_length = 0.0});
+  const Track smooth = BuildTrack(source, {.centerline_tolerance = 0.0});
+  const auto [raw_high, raw_steep] = extremes(raw);
+  const auto [smooth_high, smooth_steep] = extremes(smooth);
+  EXPECT_GT(raw_high, 0.6);
+  EXPECT_GT(raw_steep, 0.1);
+  EXPECT_LT(smooth_high, 0.1);
+  EXPECT_LT(smooth_steep, 0.005);
+  const double opposite = smooth.ToFrenet({50.0, 0.0}).s;  // node 0, half a lap from the spike
+  EXPECT_NEAR(smooth.SurfaceHeight(opposite, 0.0), 0.0, 0.01);
+  EXPECT_NEAR(smooth.Banking(opposite), 0.0, 1e-3);
 }
 
 TEST(TrackBuilder, ApronOnlyChangesTheLaneCorridor) {
