@@ -58,9 +58,10 @@ LaneDecision SelectLane(const LaneSelectorState& state, const LaneSelectorInput&
   };
 
   // The nudge refines "occupied": a car it passes within the lane does not make the ego leave it,
-  // and one it cannot pass makes the ego leave even below θ_o (a car between two lanes).
+  // and one it cannot pass, or one that holds the ego up, makes the ego leave even below θ_o (a
+  // car between two lanes).
   const bool line_blocked = in.no_room[Index(state.lane)] && in.previous_no_room[Index(state.lane)];
-  if ((occupied(s) && !in.passable) || line_blocked) {
+  if ((occupied(s) && !in.passable) || line_blocked || in.held_up) {
     if (state.pause_left > 0) {
       out.state.pause_left = state.pause_left - 1;
       out.state.blocked_scans = state.blocked_scans + 1;

@@ -53,6 +53,10 @@ struct LaneSelectorInput {
   /// return lasts one scan), however low the effective lane's count.
   std::array<bool, 4> no_room{};
   std::array<bool, 4> previous_no_room{};  ///< the scan before
+  /// From the gap keeping, with the nudge (false without it): a slower car in the selected
+  /// line's corridor holds the ego under the line's speed — the effective lane is left as if
+  /// occupied, however few of that car's points fall in it (a car to one side of a lane).
+  bool held_up = false;
 };
 
 enum class LaneDecisionReason {
@@ -74,8 +78,8 @@ std::string ToString(LaneDecisionReason reason);
 
 /// One scan of the state machine. With s the effective lane (the selected lane, or the nearest
 /// lane while on the optimized line):
-/// - if s is occupied (and not passable) or the selected line is no_room in this scan and the
-///   previous, switch to a target t
+/// - if s is occupied (and not passable), the ego is held up, or the selected line is no_room in
+///   this scan and the previous, switch to a target t
 ///   that is empty in this scan and the previous one (and not no_room) — first s itself when the
 ///   optimized line is no_room and s is neither occupied nor no_room; from
 ///   the center both sides are candidates (the emptier first), from a side lane the center first,

@@ -130,6 +130,27 @@ TEST(LaneSelectorTest, APassableLaneIsKept) {
   EXPECT_EQ(d.state.blocked_scans, 0);
 }
 
+TEST(LaneSelectorTest, HeldUpLeavesALaneItsCountCallsFree) {
+  // A slower car to one side of the outer lane: 4 points in it (not occupied, and passable for
+  // the nudge) but the gap keeping holds the ego under the lane's speed: to the empty center.
+  LaneSelectorInput in = Scan({4, 0, 0});
+  in.passable = true;
+  EXPECT_FALSE(SelectLane(In(kOuter), in, {}).switched);
+  in.held_up = true;
+  LaneDecision d = SelectLane(In(kOuter), in, {});
+  EXPECT_TRUE(d.switched);
+  EXPECT_EQ(d.state.lane, kCenter);
+  // Nowhere to go: blocked, and within the pause: paused.
+  in.counts = in.previous_counts = {4, 9, 9};
+  d = SelectLane(In(kOuter), in, {});
+  EXPECT_EQ(d.reason, LaneDecisionReason::kBlocked);
+  LaneSelectorState paused = In(kOuter);
+  paused.pause_left = 3;
+  d = SelectLane(paused, in, {});
+  EXPECT_EQ(d.reason, LaneDecisionReason::kPaused);
+  EXPECT_EQ(d.state.pause_left, 2);
+}
+
 TEST(LaneSelectorTest, ALineWithNoRoomIsNoTarget) {
   // The center is empty by its count but a car reaches into it beyond any shift: across to the
   // inner lane instead (the center is not occupied by count, so crossing it is allowed).

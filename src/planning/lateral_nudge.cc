@@ -14,6 +14,7 @@ std::string Validate(const LateralNudgeParams& p) {
   if (!(p.max_offset >= 0.0)) return "max_offset: must be >= 0 m";
   if (!(p.lateral_rate > 0.0)) return "lateral_rate: must be > 0 m/s";
   if (!(p.lane_change_rate >= 0.0)) return "lane_change_rate: must be >= 0 m/s";
+  if (!(p.held_up_margin >= 0.0)) return "held_up_margin: must be >= 0 m/s";
   if (p.min_points < 1) return "min_points: must be >= 1";
   if (!(p.max_tracking_offset >= 0.0)) return "max_tracking_offset: must be >= 0 m";
   if (!(p.edge_band >= 0.0)) return "edge_band: must be >= 0 m";

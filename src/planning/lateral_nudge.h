@@ -54,6 +54,9 @@ struct LateralNudgeParams {
   /// ahead for the gap keeping — the paper's 1.4 m lane radius (winning-entry-notes.md) — once
   /// min_points points are in that corridor.
   double lead_half_width = 1.4;
+  /// m/s: the selected line is held up (LaneSelectorInput::held_up) while the speed the gap keeping
+  /// allows behind the car in its corridor is this much under the line's speed profile.
+  double held_up_margin = 1.0;
 };
 
 /// Empty when valid, else "FIELD: RULE".

@@ -138,6 +138,8 @@ TEST(LateralNudgeTest, ValidateNamesTheField) {
   EXPECT_EQ(Validate(LateralNudgeParams{.min_points = 0}), "min_points: must be >= 1");
   EXPECT_EQ(Validate(LateralNudgeParams{.lane_change_rate = -1.0}),
             "lane_change_rate: must be >= 0 m/s");
+  EXPECT_EQ(Validate(LateralNudgeParams{.held_up_margin = -1.0}),
+            "held_up_margin: must be >= 0 m/s");
 }
 
 }  // namespace

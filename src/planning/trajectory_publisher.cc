@@ -20,6 +20,12 @@ double ShiftAt(const PathShift& shift, double distance, double ego_speed) {
   return shift.at_ego + std::copysign(std::min(std::abs(change), slope * distance), change);
 }
 
+double GapSpeedLimit(const LeadVehicle& lead, const TrajectoryPublisherParams& params) {
+  if (!lead.present) return INFINITY;
+  const double desired = params.standstill_gap + params.time_gap * lead.speed;
+  return std::max(0.0, lead.speed + params.gap_gain * (lead.gap - desired));
+}
+
 msgs::Trajectory PublishTrajectory(const LanePath& lane, const Vec2& ego_base, double ego_speed,
                                    const LeadVehicle& lead, const TrajectoryPublisherParams& params,
                                    long& hint, const PathShift& shift) {
@@ -30,11 +36,7 @@ msgs::Trajectory PublishTrajectory(const LanePath& lane, const Vec2& ego_base, d
   out.spacing = lane.spacing;
   out.points.resize(static_cast<std::size_t>(params.points));
   // Speed cap behind the lead: reached after the gap closes at no more than max_decel.
-  double cap = INFINITY;
-  if (lead.present) {
-    const double desired = params.standstill_gap + params.time_gap * lead.speed;
-    cap = std::max(0.0, lead.speed + params.gap_gain * (lead.gap - desired));
-  }
+  const double cap = GapSpeedLimit(lead, params);
   for (std::size_t k = 0; k < out.points.size(); ++k) {
     msgs::TrajectoryPoint q = lane.points[(start + k) % n];
     if (std::isfinite(cap)) {

@@ -35,6 +35,10 @@ struct PathShift {
   double lateral_rate = 1.5;  ///< m/s
 };
 
+/// The gap keeping's speed limit behind `lead` (m/s, INFINITY without one): v_lead + gap_gain
+/// (gap − standstill_gap − time_gap v_lead), at least 0.
+double GapSpeedLimit(const LeadVehicle& lead, const TrajectoryPublisherParams& params);
+
 /// The shift `distance` metres ahead of the ego along the ramp: the ego covers ego_speed /
 /// lateral_rate metres per metre of shift (at least 5 m/s, so that a slow car does not get a
 /// step).

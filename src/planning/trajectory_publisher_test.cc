@@ -94,5 +94,14 @@ TEST(TrajectoryPublisherTest, ALaneOffTheTrackIsAnInputError) {
   EXPECT_EQ(Validate(TrajectoryPublisherParams{.points = 1}), "points: must be at least 2");
 }
 
+TEST(GapSpeedLimit, IsTheLeadsSpeedAtTheDesiredGap) {
+  const TrajectoryPublisherParams p;  // 12 m + 0.5 s, gain 0.5 /s
+  EXPECT_EQ(GapSpeedLimit({}, p), INFINITY);
+  EXPECT_DOUBLE_EQ(GapSpeedLimit({true, 12.0 + 0.5 * 40.0, 40.0}, p), 40.0);
+  EXPECT_DOUBLE_EQ(GapSpeedLimit({true, 22.0, 40.0}, p), 40.0 - 0.5 * 10.0);
+  EXPECT_DOUBLE_EQ(GapSpeedLimit({true, 52.0, 40.0}, p), 40.0 + 0.5 * 20.0);
+  EXPECT_EQ(GapSpeedLimit({true, 1.0, 2.0}, p), 0.0);
+}
+
 }  // namespace
 }  // namespace slipstream

@@ -152,6 +152,7 @@ void Agent::Plan(const PerceptionOutput& output) {
       previous_no_room_[line] = input.no_room[line];
     }
     input.passable = against[Index(before)].status == NudgeStatus::kShifted;
+    input.held_up = HeldUp(output, before);
   }
   const LaneDecision decision = SelectLane(selector_state_, input, params_.selector);
   selector_state_ = decision.state;
@@ -271,6 +272,18 @@ NudgeResult Agent::NudgeAgainst(std::size_t line, const PerceptionOutput& output
     }
   }
   return ComputeNudge(in, p);
+}
+
+bool Agent::HeldUp(const PerceptionOutput& output, EgoLane line) const {
+  // The car the gap keeping follows on this line (relative_ is against it), at the speed estimated
+  // over the scans before: held up when the speed limit it sets is under the line's profile.
+  if (!lead_.present || lead_lane_ != line) return false;
+  const double gap = LeadGap(output);
+  if (!std::isfinite(gap)) return false;
+  const double limit = GapSpeedLimit({true, gap, lead_.speed}, params_.publisher);
+  const LanePath& path = lanes_->paths[Index(line)];
+  const auto at = static_cast<std::size_t>(std::max(0L, nudge_hints_[Index(line)]));
+  return limit < path.points[at].speed - params_.nudge.held_up_margin;
 }
 
 double Agent::LeadGap(const PerceptionOutput& output) const {
