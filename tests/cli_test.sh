@@ -10,7 +10,11 @@ source "$(dirname "$0")/test_lib.sh"
 
 # Main job: the built-in IMS track.
 if "$bin" track info --json >"$tmp/info.json" && grep -q '"lapLength": 407' "$tmp/info.json" &&
-   grep -q '"bankingMax": 0.16' "$tmp/info.json"; then ok; else bad "track info --json: $(cat "$tmp/info.json")"; fi
+   grep -q '"bankingMax": 0.159' "$tmp/info.json"; then ok; else bad "track info --json: $(cat "$tmp/info.json")"; fi
+# The map's elevation and banking as measured from its node heights (IMS: 9.25 deg at the most).
+if "$bin" track info --surface-smoothing 0 --json | grep -q '"bankingMax": 0.161'; then ok
+else bad "track info --surface-smoothing 0"; fi
+expect_error "--surface-smoothing: Value -1 not in range" track info --surface-smoothing -1
 if "$bin" track info | grep -q "counter-clockwise"; then ok; else bad "track info table"; fi
 if "$bin" track info --track "$shared/tracks/tracks/Spa.csv" --json | grep -q '"points": 7001'; then ok; else bad "Spa"; fi
 

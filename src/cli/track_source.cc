@@ -56,12 +56,18 @@ void AddTrackSourceOptions(CLI::App& app, TrackSourceOptions& options) {
   app.add_option("--centerline-tolerance", options.centerline_tolerance,
                  "how far (m) the smoothed centerline may move from the given centre points; 0 "
                  "interpolates them exactly (default 0.2)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0.0, 100.0));
+  app.add_option("--surface-smoothing", options.surface_smoothing,
+                 "maps: half-width (m) over which the elevation and banking measured from the "
+                 "node heights are smoothed along the track; 0 keeps them as measured (default "
+                 "20)")
+      ->check(CLI::Range(0.0, 1000.0));
 }
 
 Track LoadSelectedTrack(const TrackSourceOptions& options) {
   const TrackBuildOptions build{.knot_spacing = options.knot_spacing,
-                                .centerline_tolerance = options.centerline_tolerance};
+                                .centerline_tolerance = options.centerline_tolerance,
+                                .surface_smoothing_length = options.surface_smoothing};
   if (!options.track_path.empty()) return LoadTumTrack(options.track_path, build);
   if (options.map_path.empty()) return LoadBuiltinImsTrack(build);
   Lanelet2Options map_options;

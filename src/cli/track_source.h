@@ -17,6 +17,7 @@ struct TrackSourceOptions {
   std::string projector = "auto";
   double knot_spacing = 1.0;
   double centerline_tolerance = 0.2;
+  double surface_smoothing = 20.0;
 };
 
 void AddTrackSourceOptions(CLI::App& app, TrackSourceOptions& options);
