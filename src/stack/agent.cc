@@ -274,6 +274,11 @@ NudgeResult Agent::NudgeAgainst(std::size_t line, const PerceptionOutput& output
   return ComputeNudge(in, p);
 }
 
+PathShift Agent::PublishedShift() const {
+  const LateralNudgeParams& p = params_.nudge;
+  return {nudge_at_ego_, nudge_target_, changing_lanes_ ? p.lane_change_rate : p.lateral_rate};
+}
+
 bool Agent::HeldUp(const PerceptionOutput& output, EgoLane line) const {
   // The car the gap keeping follows on this line (relative_ is against it), at the speed estimated
   // over the scans before: held up when the speed limit it sets is under the line's profile.
@@ -293,7 +298,7 @@ double Agent::LeadGap(const PerceptionOutput& output) const {
   // line (NudgeAgainst).
   const LateralNudgeParams& p = params_.nudge;
   const bool off_path = std::abs(ego_lateral_ - nudge_at_ego_) >= p.lead_half_width;
-  const PathShift published{nudge_at_ego_, nudge_target_, p.lateral_rate};
+  const PathShift published = PublishedShift();
   double gap = INFINITY;
   int in_corridor = 0;
   for (std::size_t k = 0; k < relative_.size(); ++k) {
@@ -327,13 +332,14 @@ msgs::ControlCommand Agent::OnOdometry(const msgs::Odometry& odometry) {
     // Where the lead is now, at its estimated speed since the scan.
     lead.gap -= (v_ego - lead.speed) * std::max(0.0, odometry.stamp - lead_stamp_);
   }
-  // The shift at the ego follows the target at the lateral rate, as the published ramp does.
+  // The shift at the ego follows the target at the rate the published ramp has.
   if (changing_lanes_ && std::abs(nudge_target_ - nudge_at_ego_) < 0.05) changing_lanes_ = false;
-  const double rate = changing_lanes_ ? params_.nudge.lane_change_rate : params_.nudge.lateral_rate;
-  const double step = rate * std::max(0.0, odometry.stamp - last_control_stamp_);
+  const PathShift shift_before = PublishedShift();
+  const double step =
+      shift_before.lateral_rate * std::max(0.0, odometry.stamp - last_control_stamp_);
   last_control_stamp_ = odometry.stamp;
   nudge_at_ego_ += std::clamp(nudge_target_ - nudge_at_ego_, -step, step);
-  const PathShift shift{nudge_at_ego_, nudge_target_, rate};
+  const PathShift shift = PublishedShift();
   const msgs::Trajectory trajectory =
       PublishTrajectory(lanes_->paths[lane], {odometry.x, odometry.y}, v_ego, lead,
                         params_.publisher, path_hints_[lane], shift);

@@ -132,6 +132,8 @@ class Agent {
   /// The nudge against one of the four lines (relative_ and ego_lateral_ are left against it;
   /// ego_now_ must be this scan's).
   NudgeResult NudgeAgainst(std::size_t line, const PerceptionOutput& output, double previous);
+  /// The shift of the selected line's path as the controller is given it now.
+  PathShift PublishedShift() const;
   /// LaneSelectorInput::held_up for the line NudgeAgainst last ran against.
   bool HeldUp(const PerceptionOutput& output, EgoLane line) const;
   /// The gap to the nearest obstacle point ahead in the published path's corridor (+inf: none).
