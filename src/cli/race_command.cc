@@ -83,6 +83,7 @@ struct RaceRun {
 };
 
 struct RaceState {
+  std::string preset = "paper";
   std::string scenario = "aichallenge2021-train";
   std::string strategy = "paper";
   std::string controller = "mpc";
@@ -107,6 +108,15 @@ struct RaceState {
   std::string report;
   std::string log_compression = "zstd";
 };
+
+// What differs from the paper's stack, for the result's title line.
+std::string StackNote(const RaceState& state) {
+  std::string note;
+  if (state.mpc_model != "kinematic") note += fmt::format(", {} model", state.mpc_model);
+  if (state.grip_scale != 0.8) note += fmt::format(", grip scale {}", state.grip_scale);
+  if (state.nudge == "on") note += ", nudge";
+  return note;
+}
 
 // --out DIR fills in the paths not given one by one; --trace is the ego CSV.
 RaceLogPaths LogPaths(const RaceState& state) {
@@ -320,8 +330,8 @@ int Run(const RaceState& state) {
 
   const RaceLogPaths paths = LogPaths(state);
   if (state.check) {
-    fmt::print("ok: {} with the {} stack ({}, {} LiDAR)\n", loaded.scenario.name, state.strategy,
-               state.controller, state.lidar);
+    fmt::print("ok: {} with the {} stack ({}, {} LiDAR{})\n", loaded.scenario.name, state.strategy,
+               state.controller, state.lidar, StackNote(state));
     return 0;
   }
 
@@ -379,6 +389,9 @@ int Run(const RaceState& state) {
   j["strategy"] = state.strategy;
   j["controller"] = state.controller;
   j["lidar"] = state.lidar;
+  j["preset"] = state.preset;
+  j["mpcModel"] = state.mpc_model;
+  j["gripScale"] = state.grip_scale;
   j["nudge"] = state.nudge;
   j["perception"] = {{"latency", LatencyJson(race.perception)},
                      {"latencyMode", state.latency == "measured" ? "measured" : "fixed"},
@@ -416,8 +429,8 @@ int Run(const RaceState& state) {
     std::cout << j.dump(2) << "\n";
     return interrupted ? 130 : 0;
   }
-  fmt::print("{} with the {} stack ({}, {} LiDAR){}\n", loaded.scenario.name, state.strategy,
-             state.controller, state.lidar, state.no_npcs ? ", no NPCs" : "");
+  fmt::print("{} with the {} stack ({}, {} LiDAR{}){}\n", loaded.scenario.name, state.strategy,
+             state.controller, state.lidar, StackNote(state), state.no_npcs ? ", no NPCs" : "");
   PrintScoreTable(score);
   if (free_lap.result.score.has_finished) {
     fmt::print("free lap     {:.4f} s (the same car and stack alone{}); race / free lap = {:.4f}\n",
@@ -449,6 +462,14 @@ int Run(const RaceState& state) {
   return interrupted ? 130 : 0;
 }
 
+// --preset slipstream: the options of this project's stack where they were not given.
+void ApplyPreset(RaceState& state, const CLI::App& cmd) {
+  if (state.preset != "slipstream") return;
+  if (cmd.count("--mpc-model") == 0) state.mpc_model = "dynamic";
+  if (cmd.count("--grip-scale") == 0) state.grip_scale = 0.9;
+  if (cmd.count("--nudge") == 0) state.nudge = "on";
+}
+
 }  // namespace
 
 Command AddRaceCommand(CLI::App& app) {
@@ -458,6 +479,11 @@ Command AddRaceCommand(CLI::App& app) {
       "Race a scenario with the full stack: LiDAR → ray-ground filter, crop box, lane occupancy → "
       "lane-switch state machine → trajectory publisher → MPC; also runs the free lap (the same "
       "car and stack alone) and prints both");
+  cmd->add_option("--preset", state->preset,
+                  "paper (default): the paper's stack — kinematic MPC, grip scale 0.8, no nudge; "
+                  "slipstream: this project's — the dynamic MPC, grip scale 0.9, the lateral "
+                  "nudge (options given as well override the preset's)")
+      ->check(CLI::IsMember({"paper", "slipstream"}));
   cmd->add_option("--scenario", state->scenario,
                   "built-in scenario name or a scenario YAML file (default aichallenge2021-train)");
   cmd->add_option("--strategy", state->strategy,
@@ -528,7 +554,10 @@ Command AddRaceCommand(CLI::App& app) {
   cmd->add_flag("--json", state->json,
                 "print JSON: the score keys of `sim`, freeLapTime, timeOverFreeLap, perception "
                 "and control objects");
-  return {cmd, [state]() { return Run(*state); }};
+  return {cmd, [state, cmd]() {
+            ApplyPreset(*state, *cmd);
+            return Run(*state);
+          }};
 }
 
 }  // namespace slipstream::cli

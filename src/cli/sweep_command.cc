@@ -41,10 +41,19 @@ namespace slipstream::cli {
 namespace {
 
 // The race options a parameter set may change (`--set key=value` becomes `--key value`).
-const std::set<std::string> kSettable = {
-    "perception-latency", "pause-scans", "optimized-gate", "grip-scale",
-    "speed-scale",        "controller",  "mpc-model",      "mpc-solver",
-    "mpc-weights",        "lidar",       "nudge",          "nudge-clearance"};
+const std::set<std::string> kSettable = {"perception-latency",
+                                         "pause-scans",
+                                         "optimized-gate",
+                                         "grip-scale",
+                                         "speed-scale",
+                                         "controller",
+                                         "mpc-model",
+                                         "mpc-solver",
+                                         "mpc-weights",
+                                         "lidar",
+                                         "nudge",
+                                         "nudge-clearance",
+                                         "preset"};
 
 std::atomic<bool> g_stop{false};
 extern "C" void OnStopSignal(int signal_number) {
@@ -713,7 +722,7 @@ Command AddSweepCommand(CLI::App& app) {
   cmd->add_option("--set", state->sets,
                   "a parameter set: comma-separated key=value race options (perception-latency, "
                   "pause-scans, optimized-gate, grip-scale, speed-scale, controller, mpc-solver, "
-                  "mpc-weights, mpc-model, lidar, nudge, nudge-clearance), e.g. --set "
+                  "mpc-weights, mpc-model, lidar, nudge, nudge-clearance, preset), e.g. --set "
                   "grip-scale=0.87,pause-scans=20; repeat for "
                   "several sets; none: the defaults");
   cmd->add_option("--jobs", state->jobs, "races at once (default: the number of cores)")

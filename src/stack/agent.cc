@@ -291,6 +291,10 @@ bool Agent::HeldUp(const PerceptionOutput& output, EgoLane line) const {
   return limit < path.points[at].speed - params_.nudge.held_up_margin;
 }
 
+namespace {
+constexpr double kMinClosingSpeed = 1.0;  // m/s: LeadGap's floor on the closing speed
+}  // namespace
+
 double Agent::LeadGap(const PerceptionOutput& output) const {
   // The nearest point in front within the corridor of the path as published (the shift at the
   // ego ramping to the target), or of the ego's own line while it is more than the corridor
@@ -299,6 +303,14 @@ double Agent::LeadGap(const PerceptionOutput& output) const {
   const LateralNudgeParams& p = params_.nudge;
   const bool off_path = std::abs(ego_lateral_ - nudge_at_ego_) >= p.lead_half_width;
   const PathShift published = PublishedShift();
+  // The path where the ego will reach a point: the points are a car that drives on, so the ego
+  // gets there at the closing speed (to the lead's estimated speed; its own for a car not seen
+  // before), and a ramping path has moved further by then than at the point's distance now.
+  const double v_ego = std::max(0.0, odometry_.linear_x);
+  const double closing = lead_.present ? std::clamp(v_ego - lead_.speed, kMinClosingSpeed,
+                                                    std::max(v_ego, kMinClosingSpeed))
+                                       : v_ego;
+  const double stretch = v_ego > closing ? v_ego / closing : 1.0;
   double gap = INFINITY;
   int in_corridor = 0;
   for (std::size_t k = 0; k < relative_.size(); ++k) {
@@ -306,7 +318,8 @@ double Agent::LeadGap(const PerceptionOutput& output) const {
     const double a = relative_[k].ahead;
     if (x <= 0.0 || a > p.range_ahead) continue;
     const double lateral = relative_[k].lateral;
-    const double shifted = ShiftAt(published, std::max(a - ego_ahead_, 0.0), odometry_.linear_x);
+    const double shifted =
+        ShiftAt(published, stretch * std::max(a - ego_ahead_, 0.0), odometry_.linear_x);
     if (std::abs(lateral - shifted) < p.lead_half_width ||
         (off_path && std::abs(lateral - ego_lateral_) < p.lead_half_width)) {
       ++in_corridor;
