@@ -111,10 +111,12 @@ struct RaceState {
 
 // What differs from the paper's stack, for the result's title line.
 std::string StackNote(const RaceState& state) {
+  const RaceState paper;
   std::string note;
-  if (state.mpc_model != "kinematic") note += fmt::format(", {} model", state.mpc_model);
-  if (state.grip_scale != 0.8) note += fmt::format(", grip scale {}", state.grip_scale);
-  if (state.nudge == "on") note += ", nudge";
+  if (state.mpc_model != paper.mpc_model) note += fmt::format(", {} model", state.mpc_model);
+  if (state.grip_scale != paper.grip_scale)
+    note += fmt::format(", grip scale {}", state.grip_scale);
+  if (state.nudge != paper.nudge) note += fmt::format(", nudge {}", state.nudge);
   return note;
 }
 
