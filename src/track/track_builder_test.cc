@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <string>
+#include <utility>
 
 #include "common/input_error.h"
 #include "geometry/angles.h"
@@ -133,17 +135,24 @@ TEST(TrackBuilder, BadOptions) {
             "circle.csv: surface_smoothing_length must be >= 0, got nan");
 }
 
-TEST(TrackBuilder, BoundsSourceMeasuresWidthsAndBanking) {
-  // A circular annulus from 45 m to 55 m, outer edge 1 m higher: banking atan(1/10) with the
-  // right (outer) edge up, so negative by the right-hand convention.
+// A circular annulus from 45 m to 55 m, counter-clockwise, 90 nodes a side; the inner edge at
+// height 0, outer node k at right_height(k).
+BoundsSource Annulus(std::string name, const std::function<double(int)>& right_height) {
   BoundsSource source;
-  source.name = "annulus";
+  source.name = std::move(name);
   for (int k = 0; k < 90; ++k) {
     const double a = kTwoPi * k / 90.0;
     source.left.push_back({45.0 * std::cos(a), 45.0 * std::sin(a), 0.0});
-    source.right.push_back({55.0 * std::cos(a), 55.0 * std::sin(a), 1.0});
+    source.right.push_back({55.0 * std::cos(a), 55.0 * std::sin(a), right_height(k)});
     source.center.push_back({50.0 * std::cos(a), 50.0 * std::sin(a)});
   }
+  return source;
+}
+
+TEST(TrackBuilder, BoundsSourceMeasuresWidthsAndBanking) {
+  // The outer edge 1 m higher: banking atan(1/10) with the right (outer) edge up, so negative by
+  // the right-hand convention.
+  const BoundsSource source = Annulus("annulus", [](int) { return 1.0; });
   const Track track = BuildTrack(source, {.centerline_tolerance = 0.0});
   for (double s = 0.0; s < track.Length(); s += 31.0) {
     // The polygon chords sit inside the arcs by up to r (1 - cos(π/90)) ≈ 0.03 m.
@@ -158,14 +167,7 @@ TEST(TrackBuilder, SurfaceSmoothingRemovesASpikeInTheNodeHeights) {
   // The annulus above, flat, with one outer node 1.4 m high (as IMS's map has at its turn 3
   // entry): as measured the centerline rises 0.70 m there, with grades of 27 %; smoothed over 20 m,
   // 0.04 m and 0.1 %, and the rest of the surface keeps its height.
-  BoundsSource source;
-  source.name = "spike";
-  for (int k = 0; k < 90; ++k) {
-    const double a = kTwoPi * k / 90.0;
-    source.left.push_back({45.0 * std::cos(a), 45.0 * std::sin(a), 0.0});
-    source.right.push_back({55.0 * std::cos(a), 55.0 * std::sin(a), k == 45 ? 1.4 : 0.0});
-    source.center.push_back({50.0 * std::cos(a), 50.0 * std::sin(a)});
-  }
+  const BoundsSource source = Annulus("spike", [](int k) { return k == 45 ? 1.4 : 0.0; });
   const auto extremes = [](const Track& track) {
     double highest = 0.0, steepest = 0.0;
     for (double s = 0.0; s < track.Length(); s += 0.25) {
