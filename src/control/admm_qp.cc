@@ -6,7 +6,7 @@
 namespace slipstream {
 namespace {
 
-// out = C v and out = Cᵀ v for C in compressed sparse rows.
+// out = C v, C by rows.
 void MultiplyRows(const std::vector<int>& start, const std::vector<int>& column,
                   const std::vector<double>& value, const Eigen::VectorXd& v,
                   Eigen::VectorXd& out) {
@@ -17,19 +17,20 @@ void MultiplyRows(const std::vector<int>& start, const std::vector<int>& column,
   }
 }
 
-void MultiplyTransposed(const std::vector<int>& start, const std::vector<int>& column,
-                        const std::vector<double>& value, const Eigen::VectorXd& v,
+// out = Cᵀ v, C by columns (the rows of Cᵀ).
+void MultiplyTransposed(const std::vector<int>& column_start, const std::vector<int>& row,
+                        const std::vector<double>& column_value, const Eigen::VectorXd& v,
                         Eigen::VectorXd& out) {
-  out.setZero();
-  for (Eigen::Index i = 0; i + 1 < static_cast<Eigen::Index>(start.size()); ++i) {
-    const double vi = v[i];
-    for (int e = start[i]; e < start[i + 1]; ++e) out[column[e]] += value[e] * vi;
+  for (Eigen::Index j = 0; j < out.size(); ++j) {
+    double sum = 0.0;
+    for (int e = column_start[j]; e < column_start[j + 1]; ++e) sum += column_value[e] * v[row[e]];
+    out[j] = sum;
   }
 }
 
 }  // namespace
 
-AdmmSummary AdmmQpSolver::Solve(const DenseQp& qp, Eigen::VectorXd& x, Eigen::VectorXd& z,
+AdmmSummary AdmmQpSolver::Solve(const SparseQp& qp, Eigen::VectorXd& x, Eigen::VectorXd& z,
                                 Eigen::VectorXd& y) {
   AdmmSummary summary;
   const Eigen::Index n = qp.hessian.rows(), m = qp.constraints.rows();
@@ -38,7 +39,16 @@ AdmmSummary AdmmQpSolver::Solve(const DenseQp& qp, Eigen::VectorXd& x, Eigen::Ve
     summary.message = "dimensions of H, f, C and the bounds differ";
     return summary;
   }
-  if (!qp.hessian.allFinite() || !qp.linear.allFinite() || !qp.constraints.allFinite()) {
+  const Eigen::SparseMatrix<double, Eigen::RowMajor>* c = &qp.constraints;
+  if (!c->isCompressed()) {
+    compressed_ = qp.constraints;
+    compressed_.makeCompressed();
+    c = &compressed_;
+  }
+  const int entries = static_cast<int>(c->nonZeros());
+  const double* raw_value = c->valuePtr();
+  if (!qp.hessian.allFinite() || !qp.linear.allFinite() ||
+      !Eigen::Map<const Eigen::VectorXd>(raw_value, entries).allFinite()) {
     summary.message = "non-finite entry in H, f or C";
     return summary;
   }
@@ -58,36 +68,53 @@ AdmmSummary AdmmQpSolver::Solve(const DenseQp& qp, Eigen::VectorXd& x, Eigen::Ve
       return summary;
     }
   }
-  // C's non-zeros in compressed rows. An MPC solves the same C (or one of the same pattern) step
-  // after step: the scan of the dense C for its pattern, the costliest part of the setup, runs
-  // only when C differs from the last solve's.
-  if (c_.rows() != m || c_.cols() != n || c_ != qp.constraints) {
-    c_ = qp.constraints;
-    row_start_.assign(1, 0);
-    column_.clear();
-    raw_value_.clear();
+  // C's layout by columns, from its pattern by rows. An MPC solves C of one pattern step after
+  // step: this runs only when the pattern differs from the last solve's.
+  const int* outer = c->outerIndexPtr();
+  const int* inner = c->innerIndexPtr();
+  if (static_cast<Eigen::Index>(row_start_.size()) != m + 1 ||
+      static_cast<Eigen::Index>(column_start_.size()) != n + 1 ||
+      !std::equal(row_start_.begin(), row_start_.end(), outer) ||
+      !std::equal(column_.begin(), column_.end(), inner, inner + entries)) {
     for (Eigen::Index i = 0; i < m; ++i) {
-      for (Eigen::Index j = 0; j < n; ++j) {
-        const double c = qp.constraints(i, j);
-        if (c == 0.0) continue;
-        column_.push_back(static_cast<int>(j));
-        raw_value_.push_back(c);
+      for (int e = outer[i] + 1; e < outer[i + 1]; ++e) {
+        if (inner[e] <= inner[e - 1]) {
+          row_start_.clear();
+          summary.message = "columns of constraint row " + std::to_string(i) + " not ascending";
+          return summary;
+        }
       }
-      row_start_.push_back(static_cast<int>(raw_value_.size()));
     }
-    value_.resize(raw_value_.size());
+    row_start_.assign(outer, outer + m + 1);
+    column_.assign(inner, inner + entries);
+    column_start_.assign(static_cast<std::size_t>(n + 1), 0);
+    for (int e = 0; e < entries; ++e) ++column_start_[static_cast<std::size_t>(column_[e] + 1)];
+    for (Eigen::Index j = 0; j < n; ++j) column_start_[j + 1] += column_start_[j];
+    row_.resize(static_cast<std::size_t>(entries));
+    column_entry_.resize(static_cast<std::size_t>(entries));
+    std::vector<int> next(column_start_.begin(), column_start_.end() - 1);
+    for (Eigen::Index i = 0; i < m; ++i) {  // rows in order: each column's rows come ascending
+      for (int e = row_start_[i]; e < row_start_[i + 1]; ++e) {
+        const int slot = next[static_cast<std::size_t>(column_[e])]++;
+        row_[slot] = static_cast<int>(i);
+        column_entry_[slot] = e;
+      }
+    }
+    value_.resize(static_cast<std::size_t>(entries));
+    column_value_.resize(static_cast<std::size_t>(entries));
   }
   // Column-scaled, then each row to unit norm.
   row_scale_.resize(m);
   for (Eigen::Index i = 0; i < m; ++i) {
     double norm2 = 0.0;
     for (int e = row_start_[i]; e < row_start_[i + 1]; ++e) {
-      value_[e] = raw_value_[e] * column_scale_[column_[e]];
+      value_[e] = raw_value[e] * column_scale_[column_[e]];
       norm2 += value_[e] * value_[e];
     }
     row_scale_[i] = norm2 > 0.0 ? 1.0 / std::sqrt(norm2) : 1.0;
     for (int e = row_start_[i]; e < row_start_[i + 1]; ++e) value_[e] *= row_scale_[i];
   }
+  for (int e = 0; e < entries; ++e) column_value_[e] = value_[column_entry_[e]];
   lower_ = row_scale_.cwiseProduct(qp.lower);
   upper_ = row_scale_.cwiseProduct(qp.upper);
   if (x.size() != n) x = Eigen::VectorXd::Zero(n);
@@ -131,7 +158,9 @@ AdmmSummary AdmmQpSolver::Solve(const DenseQp& qp, Eigen::VectorXd& x, Eigen::Ve
   hx_.resize(n);
   cty_.resize(n);
   cx_.resize(m);
+  w_.resize(m);
   Eigen::VectorXd& x_tilde = x_tilde_;
+  Eigen::VectorXd& w = w_;
   Eigen::VectorXd& rhs = rhs_;
   Eigen::VectorXd& cx = cx_;
   Eigen::VectorXd& hx = hx_;
@@ -139,6 +168,9 @@ AdmmSummary AdmmQpSolver::Solve(const DenseQp& qp, Eigen::VectorXd& x, Eigen::Ve
   const int* start = row_start_.data();
   const int* column = column_.data();
   const double* value = value_.data();
+  const int* column_start = column_start_.data();
+  const int* row = row_.data();
+  const double* column_value = column_value_.data();
   summary.status = AdmmStatus::kMaxIterations;
   for (summary.iterations = 1; summary.iterations <= options_.max_iterations;
        ++summary.iterations) {
@@ -146,10 +178,13 @@ AdmmSummary AdmmQpSolver::Solve(const DenseQp& qp, Eigen::VectorXd& x, Eigen::Ve
     // over C's rows before the solve and one after:
     //   (H + σI + ρCᵀC) x̃ = σx − f + Cᵀ(ρz − y),  z̃ = C x̃,
     //   x ← αx̃ + (1−α)x,  z⁺ = Π(αz̃ + (1−α)z + y/ρ),  y ← y + ρ(αz̃ + (1−α)z − z⁺).
-    rhs = sigma * x - linear_;
-    for (Eigen::Index i = 0; i < m; ++i) {
-      const double w = rho * z[i] - y[i];
-      for (int e = start[i]; e < start[i + 1]; ++e) rhs[column[e]] += value[e] * w;
+    w = rho * z - y;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      double sum = sigma * x[j] - linear_[j];
+      for (int e = column_start[j]; e < column_start[j + 1]; ++e) {
+        sum += column_value[e] * w[row[e]];
+      }
+      rhs[j] = sum;
     }
     x_tilde = rhs;
     llt_.solveInPlace(x_tilde);
@@ -166,7 +201,7 @@ AdmmSummary AdmmQpSolver::Solve(const DenseQp& qp, Eigen::VectorXd& x, Eigen::Ve
       // OSQP's stopping rule: absolute plus relative to the size of the terms.
       MultiplyRows(row_start_, column_, value_, x, cx);
       hx.noalias() = hessian_ * x;
-      MultiplyTransposed(row_start_, column_, value_, y, cty);
+      MultiplyTransposed(column_start_, row_, column_value_, y, cty);
       summary.primal_residual = (cx - z).lpNorm<Eigen::Infinity>();
       summary.dual_residual = (hx + linear_ + cty).lpNorm<Eigen::Infinity>();
       const double primal_tolerance =

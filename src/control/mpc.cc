@@ -93,7 +93,7 @@ MpcController::MpcController(const MpcParams& params) : params_(params), admm_(p
   dynamic_.Resize(n);
   qp_.hessian = Eigen::MatrixXd::Zero(2 * n, 2 * n);
   qp_.linear = Eigen::VectorXd::Zero(2 * n);
-  qp_.constraints = Eigen::MatrixXd::Zero(4 * n, 2 * n);
+  qp_.constraints.resize(4 * n, 2 * n);
   qp_.lower = Eigen::VectorXd::Zero(4 * n);
   qp_.upper = Eigen::VectorXd::Zero(4 * n);
 }
@@ -305,17 +305,24 @@ void MpcController::Condense(Horizon<NX>& hz, double last_steering) {
       f[sk - 2] -= w.steering_rate * d;
     }
   }
-  // Constraint rows: a_k, δ_k, δ_k − δ_{k−1}, v_{k+1}.
-  Eigen::MatrixXd& cm = qp_.constraints;
+  // Constraint rows: a_k, δ_k, δ_k − δ_{k−1}, v_{k+1}; filled by rows, columns ascending, only
+  // the non-zeros (a speed row's steering columns are exactly zero in the kinematic model).
+  Eigen::SparseMatrix<double, Eigen::RowMajor>& cm = qp_.constraints;
   cm.setZero();
   const double rate = params_.max_steering_rate * dt;
   for (int k = 0; k < n; ++k) {
     const auto ku = static_cast<std::size_t>(k);
     const BicycleInput& u = reference_input_[ku];
-    cm(k, 2 * k) = 1.0;
+    cm.startVec(k);
+    cm.insertBack(k, 2 * k) = 1.0;
     qp_.lower[k] = accel_low_[ku] - u.acceleration;
     qp_.upper[k] = accel_high_[ku] - u.acceleration;
-    cm(n + k, 2 * k + 1) = 1.0;
+  }
+  for (int k = 0; k < n; ++k) {
+    const auto ku = static_cast<std::size_t>(k);
+    const BicycleInput& u = reference_input_[ku];
+    cm.startVec(n + k);
+    cm.insertBack(n + k, 2 * k + 1) = 1.0;
     double deviation = INFINITY;
     if (params_.lateral_correction_accel > 0.0) {
       const double v = std::max(reference_[ku].speed, 1.0);
@@ -324,16 +331,28 @@ void MpcController::Condense(Horizon<NX>& hz, double last_steering) {
     qp_.lower[n + k] = std::max(-params_.max_steering - u.steering, -deviation);
     qp_.upper[n + k] = std::min(params_.max_steering - u.steering, deviation);
     if (qp_.lower[n + k] > qp_.upper[n + k]) qp_.lower[n + k] = qp_.upper[n + k];
-    cm(2 * n + k, 2 * k + 1) = 1.0;
+  }
+  for (int k = 0; k < n; ++k) {
+    const auto ku = static_cast<std::size_t>(k);
+    const BicycleInput& u = reference_input_[ku];
+    cm.startVec(2 * n + k);
+    if (k > 0) cm.insertBack(2 * n + k, 2 * k - 1) = -1.0;
+    cm.insertBack(2 * n + k, 2 * k + 1) = 1.0;
     const double before = k == 0 ? last_steering : reference_input_[ku - 1].steering;
-    if (k > 0) cm(2 * n + k, 2 * k - 1) = -1.0;
     qp_.lower[2 * n + k] = -rate - (u.steering - before);
     qp_.upper[2 * n + k] = rate - (u.steering - before);
-    cm.row(3 * n + k) = hz.su.row(NX * k + 3);
-    const double v_free = reference_[ku + 1].speed + hz.free[NX * k + 3];
+  }
+  for (int k = 0; k < n; ++k) {
+    cm.startVec(3 * n + k);
+    for (int j = 0; j <= 2 * k + 1; ++j) {  // Su is block lower-triangular
+      const double c = hz.su(NX * k + 3, j);
+      if (c != 0.0) cm.insertBack(3 * n + k, j) = c;
+    }
+    const double v_free = reference_[static_cast<std::size_t>(k + 1)].speed + hz.free[NX * k + 3];
     qp_.lower[3 * n + k] = -v_free;
     qp_.upper[3 * n + k] = params_.max_speed - v_free;
   }
+  cm.finalize();
 }
 
 MpcResult MpcController::Control(const msgs::Odometry& odometry, const msgs::Trajectory& trajectory,

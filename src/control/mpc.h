@@ -120,7 +120,7 @@ class MpcController {
 
   /// The condensed QP of the last call: ½ Uᵀ H U + fᵀ U over the input deviations U, with its
   /// constraint rows (for tests).
-  const DenseQp& last_qp() const { return qp_; }
+  const SparseQp& last_qp() const { return qp_; }
 
   /// The benchmark's reference: the last call's QP built the straightforward way (each block of the
   /// prediction matrix as a product of A's, dense block-diagonal weight matrices, dense products)
@@ -153,7 +153,7 @@ class MpcController {
 
   MpcParams params_;
   AdmmQpSolver admm_;
-  DenseQp qp_;
+  SparseQp qp_;
   std::vector<BicycleState> reference_;         // N + 1
   std::vector<BicycleInput> reference_input_;   // N
   std::vector<double> curvature_;               // N + 1, the reference's

@@ -76,7 +76,7 @@ TEST(MpcTest, UnconstrainedSolutionEqualsTheExplicitInverseFormulation) {
   MpcController mpc(params);
   const MpcResult r = mpc.Control(At(2.0, -0.8, 0.05, 30.0), Arc(1.0 / 120.0, 42.0), 0.01);
   ASSERT_EQ(r.status, MpcStatus::kOk);
-  const DenseQp& qp = mpc.last_qp();
+  const SparseQp& qp = mpc.last_qp();
   const Eigen::VectorXd u_cholesky = -qp.hessian.llt().solve(qp.linear);
   const Eigen::VectorXd u_inverse = mpc.ReferenceExplicitInverse();
   ASSERT_EQ(u_inverse.size(), 2 * params.horizon);
@@ -93,7 +93,7 @@ TEST(MpcTest, DynamicModelUnconstrainedSolutionEqualsTheExplicitInverseFormulati
   ego.linear_y = -0.3;
   ego.angular_z = 0.2;
   ASSERT_EQ(mpc.Control(ego, Arc(1.0 / 120.0, 42.0), 0.01).status, MpcStatus::kOk);
-  const DenseQp& qp = mpc.last_qp();
+  const SparseQp& qp = mpc.last_qp();
   const Eigen::VectorXd u_cholesky = -qp.hessian.llt().solve(qp.linear);
   const Eigen::VectorXd u_inverse = mpc.ReferenceExplicitInverse();
   EXPECT_LT((u_cholesky - u_inverse).lpNorm<Eigen::Infinity>(),
@@ -162,7 +162,7 @@ TEST(MpcTest, ConstrainedSolutionRespectsEveryLimit) {
   // Far off a tight arc: the unconstrained answer would steer beyond the limits.
   const MpcResult r = mpc.Control(At(0, -6.0, -0.2, 40.0), Arc(1.0 / 60.0, 40.0), 0.0);
   ASSERT_NE(r.status, MpcStatus::kBadReference);
-  const DenseQp& qp = mpc.last_qp();
+  const SparseQp& qp = mpc.last_qp();
   MpcParams free_params = params;
   free_params.solver = MpcSolver::kUnconstrained;
   MpcController free(free_params);
