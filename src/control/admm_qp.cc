@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "control/cholesky_solve.h"
+
 namespace slipstream {
 namespace {
 
@@ -147,7 +149,9 @@ AdmmSummary AdmmQpSolver::Solve(const SparseQp& qp, Eigen::VectorXd& x, Eigen::V
     kkt_.diagonal().array() += sigma;
     llt_.compute(kkt_);
     ++summary.factorizations;
-    return llt_.info() == Eigen::Success;
+    if (llt_.info() != Eigen::Success) return false;
+    inverse_diagonal_ = llt_.matrixLLT().diagonal().cwiseInverse();
+    return true;
   };
   if (!factor()) {
     summary.message = "H + σI + ρCᵀC is not positive definite";
@@ -159,6 +163,7 @@ AdmmSummary AdmmQpSolver::Solve(const SparseQp& qp, Eigen::VectorXd& x, Eigen::V
   cty_.resize(n);
   cx_.resize(m);
   w_.resize(m);
+  MultiplyRows(row_start_, column_, value_, x, cx_);
   Eigen::VectorXd& x_tilde = x_tilde_;
   Eigen::VectorXd& w = w_;
   Eigen::VectorXd& rhs = rhs_;
@@ -172,6 +177,7 @@ AdmmSummary AdmmQpSolver::Solve(const SparseQp& qp, Eigen::VectorXd& x, Eigen::V
   const int* row = row_.data();
   const double* column_value = column_value_.data();
   summary.status = AdmmStatus::kMaxIterations;
+  double inverse_rho = 1.0 / rho;
   for (summary.iterations = 1; summary.iterations <= options_.max_iterations;
        ++summary.iterations) {
     // OSQP's iteration (Stellato et al. 2020, Algorithm 1), its vector steps fused into one pass
@@ -187,18 +193,29 @@ AdmmSummary AdmmQpSolver::Solve(const SparseQp& qp, Eigen::VectorXd& x, Eigen::V
       rhs[j] = sum;
     }
     x_tilde = rhs;
-    llt_.solveInPlace(x_tilde);
+    SolveCholesky(llt_.matrixLLT(), inverse_diagonal_, x_tilde);
+    // C x follows x (x ← αx̃ + (1−α)x, so Cx ← αz̃ + (1−α)Cx): the primal residual of every
+    // iterate for m operations, where computing it costs a product with C.
+    double primal = 0.0, cx_norm = 0.0, z_norm = 0.0;
     for (Eigen::Index i = 0; i < m; ++i) {
       double z_tilde = 0.0;
       for (int e = start[i]; e < start[i + 1]; ++e) z_tilde += value[e] * x_tilde[column[e]];
       const double relaxed = alpha * z_tilde + (1.0 - alpha) * z[i];
-      const double projected = std::clamp(relaxed + y[i] / rho, lower_[i], upper_[i]);
+      const double projected = std::clamp(relaxed + y[i] * inverse_rho, lower_[i], upper_[i]);
       y[i] += rho * (relaxed - projected);
       z[i] = projected;
+      cx[i] = alpha * z_tilde + (1.0 - alpha) * cx[i];
+      primal = std::max(primal, std::abs(cx[i] - projected));
+      cx_norm = std::max(cx_norm, std::abs(cx[i]));
+      z_norm = std::max(z_norm, std::abs(projected));
     }
     x = alpha * x_tilde + (1.0 - alpha) * x;
-    if (summary.iterations % 5 == 0 || summary.iterations == options_.max_iterations) {
-      // OSQP's stopping rule: absolute plus relative to the size of the terms.
+    // The full test (the dual residual needs H x and Cᵀy) when the primal one passes, and every
+    // 5th iteration for the ρ update's residuals.
+    const bool primal_passes = primal <= options_.tolerance * (1.0 + std::max(cx_norm, z_norm));
+    if (primal_passes || summary.iterations % 5 == 0 ||
+        summary.iterations == options_.max_iterations) {
+      // OSQP's stopping rule: absolute plus relative to the size of the terms, on C x afresh.
       MultiplyRows(row_start_, column_, value_, x, cx);
       hx.noalias() = hessian_ * x;
       MultiplyTransposed(column_start_, row_, column_value_, y, cty);
@@ -221,6 +238,7 @@ AdmmSummary AdmmQpSolver::Solve(const SparseQp& qp, Eigen::VectorXd& x, Eigen::V
                                        std::max(summary.dual_residual / dual_tolerance, 1e-12));
         if (ratio > 5.0 || ratio < 0.2) {
           rho = std::clamp(rho * ratio, 1e-6, 1e6);
+          inverse_rho = 1.0 / rho;
           if (!factor()) {
             summary.message = "H + σI + ρCᵀC is not positive definite";
             return summary;

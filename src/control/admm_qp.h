@@ -73,6 +73,7 @@ class AdmmQpSolver {
   Eigen::VectorXd column_scale_, row_scale_, linear_, lower_, upper_;
   Eigen::VectorXd x_tilde_, rhs_, cx_, hx_, cty_, w_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
+  Eigen::VectorXd inverse_diagonal_;  // of llt_'s factor
 };
 
 }  // namespace slipstream
