@@ -445,7 +445,9 @@ int Run(const RaceState& state) {
       "{} blocked scans\n",
       race.perception.samples, 1e3 * race.perception.mean, 1e3 * race.perception.p99,
       state.latency == "measured" ? "measured" : "fixed", race.switches, race.blocked_scans);
-  fmt::print("control      {} steps, {} compute mean {:.1f} us, p99 {:.1f} us{}\n",
+  // The step's compute: the trajectory publisher and the controller (`bench mpc` times the MPC
+  // alone).
+  fmt::print("control      {} steps, trajectory + {} compute mean {:.1f} us, p99 {:.1f} us{}\n",
              race.control.samples, state.controller, 1e6 * race.control.mean,
              1e6 * race.control.p99,
              state.controller == "mpc" ? fmt::format(", {:.1f} QP iterations, {} not converged",

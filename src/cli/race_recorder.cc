@@ -430,8 +430,8 @@ void RaceRecorder::Finish(const SimulationResult& result, const nlohmann::ordere
   if (summary.contains("control")) {
     const auto& c = summary["control"];
     row("control",
-        fmt::format("{} compute mean {:.1f} µs, p99 {:.1f} µs", c["controller"].get<std::string>(),
-                    1e6 * c["latency"]["mean"].get<double>(),
+        fmt::format("trajectory + {} compute mean {:.1f} µs, p99 {:.1f} µs",
+                    c["controller"].get<std::string>(), 1e6 * c["latency"]["mean"].get<double>(),
                     1e6 * c["latency"]["p99"].get<double>()));
   }
   data["scoreRows"] = rows;
