@@ -48,8 +48,11 @@ struct AdmmSummary {
 /// H + σI + ρ CᵀC per solve, then triangular solves and products with C only, which cost its
 /// non-zeros. C x reads C by rows; Cᵀ w reads a copy of C by columns, so that each entry of the
 /// result is one running sum (a scatter into it by rows would wait on every store). The copy's
-/// layout is rebuilt only when C's pattern changes. Warm-startable: keep x, z, y between solves
-/// (moved on in time for a receding horizon).
+/// layout is rebuilt only when C's pattern changes. The stopping test is OSQP's, taken at the first
+/// iterate that meets it: C x is carried along with x, so the primal residual costs m operations
+/// per iteration, and the full test (H x, Cᵀy) runs when that passes or every 5th iteration (the
+/// ρ update's). The triangular solves are SolveCholesky's. Warm-startable: keep x, z, y between
+/// solves (moved on in time for a receding horizon).
 class AdmmQpSolver {
  public:
   explicit AdmmQpSolver(AdmmOptions options = {}) : options_(options) {}
