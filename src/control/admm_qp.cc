@@ -158,7 +158,6 @@ AdmmSummary AdmmQpSolver::Solve(const SparseQp& qp, Eigen::VectorXd& x, Eigen::V
     return summary;
   }
   x_tilde_.resize(n);
-  rhs_.resize(n);
   hx_.resize(n);
   cty_.resize(n);
   cx_.resize(m);
@@ -166,7 +165,6 @@ AdmmSummary AdmmQpSolver::Solve(const SparseQp& qp, Eigen::VectorXd& x, Eigen::V
   MultiplyRows(row_start_, column_, value_, x, cx_);
   Eigen::VectorXd& x_tilde = x_tilde_;
   Eigen::VectorXd& w = w_;
-  Eigen::VectorXd& rhs = rhs_;
   Eigen::VectorXd& cx = cx_;
   Eigen::VectorXd& hx = hx_;
   Eigen::VectorXd& cty = cty_;
@@ -190,9 +188,8 @@ AdmmSummary AdmmQpSolver::Solve(const SparseQp& qp, Eigen::VectorXd& x, Eigen::V
       for (int e = column_start[j]; e < column_start[j + 1]; ++e) {
         sum += column_value[e] * w[row[e]];
       }
-      rhs[j] = sum;
+      x_tilde[j] = sum;  // the right-hand side, solved in place below
     }
-    x_tilde = rhs;
     SolveCholesky(llt_.matrixLLT(), inverse_diagonal_, x_tilde);
     // C x follows x (x ← αx̃ + (1−α)x, so Cx ← αz̃ + (1−α)Cx): the primal residual of every
     // iterate for m operations, where computing it costs a product with C.

@@ -74,7 +74,7 @@ class AdmmQpSolver {
   std::vector<double> value_, column_value_;
   Eigen::SparseMatrix<double, Eigen::RowMajor> compressed_;  // C when it came uncompressed
   Eigen::VectorXd column_scale_, row_scale_, linear_, lower_, upper_;
-  Eigen::VectorXd x_tilde_, rhs_, cx_, hx_, cty_, w_;
+  Eigen::VectorXd x_tilde_, cx_, hx_, cty_, w_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
   Eigen::VectorXd inverse_diagonal_;  // of llt_'s factor
 };
