@@ -1,7 +1,7 @@
 // Perception per scan on consecutive scans recorded from the training race (the centerline test
-// driver in the outer lane, from t = 20 s: 50 competition or 10 os128 scans): the pipeline (ray-ground filter + crop box + paper lane
-// occupancy), against a straightforward reference of the same method measured in the same run, and
-// the euclidean clustering of the non-ground points.
+// driver in the outer lane, from t = 20 s: 50 competition or 10 os128 scans): the pipeline
+// (ray-ground filter + crop box + paper lane occupancy), against a straightforward reference of the
+// same method measured in the same run, and the euclidean clustering of the non-ground points.
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -82,7 +82,8 @@ void Pipeline(benchmark::State& state, const char* preset) {
 // The same method written the straightforward way, as the winning Python did it: atan2 bins into
 // freshly allocated rays, std::sort per ray, and per cropped point the distance to every window
 // sample of every lane.
-std::array<int, 3> ReferenceProcess(const Recorded& r, const LaneLayout& layout, const PerceptionParams& p) {
+std::array<int, 3> ReferenceProcess(const Recorded& r, const LaneLayout& layout,
+                                    const PerceptionParams& p) {
   const SensorToBase& m = p.sensor;
   const RayGroundParams& g = p.ground;
   std::vector<Vec3> pts;
@@ -92,16 +93,20 @@ std::array<int, 3> ReferenceProcess(const Recorded& r, const LaneLayout& layout,
     const double rr = std::hypot(pts[i].x, pts[i].y);
     if (rr < g.min_radius_m) continue;
     const double a = std::atan2(pts[i].y, pts[i].x) + M_PI;
-    rays[std::min(rays.size() - 1, static_cast<std::size_t>(a / (2 * M_PI) * static_cast<double>(rays.size())))].push_back(i);
+    rays[std::min(rays.size() - 1,
+                  static_cast<std::size_t>(a / (2 * M_PI) * static_cast<double>(rays.size())))]
+        .push_back(i);
   }
   std::vector<bool> ground(pts.size(), false);
-  const double tl = std::tan(g.max_local_slope_deg * M_PI / 180), tg = std::tan(g.max_global_slope_deg * M_PI / 180),
+  const double tl = std::tan(g.max_local_slope_deg * M_PI / 180),
+               tg = std::tan(g.max_global_slope_deg * M_PI / 180),
                tr = std::tan(g.nonground_retro_thresh_deg * M_PI / 180);
   for (auto& ray : rays) {
     std::sort(ray.begin(), ray.end(), [&](std::size_t a, std::size_t b) {
       return std::hypot(pts[a].x, pts[a].y) < std::hypot(pts[b].x, pts[b].y);
     });
-    double last_r = 0, last_z = -g.sensor_height_m, last_ground_z = -g.sensor_height_m, last_ground_r = 0;
+    double last_r = 0, last_z = -g.sensor_height_m, last_ground_z = -g.sensor_height_m,
+           last_ground_r = 0;
     bool last_ground = false;
     std::size_t last_ground_index = 0;
     bool have_ground = false;
@@ -114,7 +119,8 @@ std::array<int, 3> ReferenceProcess(const Recorded& r, const LaneLayout& layout,
         gr = last_ground || in_global;
       } else if (dz > 0 && dz > dr * tr) {
         gr = false;
-        if (last_ground && have_ground && rr - last_ground_r <= g.max_provisional_ground_distance_m) ground[last_ground_index] = false;
+        if (last_ground && have_ground && rr - last_ground_r <= g.max_provisional_ground_distance_m)
+          ground[last_ground_index] = false;
       } else {
         gr = in_global && dr > g.max_provisional_ground_distance_m;
       }
@@ -133,11 +139,14 @@ std::array<int, 3> ReferenceProcess(const Recorded& r, const LaneLayout& layout,
     std::size_t nearest = 0;
     for (std::size_t k = 0; k < samples.size(); ++k) {
       if (std::hypot(samples[k].x - r.ego.x, samples[k].y - r.ego.y) <
-          std::hypot(samples[nearest].x - r.ego.x, samples[nearest].y - r.ego.y)) nearest = k;
+          std::hypot(samples[nearest].x - r.ego.x, samples[nearest].y - r.ego.y))
+        nearest = k;
     }
     std::vector<Vec2> window;
     for (int k = -5; k <= 60; ++k) {
-      const Vec2 q = samples[(nearest + samples.size() + static_cast<std::size_t>(k + static_cast<int>(samples.size()))) % samples.size()];
+      const Vec2 q = samples[(nearest + samples.size() +
+                              static_cast<std::size_t>(k + static_cast<int>(samples.size()))) %
+                             samples.size()];
       const double dx = q.x - r.ego.x, dy = q.y - r.ego.y;
       window.push_back({c * dx + s * dy, -s * dx + c * dy});
     }
@@ -156,7 +165,9 @@ void Reference(benchmark::State& state, const char* preset) {
   const Recording& rec = Record(preset);
   const PerceptionParams params = Params();
   std::size_t i = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(ReferenceProcess(rec.scans[i++ % rec.scans.size()], rec.layout, params));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        ReferenceProcess(rec.scans[i++ % rec.scans.size()], rec.layout, params));
 }
 
 void Clustering(benchmark::State& state, const char* preset) {
@@ -180,13 +191,15 @@ void Clustering(benchmark::State& state, const char* preset) {
     points += cloud.size();
     benchmark::DoNotOptimize(clusterer.Segment(cloud, labels));
   }
-  state.counters["points_per_scan"] = static_cast<double>(points) / static_cast<double>(std::max<std::size_t>(1, i));
+  state.counters["points_per_scan"] =
+      static_cast<double>(points) / static_cast<double>(std::max<std::size_t>(1, i));
 }
 
 }  // namespace
 
 void RegisterPerceptionBenchmarks(std::vector<BenchmarkCase>& cases) {
-  cases.push_back({"perception/reference/competition", "", "straightforward reference, competition scans",
+  cases.push_back({"perception/reference/competition", "",
+                   "straightforward reference, competition scans",
                    [](benchmark::State& s) { Reference(s, "competition"); }});
   cases.push_back({"perception/pipeline/competition", "perception/reference/competition",
                    "ground + crop + paper lane occupancy, competition scans (target <= 50 us)",
@@ -196,9 +209,11 @@ void RegisterPerceptionBenchmarks(std::vector<BenchmarkCase>& cases) {
   cases.push_back({"perception/pipeline/os128", "perception/reference/os128",
                    "ground + crop + paper lane occupancy, os128 scans (target <= 3 ms)",
                    [](benchmark::State& s) { Pipeline(s, "os128"); }});
-  cases.push_back({"perception/clustering/competition", "", "euclidean clustering of the non-ground points",
+  cases.push_back({"perception/clustering/competition", "",
+                   "euclidean clustering of the non-ground points",
                    [](benchmark::State& s) { Clustering(s, "competition"); }});
-  cases.push_back({"perception/clustering/os128", "", "euclidean clustering of the non-ground points",
+  cases.push_back({"perception/clustering/os128", "",
+                   "euclidean clustering of the non-ground points",
                    [](benchmark::State& s) { Clustering(s, "os128"); }});
 }
 

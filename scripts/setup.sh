@@ -9,6 +9,7 @@ cd "$(dirname "$0")/.."
 
 packages=(
   cmake g++ make git
+  clang-format          # tests/format_test.sh
   libcli11-dev          # command line
   libfmt-dev            # formatting of tables and messages
   nlohmann-json3-dev    # --json output

@@ -39,8 +39,8 @@ int Run(const LidarState& state) {
   RunOptions options;
   options.on_end = [&](const World& world) {
     scan_time = world.Time();
-    scan = lidar.Scan(world.Time(), EgoLidarPose(world, loaded.track), NpcLidarCars(world, loaded.track),
-                      loaded.scenario.seed);
+    scan = lidar.Scan(world.Time(), EgoLidarPose(world, loaded.track),
+                      NpcLidarCars(world, loaded.track), loaded.scenario.seed);
   };
   RunRace(loaded.track, loaded.scenario, driver, options);
   WriteTextFile(state.out, FormatPcd(scan.cloud, state.binary));

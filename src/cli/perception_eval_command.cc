@@ -18,9 +18,12 @@ struct EvalState {
 };
 
 nlohmann::ordered_json ConfusionJson(const Confusion& c) {
-  return {{"truePositive", c.true_positive}, {"falsePositive", c.false_positive},
-          {"falseNegative", c.false_negative}, {"trueNegative", c.true_negative},
-          {"precision", c.Precision()},        {"recall", c.Recall()},
+  return {{"truePositive", c.true_positive},
+          {"falsePositive", c.false_positive},
+          {"falseNegative", c.false_negative},
+          {"trueNegative", c.true_negative},
+          {"precision", c.Precision()},
+          {"recall", c.Recall()},
           {"accuracy", c.Accuracy()},
           {"falsePositivePoints",
            {{"road", c.false_positive_points[0]},
@@ -44,13 +47,16 @@ int Run(EvalState& state) {
     std::cout << j.dump(2) << "\n";
     return 0;
   }
-  fmt::print("{} with {}: {} scans, {:.0f} points per scan; lane occupancy vs truth over scans x 3 lanes\n",
-             r.scenario, r.lidar, r.scans, r.mean_points);
-  fmt::print("{:8} {:>6} {:>6} {:>6} {:>6} {:>10} {:>8} {:>9}\n", "method", "TP", "FP", "FN", "TN", "precision",
-             "recall", "accuracy");
+  fmt::print(
+      "{} with {}: {} scans, {:.0f} points per scan; lane occupancy vs truth over scans x 3 "
+      "lanes\n",
+      r.scenario, r.lidar, r.scans, r.mean_points);
+  fmt::print("{:8} {:>6} {:>6} {:>6} {:>6} {:>10} {:>8} {:>9}\n", "method", "TP", "FP", "FN", "TN",
+             "precision", "recall", "accuracy");
   for (const auto& [name, c] : {std::pair{"paper", r.paper}, std::pair{"frenet", r.frenet}}) {
-    fmt::print("{:8} {:>6} {:>6} {:>6} {:>6} {:>10.3f} {:>8.3f} {:>9.3f}\n", name, c.true_positive, c.false_positive,
-               c.false_negative, c.true_negative, c.Precision(), c.Recall(), c.Accuracy());
+    fmt::print("{:8} {:>6} {:>6} {:>6} {:>6} {:>10.3f} {:>8.3f} {:>9.3f}\n", name, c.true_positive,
+               c.false_positive, c.false_negative, c.true_negative, c.Precision(), c.Recall(),
+               c.Accuracy());
   }
   return 0;
 }
@@ -61,16 +67,21 @@ Command AddPerceptionEvalCommand(CLI::App& app) {
   auto state = std::make_shared<EvalState>();
   CLI::App* cmd = app.add_subcommand(
       "perception-eval",
-      "Measure the lane-occupancy perception against the simulator's ground truth over a whole race: the "
+      "Measure the lane-occupancy perception against the simulator's ground truth over a whole "
+      "race: the "
       "confusion table of each lane's occupied/empty decision, for the paper's and the Frenet lane "
       "classification");
-  cmd->add_option("--scenario", state->scenario, "built-in scenario name or scenario YAML (default aichallenge2021-train)");
-  cmd->add_option("--lidar", state->options.lidar, "sensor preset: competition, vlp32, os128 (default competition)")
+  cmd->add_option("--scenario", state->scenario,
+                  "built-in scenario name or scenario YAML (default aichallenge2021-train)");
+  cmd->add_option("--lidar", state->options.lidar,
+                  "sensor preset: competition, vlp32, os128 (default competition)")
       ->check(CLI::IsMember(LidarPresetNames()));
-  cmd->add_option("--ego-offset", state->options.ego_offset,
-                  "line the test driver keeps, m from the centerline (> 0 left; default -4, the outer lane)");
+  cmd->add_option(
+      "--ego-offset", state->options.ego_offset,
+      "line the test driver keeps, m from the centerline (> 0 left; default -4, the outer lane)");
   cmd->add_flag("--json", state->json,
-                "print JSON: scenario, lidar, scans, meanPoints, methods.{paper,frenet}.{truePositive, falsePositive, "
+                "print JSON: scenario, lidar, scans, meanPoints, "
+                "methods.{paper,frenet}.{truePositive, falsePositive, "
                 "falseNegative, trueNegative, precision, recall, accuracy}");
   return {cmd, [state]() { return Run(*state); }};
 }

@@ -20,10 +20,12 @@ double Confusion::Recall() const {
 }
 double Confusion::Accuracy() const {
   const auto all = true_positive + false_positive + false_negative + true_negative;
-  return all > 0 ? static_cast<double>(true_positive + true_negative) / static_cast<double>(all) : 0.0;
+  return all > 0 ? static_cast<double>(true_positive + true_negative) / static_cast<double>(all)
+                 : 0.0;
 }
 
-PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded, const PerceptionEvalOptions& options) {
+PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
+                                        const PerceptionEvalOptions& options) {
   const Track& track = loaded.track;
   const LaneLayout layout = MakeLaneLayout(track, WinningEntryLaneOffsets());
   PerceptionParams paper_params = options.params;
@@ -59,7 +61,8 @@ PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded, const Perc
     std::array<bool, 3> truth{};
     for (std::size_t n = 0; n < world.NumNpcs(); ++n) {
       bool seen = false;
-      for (const PointTruth& t : scan.truth) seen = seen || (t.kind == PointTruth::Kind::kCar && t.car_id == static_cast<int>(n) + 1);
+      for (const PointTruth& t : scan.truth)
+        seen = seen || (t.kind == PointTruth::Kind::kCar && t.car_id == static_cast<int>(n) + 1);
       if (!seen) continue;
       const NpcPose& pose = world.NpcPoseOf(n);
       const double c = std::cos(ego.yaw), s = std::sin(ego.yaw);
@@ -71,7 +74,8 @@ PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded, const Perc
       if (ds < -behind || ds > ahead) continue;
       const double half_width = world.NpcBox(n).half_width;
       for (std::size_t l = 0; l < 3; ++l) {
-        if (std::abs(f.d - layout.offsets[l]) <= options.lane_half_width + half_width) truth[l] = true;
+        if (std::abs(f.d - layout.offsets[l]) <= options.lane_half_width + half_width)
+          truth[l] = true;
       }
     }
     const auto score = [&](PerceptionPipeline& pipeline, Confusion& confusion) {
@@ -84,7 +88,9 @@ PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded, const Perc
           const auto& mask = pipeline.lane_mask();
           const auto& indices = pipeline.cropped_indices();
           for (std::size_t k = 0; k < mask.size(); ++k) {
-            if ((mask[k] >> l) & 1) ++confusion.false_positive_points[static_cast<std::size_t>(scan.truth[indices[k]].kind)];
+            if ((mask[k] >> l) & 1)
+              ++confusion
+                    .false_positive_points[static_cast<std::size_t>(scan.truth[indices[k]].kind)];
           }
         }
         if (!said && truth[l]) ++confusion.false_negative;

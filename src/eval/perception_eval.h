@@ -24,7 +24,7 @@ struct PerceptionEvalOptions {
   std::string lidar = "competition";
   double ego_offset = -4.0;  ///< m, the test driver's line (the ego starts in the outer lane)
   double ego_speed = 45.0;
-  PerceptionParams params;   ///< for both methods (the method field is overridden)
+  PerceptionParams params;       ///< for both methods (the method field is overridden)
   double lane_half_width = 1.4;  ///< m around a lane's line that an NPC's footprint must reach
 };
 
@@ -42,6 +42,7 @@ struct PerceptionEvalResult {
 /// occupied when an NPC that the sensor saw (at least one point on it) has its footprint within
 /// `lane_half_width` of the lane's line, inside the crop box and the classifiers' window along the
 /// track (from `samples_behind` behind to `samples_ahead` ahead, times the lane sample spacing).
-PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded, const PerceptionEvalOptions& options);
+PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
+                                        const PerceptionEvalOptions& options);
 
 }  // namespace slipstream

@@ -8,16 +8,16 @@ namespace slipstream::msgs {
 struct TrajectoryPoint {
   double x = 0.0;  ///< m, map frame
   double y = 0.0;
-  double yaw = 0.0;        ///< rad, ENU
-  double curvature = 0.0;  ///< 1/m, > 0 turning left
-  double speed = 0.0;      ///< m/s, longitudinal_velocity_mps
+  double yaw = 0.0;           ///< rad, ENU
+  double curvature = 0.0;     ///< 1/m, > 0 turning left
+  double speed = 0.0;         ///< m/s, longitudinal_velocity_mps
   double acceleration = 0.0;  ///< m/s², acceleration_mps2
 };
 
 /// autoware_auto_planning_msgs/Trajectory: points 1 m apart ahead of the ego, the first one at
 /// (or just behind) the ego's foot point.
 struct Trajectory {
-  double stamp = 0.0;  ///< s
+  double stamp = 0.0;    ///< s
   double spacing = 1.0;  ///< m between points
   std::vector<TrajectoryPoint> points;
 };

@@ -13,8 +13,8 @@ struct CropBox {
   double min_z = -0.5, max_z = 0.9;
 
   bool Contains(const Vec3& p_base) const {
-    return p_base.x > min_x && p_base.x < max_x && p_base.y > min_y && p_base.y < max_y && p_base.z > min_z &&
-           p_base.z < max_z;
+    return p_base.x > min_x && p_base.x < max_x && p_base.y > min_y && p_base.y < max_y &&
+           p_base.z > min_z && p_base.z < max_z;
   }
 };
 
@@ -22,9 +22,10 @@ struct CropBox {
 enum class EgoLane { kOuter = 0, kCenter = 1, kInner = 2, kOptimized = 3 };
 
 /// The paper's crop box for the lane the ego is in (winning-entry-notes.md: x (−10, 100) m,
-/// z (−0.5, 0.9) m; y [−2, 14] in the outer lane, [−12, 12] in the center and on the optimized line,
-/// [−14, 2] in the inner lane, y positive to the left). `inside_sign` is +1 when the inside of the
-/// track is to the left (a counter-clockwise track), −1 otherwise: the y ranges flip with it.
+/// z (−0.5, 0.9) m; y [−2, 14] in the outer lane, [−12, 12] in the center and on the optimized
+/// line, [−14, 2] in the inner lane, y positive to the left). `inside_sign` is +1 when the inside
+/// of the track is to the left (a counter-clockwise track), −1 otherwise: the y ranges flip with
+/// it.
 CropBox PaperCropBox(EgoLane lane, double inside_sign = 1.0);
 
 std::string ToString(EgoLane lane);

@@ -26,11 +26,10 @@ struct Cluster {
   int points = 0;
 };
 
-/// Euclidean clustering (the paper's baseline, Autoware.Auto's euclidean_cluster design): points are
-/// hashed into a voxel grid of `tolerance`-sized cells (sorted by cell key, each cell's run found
-/// through a hash map), and clusters grow by flood fill over the 27 neighbouring cells (each point is
-/// visited once).
-/// Buffers are reused across calls.
+/// Euclidean clustering (the paper's baseline, Autoware.Auto's euclidean_cluster design): points
+/// are hashed into a voxel grid of `tolerance`-sized cells (sorted by cell key, each cell's run
+/// found through a hash map), and clusters grow by flood fill over the 27 neighbouring cells (each
+/// point is visited once). Buffers are reused across calls.
 class EuclideanClusterer {
  public:
   explicit EuclideanClusterer(const ClusterParams& params = {}) : params_(params) {}

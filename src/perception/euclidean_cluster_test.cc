@@ -54,7 +54,8 @@ TEST(EuclideanCluster, MatchesBruteForceConnectedComponents) {
   };
   for (std::size_t i = 0; i < points.size(); ++i)
     for (std::size_t j = i + 1; j < points.size(); ++j) {
-      const double dx = points[i].x - points[j].x, dy = points[i].y - points[j].y, dz = points[i].z - points[j].z;
+      const double dx = points[i].x - points[j].x, dy = points[i].y - points[j].y,
+                   dz = points[i].z - points[j].z;
       if (dx * dx + dy * dy + dz * dz <= tol * tol) parent[find(i)] = find(j);
     }
   EuclideanClusterer clusterer({.tolerance = tol, .min_points = 1, .max_points = 100000});

@@ -24,7 +24,8 @@ LaneLayout MakeLaneLayout(const Track& track, const ThreeLaneOffsets& offsets, d
   layout.offsets = {sign * offsets.outer, sign * offsets.center, sign * offsets.inner};
   const auto lanes = MakeThreeLanes(track, offsets);
   for (std::size_t i = 0; i < 3; ++i) {
-    for (const LanePoint& p : lanes[i].Sample(track, spacing)) layout.samples[i].push_back(p.position);
+    for (const LanePoint& p : lanes[i].Sample(track, spacing))
+      layout.samples[i].push_back(p.position);
   }
   return layout;
 }
@@ -36,7 +37,8 @@ std::string Validate(const LaneClassifierParams& p) {
   return "";
 }
 
-LaneClassifier::LaneClassifier(const Track& track, LaneLayout layout, const LaneClassifierParams& params)
+LaneClassifier::LaneClassifier(const Track& track, LaneLayout layout,
+                               const LaneClassifierParams& params)
     : track_(&track), layout_(std::move(layout)), params_(params) {
   for (int lane = 0; lane < 3; ++lane) sample_hint_[static_cast<std::size_t>(lane)] = 0;
 }
@@ -60,7 +62,8 @@ std::size_t LaneClassifier::NearestSample(int lane, const Vec2& p) {
 }
 
 FrenetPoint LaneClassifier::EgoFrenet(const EgoPose2& ego) {
-  const FrenetPoint f = s_hint_ < 0.0 ? track_->ToFrenet({ego.x, ego.y}) : track_->ToFrenet({ego.x, ego.y}, s_hint_);
+  const FrenetPoint f =
+      s_hint_ < 0.0 ? track_->ToFrenet({ego.x, ego.y}) : track_->ToFrenet({ego.x, ego.y}, s_hint_);
   s_hint_ = f.s;
   return f;
 }
@@ -73,7 +76,9 @@ EgoLane NearestLane(const LaneLayout& layout, double d) {
   return static_cast<EgoLane>(best);
 }
 
-EgoLane LaneClassifier::NearestLane(const EgoPose2& ego) { return slipstream::NearestLane(layout_, EgoFrenet(ego).d); }
+EgoLane LaneClassifier::NearestLane(const EgoPose2& ego) {
+  return slipstream::NearestLane(layout_, EgoFrenet(ego).d);
+}
 
 std::array<int, 3> LaneClassifier::Classify(std::span<const Vec3> points_base, const EgoPose2& ego,
                                             std::vector<std::uint8_t>& lane_mask) {
@@ -96,7 +101,8 @@ std::array<int, 3> LaneClassifier::ClassifyPaper(std::span<const Vec3> points, c
     const std::size_t n = samples.size();
     const std::size_t nearest = NearestSample(lane, origin);
     for (int k = -params_.samples_behind; k <= params_.samples_ahead; ++k) {
-      const Vec2 q = samples[(nearest + n + static_cast<std::size_t>(k + static_cast<int>(n))) % n] - origin;
+      const Vec2 q =
+          samples[(nearest + n + static_cast<std::size_t>(k + static_cast<int>(n))) % n] - origin;
       const float x = static_cast<float>(c * q.x + s * q.y);
       const float y = static_cast<float>(-s * q.x + c * q.y);
       if (x <= kMinX || x >= kMaxX || std::abs(y) >= kHalfY) continue;
@@ -128,7 +134,8 @@ std::array<int, 3> LaneClassifier::ClassifyPaper(std::span<const Vec3> points, c
     std::uint8_t hit = 0;
     for (int dx = -1; dx <= 1; ++dx) {
       for (int dy = -1; dy <= 1; ++dy) {
-        const std::size_t cid = static_cast<std::size_t>(static_cast<std::int64_t>(center) + dx * static_cast<std::int64_t>(cells_y) + dy);
+        const std::size_t cid = static_cast<std::size_t>(
+            static_cast<std::int64_t>(center) + dx * static_cast<std::int64_t>(cells_y) + dy);
         for (std::uint32_t k = cell_start_[cid]; k < cell_start_[cid + 1]; ++k) {
           const Sample& w = sorted_[k];
           const float ddx = w.x - px, ddy = w.y - py;
@@ -137,7 +144,8 @@ std::array<int, 3> LaneClassifier::ClassifyPaper(std::span<const Vec3> points, c
       }
     }
     mask[i] = hit;
-    for (int lane = 0; lane < 3; ++lane) counts[static_cast<std::size_t>(lane)] += (hit >> lane) & 1;
+    for (int lane = 0; lane < 3; ++lane)
+      counts[static_cast<std::size_t>(lane)] += (hit >> lane) & 1;
   }
   return counts;
 }
@@ -152,13 +160,16 @@ std::array<int, 3> LaneClassifier::ClassifyFrenet(std::span<const Vec3> points, 
   // Bin edges halfway between the lanes; the outermost bins reach `radius` beyond their lanes (as
   // far as the paper's method reaches), which keeps the walls and aprons out.
   std::array<std::size_t, 3> by_d = {0, 1, 2};
-  std::sort(by_d.begin(), by_d.end(), [&](std::size_t a, std::size_t b) { return layout_.offsets[a] < layout_.offsets[b]; });
-  const double lo = layout_.offsets[by_d[0]], mid = layout_.offsets[by_d[1]], hi = layout_.offsets[by_d[2]];
+  std::sort(by_d.begin(), by_d.end(),
+            [&](std::size_t a, std::size_t b) { return layout_.offsets[a] < layout_.offsets[b]; });
+  const double lo = layout_.offsets[by_d[0]], mid = layout_.offsets[by_d[1]],
+               hi = layout_.offsets[by_d[2]];
   const double edge_low = 0.5 * (lo + mid), edge_high = 0.5 * (mid + hi);
   const double min_d = lo - params_.radius, max_d = hi + params_.radius;
   std::array<int, 3> counts{};
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const Vec2 p_map{ego.x + c * points[i].x - s * points[i].y, ego.y + s * points[i].x + c * points[i].y};
+    const Vec2 p_map{ego.x + c * points[i].x - s * points[i].y,
+                     ego.y + s * points[i].x + c * points[i].y};
     // The point is about x metres along the track from the ego: a good hint for the local search.
     const FrenetPoint f = track_->ToFrenet(p_map, ego_s + points[i].x);
     const double ds = PeriodicDifference(f.s, ego_s, length);

@@ -22,18 +22,21 @@ struct LaneLayout {
   double spacing = 1.0;  ///< m between samples
 };
 /// `offsets` toward the inside as ThreeLaneOffsets; `spacing` of the samples along each lane.
-LaneLayout MakeLaneLayout(const Track& track, const ThreeLaneOffsets& offsets, double spacing = 1.0);
+LaneLayout MakeLaneLayout(const Track& track, const ThreeLaneOffsets& offsets,
+                          double spacing = 1.0);
 
 /// The lane whose line is nearest a lateral offset d from the centerline.
 EgoLane NearestLane(const LaneLayout& layout, double d);
 
 enum class LaneMethod {
-  /// The winning code: per lane, the samples from `samples_behind` behind to `samples_ahead` ahead of
+  /// The winning code: per lane, the samples from `samples_behind` behind to `samples_ahead` ahead
+  /// of
   /// the one nearest the ego; a point counts for every lane with a sample within `radius` (so one
   /// point may count for several lanes).
   kPaper,
   /// Each point's Frenet offset d on the track decides exactly one lane (bin edges halfway between
-  /// lane offsets, the outermost bins `radius` beyond their lanes), within the same distances behind
+  /// lane offsets, the outermost bins `radius` beyond their lanes), within the same distances
+  /// behind
   /// and ahead along s.
   kFrenet,
 };

@@ -24,7 +24,7 @@ TEST(LaneClassifier, PointsInEachLane) {
   for (const LaneMethod method : {LaneMethod::kPaper, LaneMethod::kFrenet}) {
     LaneClassifier classifier(f.track, f.layout, {.method = method});
     // Base frame: y > 0 is left = inside. Two points in the inner lane, one center, three outer.
-    const std::vector<Vec3> points = {{20, 4.0, 0.5}, {30, 4.2, 0.5}, {15, 0.1, 0.5},
+    const std::vector<Vec3> points = {{20, 4.0, 0.5},  {30, 4.2, 0.5},  {15, 0.1, 0.5},
                                       {25, -4.0, 0.5}, {26, -3.9, 0.5}, {27, -4.1, 0.5}};
     std::vector<std::uint8_t> mask;
     const auto counts = classifier.Classify(points, f.ego, mask);

@@ -7,7 +7,8 @@ namespace slipstream {
 std::string Validate(const OccupancyParams& p) {
   if (p.empty_at_most < 0) return "empty_at_most: must be >= 0";
   if (p.occupied_above < p.empty_at_most) {
-    return fmt::format("occupied_above: must be >= empty_at_most ({}), got {}", p.empty_at_most, p.occupied_above);
+    return fmt::format("occupied_above: must be >= empty_at_most ({}), got {}", p.empty_at_most,
+                       p.occupied_above);
   }
   return "";
 }

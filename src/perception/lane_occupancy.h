@@ -6,8 +6,8 @@
 namespace slipstream {
 
 /// Hysteresis thresholds on a lane's point count (winning-entry-notes.md: occupied when the count
-/// is > 6, empty when it is <= 2; the paper's θ_e = θ_o / 3 is occupied_above = 6, empty_at_most = 2
-/// as well). Between the two a lane keeps its previous state.
+/// is > 6, empty when it is <= 2; the paper's θ_e = θ_o / 3 is occupied_above = 6, empty_at_most =
+/// 2 as well). Between the two a lane keeps its previous state.
 struct OccupancyParams {
   int occupied_above = 6;
   int empty_at_most = 2;

@@ -12,7 +12,7 @@ TEST(LaneOccupancy, HysteresisRules) {
   EXPECT_TRUE(s.occupied[0]);   // 7 > 6
   EXPECT_FALSE(s.occupied[1]);  // 6 is in between: keeps "empty"
   s = UpdateOccupancy(s, {3, 3, 3}, p);
-  EXPECT_TRUE(s.occupied[0]);   // in between: stays occupied
+  EXPECT_TRUE(s.occupied[0]);  // in between: stays occupied
   EXPECT_FALSE(s.occupied[1]);
   s = UpdateOccupancy(s, {2, 9, 3}, p);
   EXPECT_FALSE(s.occupied[0]);  // 2 <= 2: empty

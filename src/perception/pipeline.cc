@@ -9,13 +9,15 @@ std::string Validate(const PerceptionParams& p) {
   return "";
 }
 
-PerceptionPipeline::PerceptionPipeline(const Track& track, LaneLayout layout, const PerceptionParams& params)
+PerceptionPipeline::PerceptionPipeline(const Track& track, LaneLayout layout,
+                                       const PerceptionParams& params)
     : params_(params),
       inside_sign_(track.InsideSign()),
       ground_(params.ground),
       lanes_(track, std::move(layout), params.lanes) {}
 
-PerceptionResult PerceptionPipeline::Process(const msgs::PointCloud& cloud, const EgoPose2& ego, EgoLane ego_lane) {
+PerceptionResult PerceptionPipeline::Process(const msgs::PointCloud& cloud, const EgoPose2& ego,
+                                             EgoLane ego_lane) {
   const std::size_t n = cloud.points.size();
   points_sensor_.resize(n);
   points_base_.resize(n);
@@ -25,12 +27,13 @@ PerceptionResult PerceptionPipeline::Process(const msgs::PointCloud& cloud, cons
     points_sensor_[i] = {p.x, p.y, p.z};
     points_base_[i] = {p.x + m.x, p.y + m.y, p.z + m.z};
   }
-  // A spinning LiDAR's cloud comes column by column (non-decreasing firing time): its columns are the
-  // rays, and the azimuth binning can be skipped.
+  // A spinning LiDAR's cloud comes column by column (non-decreasing firing time): its columns are
+  // the rays, and the azimuth binning can be skipped.
   ray_begin_.clear();
   bool structured = true;
   for (std::size_t i = 0; i < n && structured; ++i) {
-    if (i == 0 || cloud.points[i].time != cloud.points[i - 1].time) ray_begin_.push_back(static_cast<std::uint32_t>(i));
+    if (i == 0 || cloud.points[i].time != cloud.points[i - 1].time)
+      ray_begin_.push_back(static_cast<std::uint32_t>(i));
     structured = i == 0 || cloud.points[i].time >= cloud.points[i - 1].time;
   }
   ray_begin_.push_back(static_cast<std::uint32_t>(n));

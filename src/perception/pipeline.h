@@ -26,7 +26,8 @@ struct PerceptionParams {
   SensorToBase sensor;
 };
 
-/// Empty when valid, else "FIELD: RULE" (the field path names the struct: ground.max_local_slope_deg).
+/// Empty when valid, else "FIELD: RULE" (the field path names the struct:
+/// ground.max_local_slope_deg).
 std::string Validate(const PerceptionParams& params);
 
 struct PerceptionResult {

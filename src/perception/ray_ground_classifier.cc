@@ -21,15 +21,20 @@ inline double PseudoAngle(double x, double y) {
 
 std::string Validate(const RayGroundParams& p) {
   if (!(p.sensor_height_m >= 0.0)) return "sensor_height_m: must be >= 0";
-  if (!(p.max_local_slope_deg > 0.0 && p.max_local_slope_deg < 90.0)) return "max_local_slope_deg: must be in (0, 90)";
-  if (!(p.max_global_slope_deg > 0.0 && p.max_global_slope_deg < 90.0)) return "max_global_slope_deg: must be in (0, 90)";
-  if (!(p.nonground_retro_thresh_deg > p.max_local_slope_deg && p.nonground_retro_thresh_deg < 90.0)) {
+  if (!(p.max_local_slope_deg > 0.0 && p.max_local_slope_deg < 90.0))
+    return "max_local_slope_deg: must be in (0, 90)";
+  if (!(p.max_global_slope_deg > 0.0 && p.max_global_slope_deg < 90.0))
+    return "max_global_slope_deg: must be in (0, 90)";
+  if (!(p.nonground_retro_thresh_deg > p.max_local_slope_deg &&
+        p.nonground_retro_thresh_deg < 90.0)) {
     return "nonground_retro_thresh_deg: must be in (max_local_slope_deg, 90)";
   }
   if (!(p.min_height_thresh_m >= 0.0)) return "min_height_thresh_m: must be >= 0";
   if (!(p.max_global_height_thresh_m > 0.0)) return "max_global_height_thresh_m: must be > 0";
-  if (!(p.max_last_local_ground_thresh_m > 0.0)) return "max_last_local_ground_thresh_m: must be > 0";
-  if (!(p.max_provisional_ground_distance_m >= 0.0)) return "max_provisional_ground_distance_m: must be >= 0";
+  if (!(p.max_last_local_ground_thresh_m > 0.0))
+    return "max_last_local_ground_thresh_m: must be > 0";
+  if (!(p.max_provisional_ground_distance_m >= 0.0))
+    return "max_provisional_ground_distance_m: must be >= 0";
   if (!(p.min_radius_m >= 0.0)) return "min_radius_m: must be >= 0";
   if (p.azimuth_bins < 1) return "azimuth_bins: must be >= 1";
   return "";
@@ -41,7 +46,8 @@ RayGroundClassifier::RayGroundClassifier(const RayGroundParams& params)
       tan_global_(std::tan(DegToRad(params.max_global_slope_deg))),
       tan_retro_(std::tan(DegToRad(params.nonground_retro_thresh_deg))) {}
 
-void RayGroundClassifier::Classify(std::span<const Vec3> points, std::vector<std::uint8_t>& is_ground) {
+void RayGroundClassifier::Classify(std::span<const Vec3> points,
+                                   std::vector<std::uint8_t>& is_ground) {
   const std::size_t n = points.size();
   const auto bins = static_cast<std::uint32_t>(params_.azimuth_bins);
   is_ground.assign(n, 0);
@@ -61,7 +67,8 @@ void RayGroundClassifier::Classify(std::span<const Vec3> points, std::vector<std
       bin_of_[i] = kDropped;
       continue;
     }
-    const auto b = std::min(bins - 1, static_cast<std::uint32_t>(PseudoAngle(p.x, p.y) * bin_scale));
+    const auto b =
+        std::min(bins - 1, static_cast<std::uint32_t>(PseudoAngle(p.x, p.y) * bin_scale));
     bin_of_[i] = b;
     ++bin_start_[b + 1];
   }
@@ -75,12 +82,13 @@ void RayGroundClassifier::Classify(std::span<const Vec3> points, std::vector<std
   bin_start_[0] = 0;
 
   for (std::uint32_t b = 0; b < bins; ++b) {
-    if (bin_start_[b] != bin_start_[b + 1]) ScanRay(points, bin_start_[b], bin_start_[b + 1], is_ground);
+    if (bin_start_[b] != bin_start_[b + 1])
+      ScanRay(points, bin_start_[b], bin_start_[b + 1], is_ground);
   }
 }
 
-void RayGroundClassifier::ScanRay(std::span<const Vec3> points, std::uint32_t begin, std::uint32_t end,
-                                  std::vector<std::uint8_t>& is_ground) {
+void RayGroundClassifier::ScanRay(std::span<const Vec3> points, std::uint32_t begin,
+                                  std::uint32_t end, std::vector<std::uint8_t>& is_ground) {
   const double h = params_.sensor_height_m;
   // Rays are short (one or a few LiDAR columns): insertion sort by radius.
   for (std::uint32_t i = begin + 1; i < end; ++i) {
@@ -104,7 +112,8 @@ void RayGroundClassifier::ScanRay(std::span<const Vec3> points, std::uint32_t be
     const double height = z + h;  // over the ground plane under the sensor
     const double dr = r - last_r;
     const double dz = z - last_z;
-    const bool in_global = std::abs(height) <= r * tan_global_ && height <= params_.max_global_height_thresh_m;
+    const bool in_global =
+        std::abs(height) <= r * tan_global_ && height <= params_.max_global_height_thresh_m;
     bool ground;
     if (std::abs(dz) <= std::max(params_.min_height_thresh_m, dr * tan_local_)) {
       // Inside the local cone (or level within min_height_thresh, which absorbs range noise
@@ -113,7 +122,8 @@ void RayGroundClassifier::ScanRay(std::span<const Vec3> points, std::uint32_t be
     } else if (dz > 0.0 && dz > dr * tan_retro_) {
       // A vertical structure: this point, and a ground point just before it, are not ground.
       ground = false;
-      if (last_ground && last_ground_index >= 0 && r - last_ground_r <= params_.max_provisional_ground_distance_m) {
+      if (last_ground && last_ground_index >= 0 &&
+          r - last_ground_r <= params_.max_provisional_ground_distance_m) {
         is_ground[static_cast<std::size_t>(last_ground_index)] = 0;
       }
     } else {
@@ -133,7 +143,8 @@ void RayGroundClassifier::ScanRay(std::span<const Vec3> points, std::uint32_t be
   }
 }
 
-void RayGroundClassifier::ClassifyRays(std::span<const Vec3> points, std::span<const std::uint32_t> ray_begin,
+void RayGroundClassifier::ClassifyRays(std::span<const Vec3> points,
+                                       std::span<const std::uint32_t> ray_begin,
                                        std::vector<std::uint8_t>& is_ground) {
   const std::size_t n = points.size();
   is_ground.assign(n, 0);
@@ -143,7 +154,8 @@ void RayGroundClassifier::ClassifyRays(std::span<const Vec3> points, std::span<c
   for (std::size_t k = 0; k + 1 < ray_begin.size(); ++k) {
     const auto begin = static_cast<std::uint32_t>(order_.size());
     for (std::uint32_t i = ray_begin[k]; i < ray_begin[k + 1]; ++i) {
-      const float r = static_cast<float>(std::sqrt(points[i].x * points[i].x + points[i].y * points[i].y));
+      const float r =
+          static_cast<float>(std::sqrt(points[i].x * points[i].x + points[i].y * points[i].y));
       radius_[i] = r;
       if (r >= min_r) order_.push_back(i);
     }

@@ -13,27 +13,32 @@ namespace slipstream {
 /// ray_ground_classifier (DESIGN.md §6). Angles in degrees as there; the points are in the sensor
 /// frame (x forward, y left, z up).
 struct RayGroundParams {
-  double sensor_height_m = 0.368;           ///< height of the sensor above the ground plane
-  double max_local_slope_deg = 20.0;        ///< aperture of the local cone (point to point)
-  double max_global_slope_deg = 7.0;        ///< aperture of the global cone (from the footprint)
-  double nonground_retro_thresh_deg = 70.0; ///< steeper than this from the last point: a vertical structure
-  double min_height_thresh_m = 0.05;        ///< points this close in height share the last label
-  double max_global_height_thresh_m = 0.3;  ///< never ground above this height over the ground plane
-  double max_last_local_ground_thresh_m = 0.6;  ///< never ground this far above the last ground point
-  double max_provisional_ground_distance_m = 5.0;  ///< a ground point this close before a vertical structure joins it
-  double min_radius_m = 0.5;                ///< points nearer (in the plane) are dropped
-  int azimuth_bins = 1800;                  ///< rays over 360° (0.2°)
+  double sensor_height_m = 0.368;     ///< height of the sensor above the ground plane
+  double max_local_slope_deg = 20.0;  ///< aperture of the local cone (point to point)
+  double max_global_slope_deg = 7.0;  ///< aperture of the global cone (from the footprint)
+  double nonground_retro_thresh_deg =
+      70.0;  ///< steeper than this from the last point: a vertical structure
+  double min_height_thresh_m = 0.05;  ///< points this close in height share the last label
+  double max_global_height_thresh_m =
+      0.3;  ///< never ground above this height over the ground plane
+  double max_last_local_ground_thresh_m =
+      0.6;  ///< never ground this far above the last ground point
+  double max_provisional_ground_distance_m =
+      5.0;                    ///< a ground point this close before a vertical structure joins it
+  double min_radius_m = 0.5;  ///< points nearer (in the plane) are dropped
+  int azimuth_bins = 1800;    ///< rays over 360° (0.2°)
 };
 
 /// Empty when valid, else "FIELD: RULE".
 std::string Validate(const RayGroundParams& params);
 
-/// Ground / non-ground classification after Autoware.Auto's ray-ground classifier design: points are
-/// binned into azimuth rays (a counting sort on a pseudo-angle, no trigonometry per point), each ray
-/// is ordered by planar radius, and scanned outward with two cones — a global cone rooted at the
-/// sensor's footprint on the ground and a local cone rooted at the last point:
+/// Ground / non-ground classification after Autoware.Auto's ray-ground classifier design: points
+/// are binned into azimuth rays (a counting sort on a pseudo-angle, no trigonometry per point),
+/// each ray is ordered by planar radius, and scanned outward with two cones — a global cone rooted
+/// at the sensor's footprint on the ground and a local cone rooted at the last point:
 ///  - a point nearly level with the last one (within the local cone or min_height_thresh) takes the
-///    last point's label, unless the last was non-ground: then it is ground only inside the global cone;
+///    last point's label, unless the last was non-ground: then it is ground only inside the global
+///    cone;
 ///  - otherwise, a point rising from the last one steeper than nonground_retro_thresh is a vertical
 ///    structure: non-ground, and so is the last point if it was ground within
 ///    max_provisional_ground_distance;
@@ -62,10 +67,10 @@ class RayGroundClassifier {
 
   RayGroundParams params_;
   double tan_local_, tan_global_, tan_retro_;
-  std::vector<std::uint32_t> bin_of_;    // per point
-  std::vector<std::uint32_t> bin_start_; // counting sort offsets, azimuth_bins + 1
-  std::vector<std::uint32_t> order_;     // point indices grouped by bin
-  std::vector<float> radius_;            // per point, planar
+  std::vector<std::uint32_t> bin_of_;     // per point
+  std::vector<std::uint32_t> bin_start_;  // counting sort offsets, azimuth_bins + 1
+  std::vector<std::uint32_t> order_;      // point indices grouped by bin
+  std::vector<float> radius_;             // per point, planar
 };
 
 }  // namespace slipstream

@@ -30,7 +30,8 @@ void AddRing(std::vector<Vec3>& points, double r, Surface z, int count = 360) {
 
 TEST(RayGround, FlatGroundIsGround) {
   std::vector<Vec3> points;
-  for (double r = 4.0; r < 60.0; r *= 1.3) AddRing(points, r, [](double, double) { return -kHeight; });
+  for (double r = 4.0; r < 60.0; r *= 1.3)
+    AddRing(points, r, [](double, double) { return -kHeight; });
   RayGroundClassifier classifier(Params());
   std::vector<std::uint8_t> ground;
   classifier.Classify(points, ground);
@@ -49,18 +50,22 @@ TEST(RayGround, GentleSlopeIsGroundUpToTheGlobalHeightAWallIsNot) {
   classifier.Classify(points, ground);
   for (std::size_t i = 0; i < wall_first; ++i) {
     // Ground while within max_global_height_thresh_m (0.3 m) of the sensor's ground plane; beyond
-    // it even a gentle slope is not ground: the weakness the paper's z crop works around on banking.
+    // it even a gentle slope is not ground: the weakness the paper's z crop works around on
+    // banking.
     const bool low = grade * (points[i].x - 4.0) <= 0.3;
     EXPECT_EQ(ground[i], low ? 1 : 0) << "slope point " << i;
   }
-  for (std::size_t i = wall_first; i < points.size(); ++i) EXPECT_EQ(ground[i], 0) << "wall point " << i;
+  for (std::size_t i = wall_first; i < points.size(); ++i)
+    EXPECT_EQ(ground[i], 0) << "wall point " << i;
 }
 
 TEST(RayGround, CarOnABankedTurnIsNotGround) {
   // The sensor rolls with the banked road, so the road is flat in its frame; a car box 15 m ahead
   // to the left stands on it.
   std::vector<Vec3> points;
-  for (double r = 4.0; r < 40.0; r *= 1.2) AddRing(points, r, [](double, double) { return -kHeight; }, 720);
+  for (double r = 4.0; r < 40.0; r *= 1.2)
+    AddRing(
+        points, r, [](double, double) { return -kHeight; }, 720);
   const std::size_t car_first = points.size();
   for (double y = 2.0; y <= 3.9; y += 0.2)
     for (double z = 0.1; z <= 1.0; z += 0.15) points.push_back({15.0, y, -kHeight + z});
@@ -72,7 +77,9 @@ TEST(RayGround, CarOnABankedTurnIsNotGround) {
   EXPECT_EQ(car_ground, 0);
   int road_ground = 0;
   for (std::size_t i = 0; i < car_first; ++i) road_ground += ground[i];
-  EXPECT_GT(road_ground, static_cast<int>(0.97 * static_cast<double>(car_first)));  // only points in the car's shadow may go
+  EXPECT_GT(road_ground,
+            static_cast<int>(
+                0.97 * static_cast<double>(car_first)));  // only points in the car's shadow may go
 }
 
 TEST(RayGround, KnownRaysGiveTheSameLabelsAsBinning) {
