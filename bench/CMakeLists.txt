@@ -2,7 +2,7 @@
 slipstream_library(bench
   SOURCES bench_registry.cc track_bench.cc sim_bench.cc lidar_bench.cc perception_bench.cc raceline_bench.cc mpc_bench.cc
   DEPS slipstream_track slipstream_sim slipstream_io slipstream_perception slipstream_raceline
-       slipstream_control slipstream_stack benchmark::benchmark)
+       slipstream_control slipstream_stack slipstream_race benchmark::benchmark)
 target_include_directories(slipstream_bench PUBLIC ${PROJECT_SOURCE_DIR})
 # The six TUM tracks the raceline benchmark solves, unless $SLIPSTREAM_TRACKS_DIR says otherwise.
 target_compile_definitions(slipstream_bench PRIVATE

@@ -14,7 +14,7 @@
 #include "bench/bench_registry.h"
 #include "control/mpc.h"
 #include "io/scenario_yaml.h"
-#include "io/vehicle_limits.h"
+#include "race/vehicle_limits.h"
 #include "sim/lidar.h"
 #include "sim/simulation.h"
 #include "stack/agent.h"

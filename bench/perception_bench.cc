@@ -20,8 +20,8 @@ namespace {
 
 struct Recorded {
   msgs::PointCloud cloud;
-  EgoPose2 ego;
-  EgoLane lane = EgoLane::kOuter;
+  Pose2 ego;
+  LaneId lane = LaneId::kOuter;
 };
 
 struct Recording {
@@ -56,7 +56,7 @@ const Recording& Record(const std::string& preset) {
   options.on_scan = [&](const LidarScan& scan, const World& world) {
     if (count++ < 200) return;  // the first 20 s
     const Vec2 base = world.EgoBaseLink();
-    rec.scans.push_back({scan.cloud, {base.x, base.y, world.Ego().yaw}, EgoLane::kOuter});
+    rec.scans.push_back({scan.cloud, {base.x, base.y, world.Ego().yaw}, LaneId::kOuter});
   };
   RunRace(rec.loaded->track, scenario, driver, options);
   return rec;

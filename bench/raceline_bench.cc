@@ -9,7 +9,7 @@
 #include <memory>
 
 #include "bench/bench_registry.h"
-#include "io/vehicle_limits.h"
+#include "race/vehicle_limits.h"
 #include "raceline/lap_time_search.h"
 #include "raceline/min_curvature.h"
 #include "track/builtin_tracks.h"

@@ -3,7 +3,7 @@ add_executable(slipstream main.cc track_source.cc track_command.cc bench_command
                           perception_eval_command.cc raceline_command.cc race_command.cc)
 target_include_directories(slipstream PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
 target_compile_options(slipstream PRIVATE ${SLIPSTREAM_WARNINGS})
-target_link_libraries(slipstream PRIVATE slipstream_track slipstream_io slipstream_sim slipstream_eval slipstream_raceline slipstream_stack slipstream_bench CLI11::CLI11 fmt::fmt
+target_link_libraries(slipstream PRIVATE slipstream_track slipstream_io slipstream_sim slipstream_eval slipstream_raceline slipstream_stack slipstream_race slipstream_bench CLI11::CLI11 fmt::fmt
                       nlohmann_json::nlohmann_json MPI::MPI_CXX)
 # The executable sits at build/slipstream.
 set_target_properties(slipstream PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

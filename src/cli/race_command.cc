@@ -23,7 +23,7 @@
 #include "common/text_file.h"
 #include "io/results_db.h"
 #include "io/scenario_yaml.h"
-#include "io/vehicle_limits.h"
+#include "race/vehicle_limits.h"
 #include "sim/lidar.h"
 #include "sim/simulation.h"
 #include "slipstream_version.h"

@@ -7,7 +7,7 @@
 
 #include "common/text_file.h"
 #include "io/race_report.h"
-#include "perception/crop_box.h"
+#include "planning/ego_lane.h"
 #include "planning/lane_selector.h"
 
 namespace slipstream::cli {
@@ -176,7 +176,7 @@ void RaceRecorder::OnStep(const World& world) {
   const VehicleState& e = world.Ego();
   const Vec2 base = world.EgoBaseLink();
   const FrenetPoint f = track_->ToFrenet(base, world.EgoTrackS());
-  const EgoLane lane = NearestLane(lanes_->layout, f.d);
+  const LaneId lane = NearestLane(lanes_->layout, f.d);
   // Distance along the centerline since the start, unwrapped at the start/finish line.
   if (samples_ > 0) {
     double ds = f.s - last_s_;
@@ -270,7 +270,7 @@ void RaceRecorder::OnStep(const World& world) {
   }
 }
 
-void RaceRecorder::OnPerception(const msgs::PointCloud& cloud, const EgoPose2& ego,
+void RaceRecorder::OnPerception(const msgs::PointCloud& cloud, const Pose2& ego,
                                 const PerceptionPipeline& pipeline) {
   const std::vector<Vec3>& base = pipeline.points_base();
   const std::vector<std::uint8_t>& ground = pipeline.is_ground();

@@ -40,7 +40,7 @@ class RaceRecorder : public AgentObserver {
 
   /// RunOptions::observer.
   void OnStep(const World& world);
-  void OnPerception(const msgs::PointCloud& cloud, const EgoPose2& ego,
+  void OnPerception(const msgs::PointCloud& cloud, const Pose2& ego,
                     const PerceptionPipeline& pipeline) override;
   void OnPlan(const ScanRecord& record) override;
   void OnControl(const msgs::Odometry& odometry, const msgs::Trajectory& trajectory,

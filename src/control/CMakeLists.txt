@@ -1,10 +1,8 @@
 slipstream_library(control
-  SOURCES kinematic_bicycle.cc dynamic_bicycle.cc cholesky_solve.cc admm_qp.cc mpc.cc pure_pursuit.cc
-  DEPS slipstream_raceline slipstream_msgs slipstream_geometry Eigen3::Eigen)
+  SOURCES kinematic_bicycle.cc dynamic_bicycle.cc mpc.cc pure_pursuit.cc
+  DEPS slipstream_raceline slipstream_optim slipstream_msgs slipstream_geometry Eigen3::Eigen)
 
 slipstream_test(kinematic_bicycle_test SOURCES kinematic_bicycle_test.cc DEPS slipstream_control)
 slipstream_test(dynamic_bicycle_test SOURCES dynamic_bicycle_test.cc DEPS slipstream_control)
-slipstream_test(cholesky_solve_test SOURCES cholesky_solve_test.cc DEPS slipstream_control)
-slipstream_test(admm_qp_test SOURCES admm_qp_test.cc DEPS slipstream_control)
 slipstream_test(mpc_test SOURCES mpc_test.cc DEPS slipstream_control)
 slipstream_test(pure_pursuit_test SOURCES pure_pursuit_test.cc DEPS slipstream_control)

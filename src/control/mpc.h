@@ -4,12 +4,12 @@
 #include <string>
 #include <vector>
 
-#include "control/admm_qp.h"
 #include "control/dynamic_bicycle.h"
 #include "control/kinematic_bicycle.h"
 #include "msgs/control_command.h"
 #include "msgs/odometry.h"
 #include "msgs/trajectory.h"
+#include "optim/admm_qp.h"
 #include "raceline/speed_profile.h"
 
 namespace slipstream {

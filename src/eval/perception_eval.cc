@@ -52,10 +52,10 @@ PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
   run.lidar = &lidar;
   run.on_scan = [&](const LidarScan& scan, const World& world) {
     const Vec2 base = world.EgoBaseLink();
-    const EgoPose2 ego{base.x, base.y, world.Ego().yaw};
+    const Pose2 ego{base.x, base.y, world.Ego().yaw};
     const FrenetPoint ego_f = world.EgoFrenet();
     // The ego's own lane: the one whose line is nearest.
-    const EgoLane lane = NearestLane(layout, ego_f.d);
+    const LaneId lane = NearestLane(layout, ego_f.d);
     const CropBox box = PaperCropBox(lane, track.InsideSign());
     // Truth.
     std::array<bool, 3> truth{};

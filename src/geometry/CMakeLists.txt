@@ -1,7 +1,7 @@
 slipstream_library(geometry
   SOURCES cyclic_tridiagonal.cc periodic_spline.cc closed_curve.cc frenet_frame.cc polyline.cc
           sampled_frenet.cc smoothing_spline.cc
-  DEPS nanoflann::nanoflann Eigen3::Eigen)
+  DEPS slipstream_common nanoflann::nanoflann Eigen3::Eigen)
 
 slipstream_test(cyclic_tridiagonal_test SOURCES cyclic_tridiagonal_test.cc DEPS slipstream_geometry)
 slipstream_test(periodic_spline_test SOURCES periodic_spline_test.cc DEPS slipstream_geometry)

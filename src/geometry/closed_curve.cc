@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
+#include "common/check.h"
 #include "geometry/polyline.h"
 
 namespace slipstream {
@@ -45,10 +44,9 @@ ClosedCurve ClosedCurve::FromPoints(std::span<const Vec2> points,
   while (distinct.size() > 1 && Distance(distinct.front(), distinct.back()) <= 1e-9) {
     distinct.pop_back();
   }
-  if (distinct.size() < 3 || !(options.knot_spacing > 0.0)) {
-    std::fprintf(stderr, "ClosedCurve: needs >= 3 distinct points and knot_spacing > 0\n");
-    std::abort();
-  }
+  SLIPSTREAM_DEMAND(distinct.size() >= 3 && options.knot_spacing > 0.0,
+                    "ClosedCurve: needs >= 3 distinct points and knot_spacing > 0 (got {}, {})",
+                    distinct.size(), options.knot_spacing);
 
   // Pass 1: chord-length parametrised interpolant through the input points.
   const std::size_t n = distinct.size();

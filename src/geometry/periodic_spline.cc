@@ -2,26 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
+#include "common/check.h"
 #include "geometry/angles.h"
 #include "geometry/cyclic_tridiagonal.h"
 
 namespace slipstream {
-namespace {
-
-void Require(bool condition, const char* what) {
-  if (!condition) {
-    std::fprintf(stderr, "PeriodicSpline: invariant violated: %s\n", what);
-    std::abort();
-  }
-}
-
-}  // namespace
+namespace {}  // namespace
 
 PeriodicSpline PeriodicSpline::Uniform(std::span<const double> values, double period) {
-  Require(values.size() >= 3, "at least 3 knots");
+  SLIPSTREAM_DEMAND(values.size() >= 3, "PeriodicSpline: at least 3 knots");
   std::vector<double> knots(values.size());
   const double h = period / static_cast<double>(values.size());
   for (std::size_t k = 0; k < knots.size(); ++k) knots[k] = static_cast<double>(k) * h;
@@ -33,13 +23,15 @@ PeriodicSpline PeriodicSpline::Uniform(std::span<const double> values, double pe
 PeriodicSpline PeriodicSpline::FromKnots(std::span<const double> knots,
                                          std::span<const double> values, double period) {
   const std::size_t n = knots.size();
-  Require(n >= 3 && values.size() == n, "at least 3 knots, one value each");
-  Require(period > 0.0 && knots[0] == 0.0 && knots[n - 1] < period, "knots in [0, period)");
+  SLIPSTREAM_DEMAND(n >= 3 && values.size() == n,
+                    "PeriodicSpline: at least 3 knots, one value each");
+  SLIPSTREAM_DEMAND(period > 0.0 && knots[0] == 0.0 && knots[n - 1] < period,
+                    "PeriodicSpline: knots in [0, period)");
 
   std::vector<double> h(n);
   for (std::size_t k = 0; k < n; ++k) {
     h[k] = (k + 1 < n ? knots[k + 1] : period) - knots[k];
-    Require(h[k] > 0.0, "strictly increasing knots");
+    SLIPSTREAM_DEMAND(h[k] > 0.0, "PeriodicSpline: strictly increasing knots");
   }
 
   // Second derivatives M_k from continuity of f' at every knot (de Boor, A Practical Guide to

@@ -1,14 +1,13 @@
 slipstream_library(io
-  SOURCES yaml_reader.cc vehicle_yaml.cc vehicle_limits.cc scenario_yaml.cc pcd.cc mcap_writer.cc
+  SOURCES yaml_reader.cc vehicle_yaml.cc scenario_yaml.cc pcd.cc mcap_writer.cc
           ros2_messages.cc race_report.cc results_db.cc
-  DEPS slipstream_sim slipstream_raceline slipstream_control slipstream_track slipstream_data slipstream_common yaml-cpp fmt::fmt
+  DEPS slipstream_sim slipstream_track slipstream_msgs slipstream_data slipstream_common yaml-cpp fmt::fmt
        PkgConfig::ZSTD PkgConfig::LZ4 ZLIB::ZLIB slipstream_report_assets nlohmann_json::nlohmann_json
        SQLite::SQLite3)
 
 slipstream_test(vehicle_yaml_test SOURCES vehicle_yaml_test.cc DEPS slipstream_io)
 slipstream_test(scenario_yaml_test SOURCES scenario_yaml_test.cc DEPS slipstream_io)
 slipstream_test(pcd_test SOURCES pcd_test.cc DEPS slipstream_io)
-slipstream_test(vehicle_limits_test SOURCES vehicle_limits_test.cc DEPS slipstream_io)
 slipstream_test(cdr_writer_test SOURCES cdr_writer_test.cc DEPS slipstream_io)
 slipstream_test(mcap_writer_test SOURCES mcap_writer_test.cc DEPS slipstream_io)
 slipstream_test(race_report_test SOURCES race_report_test.cc DEPS slipstream_io)

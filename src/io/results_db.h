@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "common/stable_hash.h"
+
 struct sqlite3;
 
 namespace slipstream {
@@ -66,8 +68,5 @@ class ResultsDb {
   sqlite3* db_ = nullptr;
   std::string path_;
 };
-
-/// 64-bit FNV-1a of `text` as 16 hex digits: stable across builds and machines (std::hash is not).
-std::string StableHash(const std::string& text);
 
 }  // namespace slipstream

@@ -37,12 +37,6 @@ RaceRow Row(const std::string& key) {
   return r;
 }
 
-TEST(ResultsDb, StableHashIsFnv1a) {
-  EXPECT_EQ(StableHash(""), "cbf29ce484222325");
-  EXPECT_EQ(StableHash("a"), "af63dc4c8601ec8c");
-  EXPECT_NE(StableHash("paper"), StableHash("lanes"));
-}
-
 TEST(ResultsDb, RowsRoundTripAndAKeyIsStoredOnce) {
   const std::string path = TempDb("slipstream_results_roundtrip.sqlite");
   ResultsDb db(path);

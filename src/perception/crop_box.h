@@ -1,8 +1,7 @@
 #pragma once
 
-#include <string>
-
 #include "geometry/vec3.h"
+#include "track/lane.h"
 
 namespace slipstream {
 
@@ -18,16 +17,11 @@ struct CropBox {
   }
 };
 
-/// Which lane the ego is driving in, in the winning code's numbering.
-enum class EgoLane { kOuter = 0, kCenter = 1, kInner = 2, kOptimized = 3 };
-
 /// The paper's crop box for the lane the ego is in (winning-entry-notes.md: x (−10, 100) m,
-/// z (−0.5, 0.9) m; y [−2, 14] in the outer lane, [−12, 12] in the center and on the optimized
-/// line, [−14, 2] in the inner lane, y positive to the left). `inside_sign` is +1 when the inside
-/// of the track is to the left (a counter-clockwise track), −1 otherwise: the y ranges flip with
-/// it.
-CropBox PaperCropBox(EgoLane lane, double inside_sign = 1.0);
-
-std::string ToString(EgoLane lane);
+/// z (−0.5, 0.9) m; y [−2, 14] in the outer lane, [−12, 12] in the center (and on the optimized
+/// line: the planner passes kCenter then), [−14, 2] in the inner lane, y positive to the left).
+/// `inside_sign` is +1 when the inside of the track is to the left (a counter-clockwise track), −1
+/// otherwise: the y ranges flip with it.
+CropBox PaperCropBox(LaneId lane, double inside_sign = 1.0);
 
 }  // namespace slipstream

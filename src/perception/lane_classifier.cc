@@ -61,33 +61,33 @@ std::size_t LaneClassifier::NearestSample(int lane, const Vec2& p) {
   return hint;
 }
 
-FrenetPoint LaneClassifier::EgoFrenet(const EgoPose2& ego) {
+FrenetPoint LaneClassifier::EgoFrenet(const Pose2& ego) {
   const FrenetPoint f =
       s_hint_ < 0.0 ? track_->ToFrenet({ego.x, ego.y}) : track_->ToFrenet({ego.x, ego.y}, s_hint_);
   s_hint_ = f.s;
   return f;
 }
 
-EgoLane NearestLane(const LaneLayout& layout, double d) {
+LaneId NearestLane(const LaneLayout& layout, double d) {
   std::size_t best = 0;
   for (std::size_t i = 1; i < 3; ++i) {
     if (std::abs(d - layout.offsets[i]) < std::abs(d - layout.offsets[best])) best = i;
   }
-  return static_cast<EgoLane>(best);
+  return static_cast<LaneId>(best);
 }
 
-EgoLane LaneClassifier::NearestLane(const EgoPose2& ego) {
+LaneId LaneClassifier::NearestLane(const Pose2& ego) {
   return slipstream::NearestLane(layout_, EgoFrenet(ego).d);
 }
 
-std::array<int, 3> LaneClassifier::Classify(std::span<const Vec3> points_base, const EgoPose2& ego,
+std::array<int, 3> LaneClassifier::Classify(std::span<const Vec3> points_base, const Pose2& ego,
                                             std::vector<std::uint8_t>& lane_mask) {
   lane_mask.assign(points_base.size(), 0);
   return params_.method == LaneMethod::kPaper ? ClassifyPaper(points_base, ego, lane_mask)
                                               : ClassifyFrenet(points_base, ego, lane_mask);
 }
 
-std::array<int, 3> LaneClassifier::ClassifyPaper(std::span<const Vec3> points, const EgoPose2& ego,
+std::array<int, 3> LaneClassifier::ClassifyPaper(std::span<const Vec3> points, const Pose2& ego,
                                                  std::vector<std::uint8_t>& mask) {
   const double c = std::cos(ego.yaw), s = std::sin(ego.yaw);
   const Vec2 origin{ego.x, ego.y};
@@ -150,7 +150,7 @@ std::array<int, 3> LaneClassifier::ClassifyPaper(std::span<const Vec3> points, c
   return counts;
 }
 
-std::array<int, 3> LaneClassifier::ClassifyFrenet(std::span<const Vec3> points, const EgoPose2& ego,
+std::array<int, 3> LaneClassifier::ClassifyFrenet(std::span<const Vec3> points, const Pose2& ego,
                                                   std::vector<std::uint8_t>& mask) {
   const double c = std::cos(ego.yaw), s = std::sin(ego.yaw);
   const double ego_s = EgoFrenet(ego).s;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/pose2.h"
 #include "geometry/vec2.h"
 #include "geometry/vec3.h"
 #include "perception/crop_box.h"
@@ -15,7 +16,7 @@
 namespace slipstream {
 
 /// The three lanes as perception sees them: their offsets from the track's centerline (signed,
-/// > 0 left) and dense samples of their centerlines in the map frame, indexed by EgoLane.
+/// > 0 left) and dense samples of their centerlines in the map frame, indexed by LaneId.
 struct LaneLayout {
   std::array<double, 3> offsets{};
   std::array<std::vector<Vec2>, 3> samples;
@@ -26,7 +27,7 @@ LaneLayout MakeLaneLayout(const Track& track, const ThreeLaneOffsets& offsets,
                           double spacing = 1.0);
 
 /// The lane whose line is nearest a lateral offset d from the centerline.
-EgoLane NearestLane(const LaneLayout& layout, double d);
+LaneId NearestLane(const LaneLayout& layout, double d);
 
 enum class LaneMethod {
   /// The winning code: per lane, the samples from `samples_behind` behind to `samples_ahead` ahead
@@ -50,33 +51,28 @@ struct LaneClassifierParams {
 
 std::string Validate(const LaneClassifierParams& params);
 
-/// The ego's pose as perception knows it (its localization): base_link in the map frame.
-struct EgoPose2 {
-  double x = 0.0, y = 0.0, yaw = 0.0;
-};
-
 /// Counts per lane of the points (in the base frame) and a per-point bitmask of the lanes each
-/// counted for (bit = 1 << EgoLane). Buffers are reused: no allocation per scan after warm-up.
+/// counted for (bit = 1 << LaneId). Buffers are reused: no allocation per scan after warm-up.
 class LaneClassifier {
  public:
   LaneClassifier(const Track& track, LaneLayout layout, const LaneClassifierParams& params = {});
 
-  std::array<int, 3> Classify(std::span<const Vec3> points_base, const EgoPose2& ego,
+  std::array<int, 3> Classify(std::span<const Vec3> points_base, const Pose2& ego,
                               std::vector<std::uint8_t>& lane_mask);
 
   /// The lane whose offset is nearest the ego's: the "effective lane" while on the optimized line.
-  EgoLane NearestLane(const EgoPose2& ego);
+  LaneId NearestLane(const Pose2& ego);
 
   const LaneLayout& layout() const { return layout_; }
   const LaneClassifierParams& params() const { return params_; }
 
  private:
-  std::array<int, 3> ClassifyPaper(std::span<const Vec3> points, const EgoPose2& ego,
+  std::array<int, 3> ClassifyPaper(std::span<const Vec3> points, const Pose2& ego,
                                    std::vector<std::uint8_t>& mask);
-  std::array<int, 3> ClassifyFrenet(std::span<const Vec3> points, const EgoPose2& ego,
+  std::array<int, 3> ClassifyFrenet(std::span<const Vec3> points, const Pose2& ego,
                                     std::vector<std::uint8_t>& mask);
   std::size_t NearestSample(int lane, const Vec2& p);
-  FrenetPoint EgoFrenet(const EgoPose2& ego);
+  FrenetPoint EgoFrenet(const Pose2& ego);
 
   const Track* track_;
   LaneLayout layout_;

@@ -16,7 +16,7 @@ struct Fixture {
   Track track = fixtures::OvalTrack({.half_straight = 300.0, .radius = 100.0, .width = 8.0});
   LaneLayout layout = MakeLaneLayout(track, ThreeLaneOffsets{4.0, 0.0, -4.0});
   // The ego on the lower straight at x = -200 heading +x, on the centerline.
-  EgoPose2 ego{-200.0, -100.0, 0.0};
+  Pose2 ego{-200.0, -100.0, 0.0};
 };
 
 TEST(LaneClassifier, PointsInEachLane) {
@@ -28,10 +28,10 @@ TEST(LaneClassifier, PointsInEachLane) {
                                       {25, -4.0, 0.5}, {26, -3.9, 0.5}, {27, -4.1, 0.5}};
     std::vector<std::uint8_t> mask;
     const auto counts = classifier.Classify(points, f.ego, mask);
-    EXPECT_EQ(counts[static_cast<int>(EgoLane::kInner)], 2) << static_cast<int>(method);
-    EXPECT_EQ(counts[static_cast<int>(EgoLane::kCenter)], 1);
-    EXPECT_EQ(counts[static_cast<int>(EgoLane::kOuter)], 3);
-    EXPECT_EQ(mask[2], 1u << static_cast<int>(EgoLane::kCenter));
+    EXPECT_EQ(counts[static_cast<int>(LaneId::kInner)], 2) << static_cast<int>(method);
+    EXPECT_EQ(counts[static_cast<int>(LaneId::kCenter)], 1);
+    EXPECT_EQ(counts[static_cast<int>(LaneId::kOuter)], 3);
+    EXPECT_EQ(mask[2], 1u << static_cast<int>(LaneId::kCenter));
   }
 }
 
@@ -45,7 +45,7 @@ TEST(LaneClassifier, BorderPointCountsTwiceForThePaperOnceForFrenet) {
   std::vector<std::uint8_t> mask;
   LaneClassifier paper(f.track, f.layout, {.method = LaneMethod::kPaper});
   const auto p = paper.Classify(points, f.ego, mask);
-  EXPECT_EQ(p[static_cast<int>(EgoLane::kInner)] + p[static_cast<int>(EgoLane::kCenter)], 2);
+  EXPECT_EQ(p[static_cast<int>(LaneId::kInner)] + p[static_cast<int>(LaneId::kCenter)], 2);
   LaneClassifier frenet(f.track, f.layout, {.method = LaneMethod::kFrenet});
   const auto q = frenet.Classify(points, f.ego, mask);
   EXPECT_EQ(q[0] + q[1] + q[2], 1);
@@ -59,16 +59,16 @@ TEST(LaneClassifier, WindowLimitsAlongTheTrack) {
     std::vector<std::uint8_t> mask;
     const auto counts = classifier.Classify(points, f.ego, mask);
     // 5 samples (5 m) behind to 60 ahead: only the point 3 m ahead counts.
-    EXPECT_EQ(counts[static_cast<int>(EgoLane::kCenter)], 1) << static_cast<int>(method);
+    EXPECT_EQ(counts[static_cast<int>(LaneId::kCenter)], 1) << static_cast<int>(method);
   }
 }
 
 TEST(LaneClassifier, NearestLaneOfTheEgo) {
   Fixture f;
   LaneClassifier classifier(f.track, f.layout, {});
-  EXPECT_EQ(classifier.NearestLane({-200.0, -96.5, 0.0}), EgoLane::kInner);
-  EXPECT_EQ(classifier.NearestLane({-200.0, -100.5, 0.0}), EgoLane::kCenter);
-  EXPECT_EQ(classifier.NearestLane({-200.0, -103.0, 0.0}), EgoLane::kOuter);
+  EXPECT_EQ(classifier.NearestLane({-200.0, -96.5, 0.0}), LaneId::kInner);
+  EXPECT_EQ(classifier.NearestLane({-200.0, -100.5, 0.0}), LaneId::kCenter);
+  EXPECT_EQ(classifier.NearestLane({-200.0, -103.0, 0.0}), LaneId::kOuter);
 }
 
 }  // namespace

@@ -15,7 +15,7 @@ struct OccupancyParams {
 
 std::string Validate(const OccupancyParams& params);
 
-/// Per lane (indexed outer, center, inner as EgoLane): this scan's counts, the previous scan's, and
+/// Per lane (indexed outer, center, inner as LaneId): this scan's counts, the previous scan's, and
 /// the hysteresis decision.
 struct LaneOccupancy {
   std::array<int, 3> counts{};

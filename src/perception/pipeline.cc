@@ -16,8 +16,8 @@ PerceptionPipeline::PerceptionPipeline(const Track& track, LaneLayout layout,
       ground_(params.ground),
       lanes_(track, std::move(layout), params.lanes) {}
 
-PerceptionResult PerceptionPipeline::Process(const msgs::PointCloud& cloud, const EgoPose2& ego,
-                                             EgoLane ego_lane) {
+PerceptionResult PerceptionPipeline::Process(const msgs::PointCloud& cloud, const Pose2& ego,
+                                             LaneId crop_lane) {
   const std::size_t n = cloud.points.size();
   points_sensor_.resize(n);
   points_base_.resize(n);
@@ -42,7 +42,7 @@ PerceptionResult PerceptionPipeline::Process(const msgs::PointCloud& cloud, cons
   } else {
     ground_.Classify(points_sensor_, is_ground_);
   }
-  const CropBox box = PaperCropBox(ego_lane, inside_sign_);
+  const CropBox box = PaperCropBox(crop_lane, inside_sign_);
   cropped_indices_.clear();
   cropped_.clear();
   int nonground = 0;
@@ -57,7 +57,7 @@ PerceptionResult PerceptionPipeline::Process(const msgs::PointCloud& cloud, cons
   occupancy_ = UpdateOccupancy(occupancy_, counts, params_.occupancy);
   PerceptionResult result;
   result.occupancy = occupancy_;
-  result.effective_lane = lanes_.NearestLane(ego);
+  result.nearest_lane = lanes_.NearestLane(ego);
   result.points = static_cast<int>(n);
   result.nonground = nonground;
   result.cropped = static_cast<int>(cropped_.size());

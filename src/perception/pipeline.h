@@ -32,7 +32,7 @@ std::string Validate(const PerceptionParams& params);
 
 struct PerceptionResult {
   LaneOccupancy occupancy;
-  EgoLane effective_lane = EgoLane::kCenter;  ///< the lane nearest the ego (for the optimized line)
+  LaneId nearest_lane = LaneId::kCenter;  ///< the lane nearest the ego
   int points = 0;
   int nonground = 0;
   int cropped = 0;  ///< non-ground points inside the crop box
@@ -45,8 +45,9 @@ class PerceptionPipeline {
  public:
   PerceptionPipeline(const Track& track, LaneLayout layout, const PerceptionParams& params);
 
-  /// `ego_lane` picks the crop box (the lane the ego is driving in).
-  PerceptionResult Process(const msgs::PointCloud& cloud, const EgoPose2& ego, EgoLane ego_lane);
+  /// `crop_lane` picks the crop box (the lane the ego is driving in; the center on the optimized
+  /// line).
+  PerceptionResult Process(const msgs::PointCloud& cloud, const Pose2& ego, LaneId crop_lane);
 
   /// The last scan's intermediate results, for logs and evaluation.
   const std::vector<Vec3>& points_base() const { return points_base_; }

@@ -1,5 +1,5 @@
 slipstream_library(planning
-  SOURCES lane_selector.cc lane_path.cc lateral_nudge.cc trajectory_publisher.cc
+  SOURCES ego_lane.cc lane_selector.cc lane_path.cc lateral_nudge.cc trajectory_publisher.cc
   DEPS slipstream_perception slipstream_raceline slipstream_track slipstream_msgs slipstream_common
        fmt::fmt)
 

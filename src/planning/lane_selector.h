@@ -3,7 +3,7 @@
 #include <array>
 #include <string>
 
-#include "perception/crop_box.h"
+#include "planning/ego_lane.h"
 
 namespace slipstream {
 

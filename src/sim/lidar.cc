@@ -4,11 +4,10 @@
 
 #include <array>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <random>
 
+#include "common/check.h"
 #include "geometry/angles.h"
 
 namespace slipstream {
@@ -48,10 +47,8 @@ Mat3 Multiply(const Mat3& a, const Mat3& b) {
 
 void Check(RTCDevice device, const char* what) {
   const RTCError error = rtcGetDeviceError(device);
-  if (error != RTC_ERROR_NONE) {
-    std::fprintf(stderr, "Embree error %d in %s\n", static_cast<int>(error), what);
-    std::abort();
-  }
+  SLIPSTREAM_DEMAND(error == RTC_ERROR_NONE, "Embree error {} in {}", static_cast<int>(error),
+                    what);
 }
 
 // Reflectivity of each surface kind, for the intensity (× the cosine of incidence).

@@ -79,8 +79,8 @@ Agent::Agent(const Track& track, const StackLanes& lanes, const StackParams& par
 void Agent::OnPointCloud(const msgs::PointCloud& cloud) {
   if (!have_odometry_) return;
   const auto t0 = std::chrono::steady_clock::now();
-  const EgoPose2 ego{odometry_.x, odometry_.y, odometry_.yaw};
-  const PerceptionResult result = perception_.Process(cloud, ego, selector_state_.lane);
+  const Pose2 ego{odometry_.x, odometry_.y, odometry_.yaw};
+  const PerceptionResult result = perception_.Process(cloud, ego, CropLane(selector_state_.lane));
   PerceptionOutput out;
   out.nearest_ahead.fill(INFINITY);
   const auto& points = perception_.points_base();
@@ -135,7 +135,7 @@ void Agent::Plan(const PerceptionOutput& output) {
   input.previous_counts = scans_.empty() ? record.counts : scans_.back().counts;
   input.time = record.stamp;
   const double d = track_->ToFrenet({odometry_.x, odometry_.y}).d;
-  input.nearest_lane = NearestLane(lanes_->layout, d);
+  input.nearest_lane = ToEgoLane(NearestLane(lanes_->layout, d));
   const EgoLane before = selector_state_.lane;
   std::array<NudgeResult, 4> against{};
   if (params_.nudge.enabled) {

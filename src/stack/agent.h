@@ -87,7 +87,7 @@ class AgentObserver {
   virtual ~AgentObserver() = default;
   /// Perception has processed `cloud` (its buffers hold the scan's points in the base frame of the
   /// ego pose `ego` the scan was taken from, their ground flags and lane labels).
-  virtual void OnPerception(const msgs::PointCloud& /*cloud*/, const EgoPose2& /*ego*/,
+  virtual void OnPerception(const msgs::PointCloud& /*cloud*/, const Pose2& /*ego*/,
                             const PerceptionPipeline& /*pipeline*/) {}
   /// The lane selector has decided on a delivered scan.
   virtual void OnPlan(const ScanRecord& /*record*/) {}

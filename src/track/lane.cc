@@ -93,4 +93,16 @@ std::array<Lane, 3> MakeThreeLanes(const Track& track, const ThreeLaneOffsets& o
           Lane::AtOffset(track, sign * offsets.inner, "inner")};
 }
 
+std::string ToString(LaneId lane) {
+  switch (lane) {
+    case LaneId::kOuter:
+      return "outer";
+    case LaneId::kCenter:
+      return "center";
+    case LaneId::kInner:
+      return "inner";
+  }
+  return "?";
+}
+
 }  // namespace slipstream

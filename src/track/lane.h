@@ -54,6 +54,9 @@ class Lane {
 /// The paper's three lanes and their numbering in the winning code (lane 3 is the optimized line).
 enum class LaneId { kOuter = 0, kCenter = 1, kInner = 2 };
 
+/// "outer", "center", "inner".
+std::string ToString(LaneId lane);
+
 /// Lateral offsets of the three lanes from the centerline, m, > 0 toward the inside of the track
 /// (whichever side that is).
 struct ThreeLaneOffsets {

@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
+#include "common/check.h"
 #include "geometry/angles.h"
 #include "geometry/uniform_samples.h"
 
@@ -15,10 +14,8 @@ Track::Track(std::string name, FrenetFrame frame, TrackProfile profile)
   const std::size_t n = frame_.curve().NumKnots();
   for (const auto* v : {&profile_.width_left, &profile_.width_right, &profile_.lane_width_left,
                         &profile_.lane_width_right, &profile_.banking, &profile_.elevation}) {
-    if (v->size() != n) {
-      std::fprintf(stderr, "Track: profile has %zu values, centerline %zu knots\n", v->size(), n);
-      std::abort();
-    }
+    SLIPSTREAM_DEMAND(v->size() == n, "Track: profile has {} values, centerline {} knots",
+                      v->size(), n);
   }
   banking_ = PeriodicSpline::Uniform(profile_.banking, Length());
   elevation_ = PeriodicSpline::Uniform(profile_.elevation, Length());

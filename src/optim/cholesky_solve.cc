@@ -1,4 +1,4 @@
-#include "control/cholesky_solve.h"
+#include "optim/cholesky_solve.h"
 
 namespace slipstream {
 

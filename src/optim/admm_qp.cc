@@ -1,9 +1,9 @@
-#include "control/admm_qp.h"
+#include "optim/admm_qp.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "control/cholesky_solve.h"
+#include "optim/cholesky_solve.h"
 
 namespace slipstream {
 namespace {

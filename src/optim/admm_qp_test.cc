@@ -1,4 +1,4 @@
-#include "control/admm_qp.h"
+#include "optim/admm_qp.h"
 
 #include <gtest/gtest.h>
 

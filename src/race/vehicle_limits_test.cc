@@ -1,4 +1,4 @@
-#include "io/vehicle_limits.h"
+#include "race/vehicle_limits.h"
 
 #include <gtest/gtest.h>
 
