@@ -70,8 +70,8 @@ const RaceProblems& Race() {
     const VehicleParams& vehicle = loaded.scenario.vehicle;
     StackParams params;
     ApplyVehicle(vehicle, params.mpc);
-    const StackLanes lanes =
-        BuildStackLanes(loaded.track, SpeedProfileParamsOf(vehicle), vehicle.width, params);
+    const RaceLines lanes =
+        BuildRaceLines(loaded.track, SpeedProfileParamsOf(vehicle), vehicle.width, {});
     Agent agent(loaded.track, lanes, params);
     ControlRecorder recorder(20.0, 40.0);
     agent.set_observer(&recorder);

@@ -149,7 +149,7 @@ RaceLogPaths LogPaths(const RaceState& state) {
   return paths;
 }
 
-RaceRun RunOnce(const LoadedScenario& loaded, const Scenario& scenario, const StackLanes& lanes,
+RaceRun RunOnce(const LoadedScenario& loaded, const Scenario& scenario, const RaceLines& lanes,
                 const StackParams& params, const std::string& lidar_preset,
                 RaceRecorder* recorder) {
   Agent agent(loaded.track, lanes, params);
@@ -309,13 +309,15 @@ int Run(const RaceState& state) {
       state.mpc_model == "dynamic" ? MpcModel::kDynamic : MpcModel::kKinematic;
   params.pure_pursuit.wheelbase = vehicle.Wheelbase();
   params.pure_pursuit.max_steering = vehicle.max_steering_angle;
-  params.nudge.enabled = state.nudge == "on";
-  params.nudge.clearance = state.nudge_clearance;
-  params.selector.pause_scans = state.pause_scans;
-  params.selector.optimized_gate = state.optimized_gate;
-  params.selector.use_optimized = state.strategy == "paper";
-  params.lanes.speed_scale = state.speed_scale;
-  params.lanes.grip_scale = state.grip_scale;
+  params.planner.nudge.enabled = state.nudge == "on";
+  params.planner.nudge.clearance = state.nudge_clearance;
+  params.planner.selector.pause_scans = state.pause_scans;
+  params.planner.selector.optimized_gate = state.optimized_gate;
+  params.planner.selector.use_optimized = state.strategy == "paper";
+  RaceLinesParams lines_params;
+  lines_params.speed_scale = state.speed_scale;
+  lines_params.grip_scale = state.grip_scale;
+  if (std::string error = Validate(lines_params); !error.empty()) throw InputError(error);
   if (state.latency == "measured") {
     params.perception_latency = -1.0;
   } else {
@@ -337,8 +339,8 @@ int Run(const RaceState& state) {
     return 0;
   }
 
-  const StackLanes lanes =
-      BuildStackLanes(loaded.track, SpeedProfileParamsOf(vehicle), vehicle.width, params);
+  const RaceLines lanes =
+      BuildRaceLines(loaded.track, SpeedProfileParamsOf(vehicle), vehicle.width, lines_params);
   Scenario alone = loaded.scenario;
   alone.npcs.clear();
   // The logs record the race (or the free lap with --no-npcs); opening them first makes a bad

@@ -74,7 +74,7 @@ std::string Base64(const std::vector<std::int16_t>& values) {
 
 }  // namespace
 
-RaceRecorder::RaceRecorder(const Track& track, const Scenario& scenario, const StackLanes& lanes,
+RaceRecorder::RaceRecorder(const Track& track, const Scenario& scenario, const RaceLines& lanes,
                            const RaceLogPaths& paths)
     : track_(&track), scenario_(&scenario), lanes_(&lanes), paths_(paths) {
   steps_per_sample_ =

@@ -34,7 +34,7 @@ struct RaceLogPaths {
 /// runs (chunk by chunk), so an interrupted race still leaves a valid log once Finish runs.
 class RaceRecorder : public AgentObserver {
  public:
-  RaceRecorder(const Track& track, const Scenario& scenario, const StackLanes& lanes,
+  RaceRecorder(const Track& track, const Scenario& scenario, const RaceLines& lanes,
                const RaceLogPaths& paths);
   ~RaceRecorder() override;
 
@@ -63,7 +63,7 @@ class RaceRecorder : public AgentObserver {
 
   const Track* track_;
   const Scenario* scenario_;
-  const StackLanes* lanes_;
+  const RaceLines* lanes_;
   RaceLogPaths paths_;
   std::unique_ptr<McapWriter> mcap_;
   CdrWriter cdr_;

@@ -24,7 +24,8 @@ struct PathPoint {
 /// which stays the lane selector's decision). Where no such shift exists the path stays on the side
 /// it has taken (or on the line) and the gap keeping brakes, as before.
 struct LateralNudgeParams {
-  bool enabled = true;
+  /// Off: the paper's stack (its lanes as they are). On in `--preset slipstream`.
+  bool enabled = false;
   /// m from the shifted path to any obstacle point: half the car's width (0.96 m, the Dallara's
   /// 1.93 m) and a metre of margin for tracking error and the car's motion between scans.
   double clearance = 2.0;

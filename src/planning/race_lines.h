@@ -1,0 +1,48 @@
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "perception/lane_classifier.h"
+#include "planning/lane_path.h"
+#include "raceline/speed_profile.h"
+#include "track/track.h"
+
+namespace slipstream {
+
+/// How the planner's four lines are made from the track and the car.
+struct RaceLinesParams {
+  /// Each line's speed profile uses the tires' friction times this: cornering headroom for what
+  /// the point-mass profile does not know (load transfer, per-axle saturation, the controller's
+  /// tracking error) while the straights still reach the top speed.
+  double grip_scale = 0.8;
+  /// The planned speed is each line's profile times this.
+  double speed_scale = 1.0;
+  /// m the optimized line keeps from the lane corridor's edges, beyond half the car's width.
+  double raceline_margin = 1.0;
+
+  template <typename Archive>
+  void Serialize(Archive& a) {
+    a.Visit("grip_scale", grip_scale);
+    a.Visit("speed_scale", speed_scale);
+    a.Visit("raceline_margin", raceline_margin);
+  }
+};
+
+/// Empty when valid, else "FIELD: RULE".
+std::string Validate(const RaceLinesParams& params);
+
+/// The four lines the planner chooses from (indexed by EgoLane: outer, center, inner, optimized)
+/// with their speed profiles, and the lane layout perception classifies points against.
+struct RaceLines {
+  std::array<LanePath, 4> paths;
+  LaneLayout layout;
+  double raceline_solve_time = 0.0;  ///< s, the optimized line's search
+};
+
+/// The winning entry's three lanes and a lap-time raceline for `track` and the car's limits.
+/// Throws InputError when a line is not drivable.
+RaceLines BuildRaceLines(const Track& track, const SpeedProfileParams& limits, double vehicle_width,
+                         const RaceLinesParams& params);
+
+}  // namespace slipstream
