@@ -14,10 +14,9 @@
 #include "bench/bench_registry.h"
 #include "control/mpc.h"
 #include "io/scenario_yaml.h"
+#include "race/race_runner.h"
 #include "race/vehicle_limits.h"
 #include "sim/lidar.h"
-#include "sim/simulation.h"
-#include "stack/agent.h"
 
 namespace slipstream::bench {
 namespace {
@@ -45,43 +44,29 @@ class ControlRecorder : public AgentObserver {
   double from_, to_, last_steering_ = 0.0;
 };
 
-class AgentDriver : public EgoDriver {
- public:
-  explicit AgentDriver(Agent& agent) : agent_(&agent) {}
-  msgs::ControlCommand Drive(const msgs::Odometry& odometry) override {
-    return agent_->OnOdometry(odometry);
-  }
-  void OnPointCloud(const msgs::PointCloud& cloud) override { agent_->OnPointCloud(cloud); }
-
- private:
-  Agent* agent_;
-};
-
 struct RaceProblems {
   MpcParams mpc;  // the race's controller parameters, N = 30
   std::vector<ControlStep> steps;
 };
 
-// The race's stack, wired to the car as `slipstream race` wires it (default options).
+// The race's stack as `slipstream race` runs it (the default config), recording the controller's
+// inputs.
 const RaceProblems& Race() {
   static const std::unique_ptr<RaceProblems> race = [] {
     auto r = std::make_unique<RaceProblems>();
     const LoadedScenario loaded = LoadScenario("aichallenge2021-train");
     const VehicleParams& vehicle = loaded.scenario.vehicle;
-    StackParams params;
-    ApplyVehicle(vehicle, params.mpc);
-    const RaceLines lanes =
-        BuildRaceLines(loaded.track, SpeedProfileParamsOf(vehicle), vehicle.width, {});
-    Agent agent(loaded.track, lanes, params);
+    const RaceConfig config;
+    const StackParams params = StackParamsOf(config, vehicle);
+    const RaceLines lines = BuildRaceLines(loaded.track, SpeedProfileParamsOf(vehicle),
+                                           vehicle.width, config.planning.lines);
     ControlRecorder recorder(20.0, 40.0);
-    agent.set_observer(&recorder);
-    AgentDriver driver(agent);
-    LidarSimulator lidar(loaded.track, LidarPreset("competition"));
+    LidarSimulator lidar(loaded.track, LidarPreset(config.lidar));
     Scenario scenario = loaded.scenario;
     scenario.time_limit = 40.0;
-    RunOptions options;
-    options.lidar = &lidar;
-    RunRace(loaded.track, scenario, driver, options);
+    StackRunHooks hooks;
+    hooks.observer = &recorder;
+    RunStack(loaded.track, scenario, lines, params, lidar, hooks);
     r->mpc = params.mpc;
     r->steps = std::move(recorder.steps);
     return r;

@@ -13,6 +13,8 @@ set(SLIPSTREAM_DATA_FILES
   scenarios/aichallenge2021-train/npc4.csv
   scenarios/aichallenge2021-train/npc5.csv
   scenarios/blind-zone/scenario.yaml
+  presets/paper.yaml
+  presets/slipstream.yaml
 )
 
 set(generated ${CMAKE_CURRENT_BINARY_DIR}/embedded_data.cc)

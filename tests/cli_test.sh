@@ -166,32 +166,37 @@ else bad "two races of the same scenario differ"; fi
 if grep -q '"hasFinished": 1' "$tmp/race1.json" && grep -q '"contacts": 0' "$tmp/race1.json"; then ok
 else bad "the training race did not finish without contact: $(head -12 "$tmp/race1.json")"; fi
 if "$bin" race --no-npcs --controller pure-pursuit | grep -q "^free lap"; then ok; else bad "race --no-npcs"; fi
-# The free-lap cache: the second race reads the free lap the first stored, and scores the same.
-if "$bin" race --free-lap-cache "$tmp/flc" --json >"$tmp/flc1.json" &&
-   "$bin" race --free-lap-cache "$tmp/flc" --json >"$tmp/flc2.json"; then ok; else bad "race --free-lap-cache"; fi
+# The cache: the second race reads the free lap and the planner's lines the first stored, and
+# scores the same.
+if "$bin" race --cache "$tmp/flc" --json >"$tmp/flc1.json" &&
+   "$bin" race --cache "$tmp/flc" --json >"$tmp/flc2.json"; then ok; else bad "race --cache"; fi
 if grep -q '"freeLapCached": false' "$tmp/flc1.json" && grep -q '"freeLapCached": true' "$tmp/flc2.json" &&
-   [ "$(ls "$tmp/flc" | wc -l)" -eq 1 ]; then ok; else bad "free-lap cache not used: $(ls "$tmp/flc")"; fi
+   [ "$(ls "$tmp/flc"/free-lap-*.json | wc -l)" -eq 1 ] && [ "$(ls "$tmp/flc"/lines-*.bin | wc -l)" -eq 1 ] &&
+   grep -q '"racelineSolveTime": 0.0' "$tmp/flc2.json"; then ok; else bad "cache not used: $(ls "$tmp/flc")"; fi
 if diff <(grep -v -E "$clock|freeLapCached" "$tmp/race1.json") <(grep -v -E "$clock|freeLapCached" "$tmp/flc2.json") >/dev/null; then ok
 else bad "a race with a cached free lap differs from one that ran it"; fi
 # A generated scenario has the training start and other NPCs: the same entry.
 "$bin" scenario generate --seed 3 --out "$tmp/g3.yaml" >/dev/null 2>&1
-if "$bin" race --scenario "$tmp/g3.yaml" --free-lap-cache "$tmp/flc" --json | grep -q '"freeLapCached": true'; then ok
+if "$bin" race --scenario "$tmp/g3.yaml" --cache "$tmp/flc" --json | grep -q '"freeLapCached": true'; then ok
 else bad "a generated scenario (same start, other NPCs) did not share the cached free lap"; fi
-if "$bin" race --free-lap-cache "$tmp/flc" --grip-scale 0.75 --json | grep -q '"freeLapCached": false'; then ok
-else bad "other race options reused a cached free lap"; fi
+if "$bin" race --cache "$tmp/flc" --grip-scale 0.75 --json | grep -q '"freeLapCached": false' &&
+   [ "$(ls "$tmp/flc"/lines-*.bin | wc -l)" -eq 2 ]; then ok
+else bad "other race options reused a cached free lap or lines"; fi
 for f in "$tmp/flc"/*.json; do echo "not json" >"$f"; done
-expect_error "not a free-lap cache entry (not JSON); delete it" race --free-lap-cache "$tmp/flc"
+expect_error "not a free-lap cache entry (not JSON); delete it" race --cache "$tmp/flc"
+for f in "$tmp/flc"/*.bin; do head -c 100 /dev/urandom >"$f"; done
+expect_error "not a lines cache entry (no SLLINES1 header); delete it" race --cache "$tmp/flc"
 touch "$tmp/flc-file"
-expect_error "--free-lap-cache $tmp/flc-file: cannot create the directory" race --free-lap-cache "$tmp/flc-file"
+expect_error "cache $tmp/flc-file: cannot create the directory" race --cache "$tmp/flc-file"
 
 if "$bin" race --scenario blind-zone --json | grep -q '"npcs": 2'; then ok; else bad "race blind-zone"; fi
 if "$bin" race --help | grep -q -- "--perception-latency"; then ok; else bad "race --help"; fi
 # The version is the build's commit (git describe), written at build time.
 if "$bin" --version | grep -qE '^slipstream 0\.[0-9]+\.[0-9]+\+([0-9a-f]{7,}|unknown)(-dirty)?$'; then ok
 else bad "--version: $("$bin" --version)"; fi
-expect_error "--perception-latency 'soon': expected seconds >= 0 or 'measured'" race --perception-latency soon
-expect_error "--controller: lqr not in" race --controller lqr
-expect_error "--mpc-model: lateral not in" race --mpc-model lateral
+expect_error "--perception-latency soon: latency.perception: must be a number, got 'soon'" race --perception-latency soon
+expect_error "--controller lqr: control.controller: must be mpc or pure-pursuit, got 'lqr'" race --controller lqr
+expect_error "--mpc-model lateral: control.mpc.model: must be kinematic or dynamic, got 'lateral'" race --mpc-model lateral
 if "$bin" race --mpc-model dynamic --no-npcs --json | grep -q '"hasFinished": 1'; then ok; else bad "race --mpc-model dynamic"; fi
 expect_error "scenario 'nope': not a built-in scenario" race --scenario nope
 # The lateral nudge shifts the path in the training race (npc5 between two lanes at 22 s); off,
@@ -211,8 +216,45 @@ else bad "race --preset slipstream: $(grep -E 'contacts|overtakes|trackLimit|"ti
 if "$bin" race --preset slipstream --nudge off --no-npcs --json | grep -q '"nudge": "off"'; then ok
 else bad "race --preset slipstream --nudge off"; fi
 expect_error "--preset: fast not in {paper,slipstream}" race --preset fast
-expect_error "--nudge: sometimes not in {on,off}" race --nudge sometimes
-expect_error "--nudge-clearance: Value 0.1 not in range" race --nudge-clearance 0.1
+expect_error "--nudge 'sometimes': expected on or off" race --nudge sometimes
+expect_error "--nudge-clearance 20: planning.nudge.clearance: must be in (0, 10] m" race --nudge-clearance 20
+
+# One config: --print-config writes every key, and racing that file is the same race bit for bit.
+if "$bin" race --print-config >"$tmp/c.yaml" && [ "$(grep -c ':' "$tmp/c.yaml")" -gt 80 ] &&
+   "$bin" race --config "$tmp/c.yaml" --json >"$tmp/c.json" &&
+   node "$src/tests/json_equal.mjs" "$tmp/race1.json" "$tmp/c.json" >"$tmp/c.diff"; then ok
+else bad "race --config (--print-config) differs from race: $(head -3 "$tmp/c.diff")"; fi
+if "$bin" race --preset slipstream --print-config | grep -q "^    model: dynamic$" &&
+   "$bin" race --config builtin:slipstream --print-config | cmp -s - <("$bin" race --preset slipstream --print-config); then ok
+else bad "--preset slipstream = --config builtin:slipstream"; fi
+# --set of a nested key changes the race; a shorthand is its key.
+"$bin" race --set planning.lines.speed_scale=0.9 --json >"$tmp/set.json"
+if ! grep -q "$(grep '"time"' "$tmp/race1.json")" "$tmp/set.json"; then ok; else bad "--set planning.lines.speed_scale changed nothing"; fi
+if "$bin" race --speed-scale 0.9 --print-config | cmp -s - <("$bin" race --set planning.lines.speed_scale=0.9 --print-config); then ok
+else bad "--speed-scale is not planning.lines.speed_scale"; fi
+if "$bin" race --check | grep -q "^ok: aichallenge2021-train with the paper config"; then ok; else bad "race --check"; fi
+# A bad key, type or range in a file or --set: one line with the file, line and the key's path.
+printf 'planning:
+  selector:
+    pause_scans: 20
+    pause: 3
+' >"$tmp/badkey.yaml"
+expect_error "badkey.yaml:4: unknown key 'planning.selector.pause' (allowed here: occupied_above" race --config "$tmp/badkey.yaml"
+printf 'control:
+  mpc:
+    horizon: many
+' >"$tmp/badtype.yaml"
+expect_error "badtype.yaml:3: control.mpc.horizon: must be an integer, got 'many'" race --config "$tmp/badtype.yaml"
+printf 'planning:
+  lines:
+    grip_scale: 3
+' >"$tmp/badrange.yaml"
+expect_error "badrange.yaml:3: planning.lines.grip_scale: must be in (0, 1.5]" race --config "$tmp/badrange.yaml" --json
+expect_error "--set planning.pause_scans=20: unknown key 'planning.pause_scans' (allowed here: strategy, lines, selector, nudge, publisher); did you mean planning.selector.pause_scans?" race --set planning.pause_scans=20
+expect_error "--set control.mpc.horizon=500: control.mpc.horizon: must be 2..200 steps" race --set control.mpc.horizon=500
+expect_error "config 'builtin:fast': no such built-in config (built-in: paper, slipstream)" race --config builtin:fast
+expect_error "$tmp/none.yaml: cannot read" race --config "$tmp/none.yaml"
+expect_error "--preset excludes --config" race --config "$tmp/c.yaml" --preset slipstream
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

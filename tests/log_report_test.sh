@@ -59,7 +59,7 @@ run_node "interrupted MCAP log" "$src/web/test/mcap_log_test.mjs" "$tmp/int.mcap
 expect_error "/nonexistent-dir/x.mcap: cannot write" race --log /nonexistent-dir/x.mcap
 expect_error "--log $tmp/x.txt: expected a .mcap file" race --log "$tmp/x.txt"
 expect_error "--report $tmp/x.mcap: expected a .html file" race --report "$tmp/x.mcap"
-expect_error "--log-compression 'gzip': expected zstd, lz4 or none" race --log "$tmp/y.mcap" --log-compression gzip
+expect_error "--log-compression gzip: logging.mcap_compression: must be zstd, lz4 or none, got 'gzip'" race --log "$tmp/y.mcap" --log-compression gzip
 touch "$tmp/file"
 expect_error "--out $tmp/file: cannot create the directory" race --out "$tmp/file"
 

@@ -24,13 +24,15 @@ if "$bin" sweep --generate 2 --seed 1 --strategy paper,lanes --jobs 2 --db "$tmp
 if [ "$(rows "$tmp/a.sqlite")" = 4 ]; then ok; else bad "4 rows expected, got $(rows "$tmp/a.sqlite")"; fi
 if [ "$(sqlite3 "$tmp/a.sqlite" "SELECT COUNT(DISTINCT strategy) || ' ' || COUNT(DISTINCT scenario_hash) || ' ' || MIN(seed) || ' ' || MAX(seed) || ' ' || SUM(has_finished) FROM races")" = "2 2 1 2 4" ]; then ok; else bad "row contents"; fi
 if sqlite3 "$tmp/a.sqlite" "SELECT version, params_hash, time, free_lap_time, wall_time FROM races" | grep -q '^slipstream 0\.'; then ok; else bad "version column"; fi
-# The free laps: one per strategy (the generated scenarios share the start), kept beside the db,
-# and the same as when every race runs its own.
-if [ "$(ls "$tmp/a.sqlite.free-laps" | wc -l)" = 2 ]; then ok; else bad "free-lap cache: $(ls "$tmp/a.sqlite.free-laps")"; fi
-"$bin" sweep --generate 2 --seed 1 --strategy paper,lanes --jobs 2 --db "$tmp/nc.sqlite" --no-free-lap-cache >/dev/null 2>&1
-if [ ! -e "$tmp/nc.sqlite.free-laps" ] && diff <(sqlite3 "$tmp/a.sqlite" "SELECT key, time, free_lap_time FROM races ORDER BY key") \
+# The cache: a free lap per strategy (the generated scenarios share the start) and one set of lines
+# (the strategies share the car and the lines' parameters), kept beside the db; and the same rows
+# as when every race runs its own.
+if [ "$(ls "$tmp/a.sqlite.cache"/free-lap-*.json | wc -l)" = 2 ] && [ "$(ls "$tmp/a.sqlite.cache"/lines-*.bin | wc -l)" = 1 ]; then ok
+else bad "cache: $(ls "$tmp/a.sqlite.cache")"; fi
+"$bin" sweep --generate 2 --seed 1 --strategy paper,lanes --jobs 2 --db "$tmp/nc.sqlite" --no-cache >/dev/null 2>&1
+if [ ! -e "$tmp/nc.sqlite.cache" ] && diff <(sqlite3 "$tmp/a.sqlite" "SELECT key, time, free_lap_time FROM races ORDER BY key") \
      <(sqlite3 "$tmp/nc.sqlite" "SELECT key, time, free_lap_time FROM races ORDER BY key") >/dev/null; then ok
-else bad "--no-free-lap-cache gave other rows"; fi
+else bad "--no-cache gave other rows"; fi
 # Rerun: nothing left to do.
 "$bin" sweep --generate 2 --seed 1 --strategy paper,lanes --jobs 2 --db "$tmp/a.sqlite" >"$tmp/a2.out" 2>&1
 if grep -q "4 already done, 0 claimed by another sweep, 0 run now" "$tmp/a2.out" && [ "$(rows "$tmp/a.sqlite")" = 4 ]; then ok; else bad "rerun: $(cat "$tmp/a2.out")"; fi
@@ -42,7 +44,7 @@ if "$bin" sweep report --db "$tmp/a.sqlite" --json >"$tmp/r.json" && grep -q '"f
   grep -q '"p90"' "$tmp/r.json" && grep -q '"pairedScenarios": 2' "$tmp/r.json"; then ok; else bad "report --json"; fi
 
 # 3. kill -9 mid-sweep, then the same command: every race once, none lost.
-"$bin" sweep --scenarios "$tmp/short" --set grip-scale=0.85 --jobs 1 --db "$tmp/k.sqlite" >/dev/null 2>&1 &
+"$bin" sweep --scenarios "$tmp/short" --set planning.lines.grip_scale=0.85 --jobs 1 --db "$tmp/k.sqlite" >/dev/null 2>&1 &
 pid=$!
 for _ in $(seq 1 600); do  # until two rows are in (at most 60 s)
   [ "$(rows "$tmp/k.sqlite" 2>/dev/null || echo 0)" -ge 2 ] && break
@@ -52,10 +54,10 @@ done
 before=$(rows "$tmp/k.sqlite")
 if [ "$before" -ge 2 ] && [ "$before" -lt 6 ]; then ok; else bad "killed sweep left $before rows"; fi
 sleep 1  # the orphaned race child ends when it finds its pipe closed
-"$bin" sweep --scenarios "$tmp/short" --set grip-scale=0.85 --jobs 2 --db "$tmp/k.sqlite" >"$tmp/k.out" 2>&1
+"$bin" sweep --scenarios "$tmp/short" --set planning.lines.grip_scale=0.85 --jobs 2 --db "$tmp/k.sqlite" >"$tmp/k.out" 2>&1
 if grep -q "$before already done, 0 claimed by another sweep, $((6 - before)) run now: $((6 - before)) stored" "$tmp/k.out" &&
   [ "$(rows "$tmp/k.sqlite")" = 6 ] && [ "$(sqlite3 "$tmp/k.sqlite" "SELECT COUNT(*) FROM claims")" = 0 ]; then ok; else bad "resume: $(cat "$tmp/k.out")"; fi
-if [ "$(sqlite3 "$tmp/k.sqlite" "SELECT COUNT(DISTINCT params) || params FROM races")" = "1grip-scale=0.85" ]; then ok; else bad "params column"; fi
+if [ "$(sqlite3 "$tmp/k.sqlite" "SELECT COUNT(DISTINCT params) || params FROM races")" = "1planning.lines.grip_scale=0.85" ]; then ok; else bad "params column"; fi
 
 # 4. Two sweeps of the same races into one database at once: each race run by one of them.
 "$bin" sweep --scenarios "$tmp/short" --jobs 1 --db "$tmp/c.sqlite" >"$tmp/c1.out" 2>&1 &
@@ -70,8 +72,8 @@ if [ $r1 -eq 0 ] && [ $r2 -eq 0 ] && [ "$(rows "$tmp/c.sqlite")" = 6 ] && [ $((n
   [ "$(sqlite3 "$tmp/c.sqlite" "PRAGMA integrity_check")" = ok ]; then ok; else bad "concurrent sweeps: $n1 + $n2 stored, $(rows "$tmp/c.sqlite") rows"; fi
 
 # Two parameter sets: a row per set and scenario, each set's canonical parameters.
-"$bin" sweep --scenarios "$tmp/short" --set pause-scans=20,grip-scale=0.9 --set grip-scale=0.85 --db "$tmp/s.sqlite" >/dev/null 2>&1
-if [ "$(sqlite3 "$tmp/s.sqlite" "SELECT GROUP_CONCAT(params, ';') FROM (SELECT DISTINCT params FROM races ORDER BY params)")" = "grip-scale=0.85;grip-scale=0.9,pause-scans=20" ] &&
+"$bin" sweep --scenarios "$tmp/short" --set planning.selector.pause_scans=20,planning.lines.grip_scale=0.9 --set preset=slipstream --db "$tmp/s.sqlite" >/dev/null 2>&1
+if [ "$(sqlite3 "$tmp/s.sqlite" "SELECT GROUP_CONCAT(params, ';') FROM (SELECT DISTINCT params FROM races ORDER BY params)")" = "planning.lines.grip_scale=0.9,planning.selector.pause_scans=20;preset=slipstream" ] &&
   [ "$(rows "$tmp/s.sqlite")" = 12 ]; then ok; else bad "two --set parameter sets"; fi
 
 # The rows are what `race` itself prints for the same scenario and strategy.
@@ -88,10 +90,11 @@ if ASAN_OPTIONS=detect_leaks=0 OMPI_MCA_mpi_warn_on_fork=0 mpirun --allow-run-as
   grep -q "(2 MPI ranks x --jobs 1)" "$tmp/m.out"; then ok; else bad "mpirun -np 2: $(cat "$tmp/m.out")"; fi
 
 # 6. Bad input: one line naming the option, exit 2, no race run.
-expect_error "--set 'speed=3': unknown key 'speed'" sweep --generate 1 --set speed=3 --db "$tmp/x.sqlite"
-expect_error "--set 'grip-scale': 'grip-scale' is not key=value" sweep --generate 1 --set grip-scale --db "$tmp/x.sqlite"
-expect_error "--set 'grip-scale=9' with --strategy paper: --grip-scale: Value 9 not in range" sweep --generate 1 --set grip-scale=9 --db "$tmp/x.sqlite"
+expect_error "--set 'speed=3': unknown key 'speed' (allowed here: name, lidar, latency" sweep --generate 1 --set speed=3 --db "$tmp/x.sqlite"
+expect_error "--set 'grip_scale': 'grip_scale' is not PATH=VALUE" sweep --generate 1 --set grip_scale --db "$tmp/x.sqlite"
+expect_error "--set 'planning.lines.grip_scale=9' with --strategy paper: --set 'planning.lines.grip_scale=9': planning.lines.grip_scale: must be in (0, 1.5]" sweep --generate 1 --set planning.lines.grip_scale=9 --db "$tmp/x.sqlite"
 expect_error "key 'lidar' given twice" sweep --generate 1 --set lidar=os128,lidar=vlp32 --db "$tmp/x.sqlite"
+expect_error "--set 'preset=fast': config 'builtin:fast': no such built-in config" sweep --generate 1 --set preset=fast --db "$tmp/x.sqlite"
 expect_error "--strategy 'fast': expected paper or lanes" sweep --generate 1 --strategy fast --db "$tmp/x.sqlite"
 expect_error "give either --generate N (with --seed S) or --scenarios DIR" sweep --db "$tmp/x.sqlite"
 expect_error "--scenarios $tmp/none: not a directory" sweep --scenarios "$tmp/none" --db "$tmp/x.sqlite"

@@ -21,5 +21,7 @@ Command AddRacelineCommand(CLI::App& app);
 Command AddLaptimeCommand(CLI::App& app);
 Command AddRaceCommand(CLI::App& app);
 Command AddSweepCommand(CLI::App& app);
+/// `sweep report`, a subcommand of `sweep`.
+Command AddSweepReportCommand(CLI::App& sweep);
 
 }  // namespace slipstream::cli

@@ -6,9 +6,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "cli/score_json.h"
 #include "common/text_file.h"
 #include "io/scenario_yaml.h"
+#include "race/score_json.h"
 #include "sim/centerline_driver.h"
 #include "sim/lidar.h"
 #include "sim/simulation.h"

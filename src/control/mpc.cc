@@ -1,5 +1,7 @@
 #include "control/mpc.h"
 
+#include <fmt/format.h>
+
 #include <Eigen/LU>
 #include <algorithm>
 #include <chrono>
@@ -50,22 +52,34 @@ std::string Validate(const MpcParams& p) {
   if (p.horizon < 2 || p.horizon > 200) return "horizon: must be 2..200 steps";
   if (!(p.dt > 0.0 && p.dt <= 1.0)) return "dt: must be in (0, 1] s";
   const MpcWeights& w = p.weights;
-  for (const double v : {w.lateral, w.longitudinal, w.heading, w.speed, w.acceleration, w.steering,
-                         w.steering_rate, w.lateral_velocity, w.yaw_rate}) {
-    if (!(v >= 0.0) || !std::isfinite(v)) return "weights: every weight must be a number >= 0";
+  for (const auto& [name, v] :
+       {std::pair{"lateral", w.lateral}, std::pair{"longitudinal", w.longitudinal},
+        std::pair{"heading", w.heading}, std::pair{"speed", w.speed},
+        std::pair{"acceleration", w.acceleration}, std::pair{"steering", w.steering},
+        std::pair{"steering_rate", w.steering_rate},
+        std::pair{"lateral_velocity", w.lateral_velocity}, std::pair{"yaw_rate", w.yaw_rate}}) {
+    if (!(v >= 0.0) || !std::isfinite(v)) {
+      return fmt::format("weights.{}: must be a number >= 0", name);
+    }
   }
-  if (!(w.acceleration > 0.0 && w.steering > 0.0)) {
-    return "weights: acceleration and steering must be > 0 (the QP must be strictly convex)";
-  }
+  // The QP must be strictly convex in the inputs.
+  if (!(w.acceleration > 0.0)) return "weights.acceleration: must be > 0";
+  if (!(w.steering > 0.0)) return "weights.steering: must be > 0";
   if (!(p.model.wheelbase > 0.0)) return "model.wheelbase: must be > 0";
-  if (!(p.min_acceleration < 0.0 && p.max_acceleration > 0.0)) {
-    return "min_acceleration/max_acceleration: must be < 0 and > 0";
-  }
+  if (!(p.min_acceleration < 0.0)) return "min_acceleration: must be < 0 m/s²";
+  if (!(p.max_acceleration > 0.0)) return "max_acceleration: must be > 0 m/s²";
   if (!(p.max_steering > 0.0)) return "max_steering: must be > 0";
   if (!(p.max_steering_rate > 0.0)) return "max_steering_rate: must be > 0";
   if (!(p.max_speed > 0.0)) return "max_speed: must be > 0";
   if (!(p.lateral_correction_accel >= 0.0)) return "lateral_correction_accel: must be >= 0";
   if (!(p.input_delay >= 0.0 && p.input_delay <= 1.0)) return "input_delay: must be in [0, 1] s";
+  if (!(p.understeer_adaptation >= 0.0 && p.understeer_adaptation <= 1.0)) {
+    return "understeer_adaptation: must be in [0, 1]";
+  }
+  if (!(p.max_understeer >= 0.0 && p.max_understeer <= 0.1)) {
+    return "max_understeer: must be in [0, 0.1] rad/(m/s²)";
+  }
+  if (std::string e = Validate(p.qp); !e.empty()) return "qp." + e;
   const DynamicBicycleParams& d = p.dynamic;
   for (const auto& [name, value] :
        {std::pair{"dynamic.mass", d.mass}, std::pair{"dynamic.yaw_inertia", d.yaw_inertia},

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "common/enum_names.h"
 #include "control/dynamic_bicycle.h"
 #include "control/kinematic_bicycle.h"
 #include "msgs/control_command.h"
@@ -25,6 +26,19 @@ struct MpcWeights {
   double steering_rate = 50.0;    ///< per (rad/step)²
   double lateral_velocity = 0.0;  ///< per (m/s)² of base_link's side slip (dynamic model only)
   double yaw_rate = 0.0;          ///< per (rad/s)² (dynamic model only)
+
+  template <typename Archive>
+  void Serialize(Archive& a) {
+    a.Visit("lateral", lateral);
+    a.Visit("longitudinal", longitudinal);
+    a.Visit("heading", heading);
+    a.Visit("speed", speed);
+    a.Visit("acceleration", acceleration);
+    a.Visit("steering", steering);
+    a.Visit("steering_rate", steering_rate);
+    a.Visit("lateral_velocity", lateral_velocity);
+    a.Visit("yaw_rate", yaw_rate);
+  }
 };
 
 /// Our baseline tuning (the weights above).
@@ -43,6 +57,10 @@ enum class MpcModel {
   kDynamic,    ///< dynamic bicycle with linear tires (x, y, ψ, v, u_y, r), kinematic below its min
                ///< speed
 };
+inline constexpr EnumNames<MpcSolver, 2> kMpcSolverNames{
+    {{MpcSolver::kConstrained, "constrained"}, {MpcSolver::kUnconstrained, "unconstrained"}}};
+inline constexpr EnumNames<MpcModel, 2> kMpcModelNames{
+    {{MpcModel::kKinematic, "kinematic"}, {MpcModel::kDynamic, "dynamic"}}};
 
 struct MpcParams {
   int horizon = 30;  ///< N steps
@@ -80,6 +98,25 @@ struct MpcParams {
   double understeer_adaptation = 0.02;  ///< low-pass weight of each new estimate, per control step
   double max_understeer = 0.02;         ///< rad / (m/s²)
   AdmmOptions qp;
+
+  template <typename Archive>
+  void Serialize(Archive& a) {
+    a.Visit("horizon", horizon);
+    a.Visit("dt", dt);
+    a.Visit("weights", weights);
+    a.Visit("solver", solver, kMpcSolverNames);
+    a.Visit("model", vehicle_model, kMpcModelNames);
+    a.Visit("min_acceleration", min_acceleration);
+    a.Visit("max_acceleration", max_acceleration);
+    a.Visit("use_grip_limits", use_grip_limits);
+    a.Visit("lateral_correction_accel", lateral_correction_accel);
+    a.Visit("input_delay", input_delay);
+    a.Visit("understeer_adaptation", understeer_adaptation);
+    a.Visit("max_understeer", max_understeer);
+    a.Visit("qp", qp);
+    // model (the wheelbase), dynamic, limits and the steering and speed limits are the car's:
+    // ApplyVehicle sets them from the vehicle file.
+  }
 };
 
 std::string Validate(const MpcParams& params);

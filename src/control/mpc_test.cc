@@ -263,8 +263,16 @@ TEST(MpcTest, RejectsBadParametersByName) {
   EXPECT_EQ(Validate(p), "horizon: must be 2..200 steps");
   p = {};
   p.weights.steering = 0.0;
-  EXPECT_EQ(Validate(p),
-            "weights: acceleration and steering must be > 0 (the QP must be strictly convex)");
+  EXPECT_EQ(Validate(p), "weights.steering: must be > 0");
+  p = {};
+  p.weights.lateral = -1.0;
+  EXPECT_EQ(Validate(p), "weights.lateral: must be a number >= 0");
+  p = {};
+  p.qp.alpha = 2.5;
+  EXPECT_EQ(Validate(p), "qp.alpha: must be in (0, 2)");
+  p = {};
+  p.max_understeer = 1.0;
+  EXPECT_EQ(Validate(p), "max_understeer: must be in [0, 0.1] rad/(m/s²)");
   p = {};
   p.dynamic.yaw_inertia = 0.0;
   EXPECT_EQ(Validate(p), "dynamic.yaw_inertia: must be > 0");

@@ -2,10 +2,27 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "geometry/angles.h"
 
 namespace slipstream {
+
+std::string Validate(const PurePursuitParams& p) {
+  if (!(p.wheelbase > 0.0)) return "wheelbase: must be > 0 m";
+  if (!(p.lookahead_time > 0.0 && p.lookahead_time <= 10.0)) {
+    return "lookahead_time: must be in (0, 10] s";
+  }
+  if (!(p.min_lookahead > 0.0 && p.min_lookahead <= 500.0)) {
+    return "min_lookahead: must be in (0, 500] m";
+  }
+  if (!(p.speed_gain >= 0.0)) return "speed_gain: must be >= 0";
+  if (!(p.integral_gain >= 0.0)) return "integral_gain: must be >= 0";
+  if (!(p.max_acceleration > 0.0)) return "max_acceleration: must be > 0 m/s²";
+  if (!(p.min_acceleration < 0.0)) return "min_acceleration: must be < 0 m/s²";
+  if (!(p.max_steering > 0.0)) return "max_steering: must be > 0 rad";
+  return {};
+}
 
 msgs::ControlCommand PurePursuit(const msgs::Odometry& odom, const msgs::Trajectory& traj,
                                  const PurePursuitParams& p, PurePursuitState& state) {

@@ -1,5 +1,5 @@
 slipstream_library(io
-  SOURCES yaml_reader.cc vehicle_yaml.cc scenario_yaml.cc pcd.cc mcap_writer.cc
+  SOURCES yaml_reader.cc config_yaml.cc vehicle_yaml.cc scenario_yaml.cc pcd.cc mcap_writer.cc
           ros2_messages.cc race_report.cc results_db.cc
   DEPS slipstream_sim slipstream_track slipstream_msgs slipstream_data slipstream_common yaml-cpp fmt::fmt
        PkgConfig::ZSTD PkgConfig::LZ4 ZLIB::ZLIB slipstream_report_assets nlohmann_json::nlohmann_json

@@ -78,10 +78,9 @@ std::uint32_t Crc32(std::uint32_t crc, const std::uint8_t* data, std::size_t siz
 }  // namespace
 
 McapCompression ParseMcapCompression(std::string_view name, std::string_view field) {
-  if (name == "zstd") return McapCompression::kZstd;
-  if (name == "lz4") return McapCompression::kLz4;
-  if (name == "none") return McapCompression::kNone;
-  throw InputError(fmt::format("{} '{}': expected zstd, lz4 or none", field, name));
+  if (const auto c = ValueOf(kMcapCompressionNames, name)) return *c;
+  throw InputError(
+      fmt::format("{} '{}': expected {}", field, name, ListNames(kMcapCompressionNames)));
 }
 
 std::string_view ToString(McapCompression compression) {

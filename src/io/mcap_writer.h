@@ -8,9 +8,15 @@
 #include <utility>
 #include <vector>
 
+#include "common/enum_names.h"
+
 namespace slipstream {
 
 enum class McapCompression { kNone, kZstd, kLz4 };
+inline constexpr EnumNames<McapCompression, 3> kMcapCompressionNames{
+    {{McapCompression::kZstd, "zstd"},
+     {McapCompression::kLz4, "lz4"},
+     {McapCompression::kNone, "none"}}};
 
 /// "none", "zstd", "lz4"; throws InputError naming `field` for anything else.
 McapCompression ParseMcapCompression(std::string_view name, std::string_view field);

@@ -6,6 +6,15 @@
 #include "optim/cholesky_solve.h"
 
 namespace slipstream {
+
+std::string Validate(const AdmmOptions& o) {
+  if (!(o.rho > 0.0 && o.rho <= 1e6)) return "rho: must be in (0, 1e6]";
+  if (!(o.sigma > 0.0 && o.sigma <= 1.0)) return "sigma: must be in (0, 1]";
+  if (!(o.alpha > 0.0 && o.alpha < 2.0)) return "alpha: must be in (0, 2)";
+  if (o.max_iterations < 1 || o.max_iterations > 100000) return "max_iterations: must be 1..100000";
+  if (!(o.tolerance > 0.0 && o.tolerance < 1.0)) return "tolerance: must be in (0, 1)";
+  return {};
+}
 namespace {
 
 // out = C v, C by rows.

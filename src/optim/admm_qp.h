@@ -29,7 +29,19 @@ struct AdmmOptions {
   int max_iterations = 400;
   /// On the primal and dual residuals (∞-norm), absolute and relative (OSQP's ε_abs = ε_rel).
   double tolerance = 1e-3;
+
+  template <typename Archive>
+  void Serialize(Archive& a) {
+    a.Visit("rho", rho);
+    a.Visit("sigma", sigma);
+    a.Visit("alpha", alpha);
+    a.Visit("max_iterations", max_iterations);
+    a.Visit("tolerance", tolerance);
+  }
 };
+
+/// Empty when valid, else "FIELD: RULE".
+std::string Validate(const AdmmOptions& options);
 
 enum class AdmmStatus { kSolved, kMaxIterations, kInvalidInput };
 

@@ -31,9 +31,9 @@ LaneLayout MakeLaneLayout(const Track& track, const ThreeLaneOffsets& offsets, d
 }
 
 std::string Validate(const LaneClassifierParams& p) {
-  if (!(p.radius > 0.0)) return "radius: must be > 0";
-  if (p.samples_behind < 0) return "samples_behind: must be >= 0";
-  if (p.samples_ahead < 1) return "samples_ahead: must be >= 1";
+  if (!(p.radius > 0.0 && p.radius <= 20.0)) return "radius: must be in (0, 20] m";
+  if (p.samples_behind < 0 || p.samples_behind > 10000) return "samples_behind: must be 0..10000";
+  if (p.samples_ahead < 1 || p.samples_ahead > 10000) return "samples_ahead: must be 1..10000";
   return "";
 }
 

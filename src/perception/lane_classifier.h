@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "common/enum_names.h"
 #include "geometry/pose2.h"
 #include "geometry/vec2.h"
 #include "geometry/vec3.h"
@@ -30,23 +31,31 @@ LaneLayout MakeLaneLayout(const Track& track, const ThreeLaneOffsets& offsets,
 LaneId NearestLane(const LaneLayout& layout, double d);
 
 enum class LaneMethod {
-  /// The winning code: per lane, the samples from `samples_behind` behind to `samples_ahead` ahead
-  /// of
-  /// the one nearest the ego; a point counts for every lane with a sample within `radius` (so one
-  /// point may count for several lanes).
+  /// The winning code: per lane, the samples from `samples_behind` behind to `samples_ahead`
+  /// ahead of the one nearest the ego; a point counts for every lane with a sample within `radius`
+  /// (so one point may count for several lanes).
   kPaper,
   /// Each point's Frenet offset d on the track decides exactly one lane (bin edges halfway between
   /// lane offsets, the outermost bins `radius` beyond their lanes), within the same distances
-  /// behind
-  /// and ahead along s.
+  /// behind and ahead along s.
   kFrenet,
 };
+inline constexpr EnumNames<LaneMethod, 2> kLaneMethodNames{
+    {{LaneMethod::kPaper, "paper"}, {LaneMethod::kFrenet, "frenet"}}};
 
 struct LaneClassifierParams {
   LaneMethod method = LaneMethod::kPaper;
   double radius = 1.4;  ///< m (paper)
   int samples_behind = 5;
   int samples_ahead = 60;
+
+  template <typename Archive>
+  void Serialize(Archive& a) {
+    a.Visit("method", method, kLaneMethodNames);
+    a.Visit("radius", radius);
+    a.Visit("samples_behind", samples_behind);
+    a.Visit("samples_ahead", samples_ahead);
+  }
 };
 
 std::string Validate(const LaneClassifierParams& params);

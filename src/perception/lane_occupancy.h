@@ -11,6 +11,12 @@ namespace slipstream {
 struct OccupancyParams {
   int occupied_above = 6;
   int empty_at_most = 2;
+
+  template <typename Archive>
+  void Serialize(Archive& a) {
+    a.Visit("occupied_above", occupied_above);
+    a.Visit("empty_at_most", empty_at_most);
+  }
 };
 
 std::string Validate(const OccupancyParams& params);

@@ -17,6 +17,13 @@ namespace slipstream {
 /// Where the sensor is on the car: base_link ← sensor (translation; the sensor is not tilted).
 struct SensorToBase {
   double x = 1.31, y = -0.022, z = 0.7095;
+
+  template <typename Archive>
+  void Serialize(Archive& a) {
+    a.Visit("x", x);
+    a.Visit("y", y);
+    a.Visit("z", z);
+  }
 };
 
 struct PerceptionParams {
@@ -24,6 +31,14 @@ struct PerceptionParams {
   LaneClassifierParams lanes;
   OccupancyParams occupancy;
   SensorToBase sensor;
+
+  template <typename Archive>
+  void Serialize(Archive& a) {
+    a.Visit("ground", ground);
+    a.Visit("lanes", lanes);
+    a.Visit("occupancy", occupancy);
+    a.Visit("sensor", sensor);
+  }
 };
 
 /// Empty when valid, else "FIELD: RULE" (the field path names the struct:

@@ -36,7 +36,7 @@ std::string Validate(const RayGroundParams& p) {
   if (!(p.max_provisional_ground_distance_m >= 0.0))
     return "max_provisional_ground_distance_m: must be >= 0";
   if (!(p.min_radius_m >= 0.0)) return "min_radius_m: must be >= 0";
-  if (p.azimuth_bins < 1) return "azimuth_bins: must be >= 1";
+  if (p.azimuth_bins < 1 || p.azimuth_bins > 36000) return "azimuth_bins: must be 1..36000";
   return "";
 }
 

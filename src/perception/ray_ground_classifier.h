@@ -27,6 +27,20 @@ struct RayGroundParams {
       5.0;                    ///< a ground point this close before a vertical structure joins it
   double min_radius_m = 0.5;  ///< points nearer (in the plane) are dropped
   int azimuth_bins = 1800;    ///< rays over 360° (0.2°)
+
+  template <typename Archive>
+  void Serialize(Archive& a) {
+    a.Visit("sensor_height_m", sensor_height_m);
+    a.Visit("max_local_slope_deg", max_local_slope_deg);
+    a.Visit("max_global_slope_deg", max_global_slope_deg);
+    a.Visit("nonground_retro_thresh_deg", nonground_retro_thresh_deg);
+    a.Visit("min_height_thresh_m", min_height_thresh_m);
+    a.Visit("max_global_height_thresh_m", max_global_height_thresh_m);
+    a.Visit("max_last_local_ground_thresh_m", max_last_local_ground_thresh_m);
+    a.Visit("max_provisional_ground_distance_m", max_provisional_ground_distance_m);
+    a.Visit("min_radius_m", min_radius_m);
+    a.Visit("azimuth_bins", azimuth_bins);
+  }
 };
 
 /// Empty when valid, else "FIELD: RULE".

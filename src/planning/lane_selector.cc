@@ -12,9 +12,11 @@ std::size_t Index(EgoLane lane) { return static_cast<std::size_t>(lane); }
 std::string Validate(const LaneSelectorParams& p) {
   if (p.empty_at_most < 0) return "empty_at_most: must be >= 0";
   if (p.occupied_above < p.empty_at_most) return "occupied_above: must be >= empty_at_most";
-  if (p.pause_scans < 0) return "pause_scans: must be >= 0";
+  if (p.pause_scans < 0 || p.pause_scans > 10000) return "pause_scans: must be 0..10000 scans";
   if (p.clear_scans_for_optimized < 1) return "clear_scans_for_optimized: must be >= 1";
-  if (!(p.optimized_gate >= 0.0)) return "optimized_gate: must be >= 0 s";
+  if (!(p.optimized_gate >= 0.0 && p.optimized_gate <= 3600.0)) {
+    return "optimized_gate: must be in [0, 3600] s";
+  }
   return {};
 }
 

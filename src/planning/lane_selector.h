@@ -24,6 +24,16 @@ struct LaneSelectorParams {
   double optimized_gate = 25.0;
   /// Use the optimized line at all (false: lanes only).
   bool use_optimized = true;
+
+  template <typename Archive>
+  void Serialize(Archive& a) {
+    a.Visit("occupied_above", occupied_above);
+    a.Visit("empty_at_most", empty_at_most);
+    a.Visit("pause_scans", pause_scans);
+    a.Visit("clear_scans_for_optimized", clear_scans_for_optimized);
+    a.Visit("optimized_gate", optimized_gate);
+    // use_optimized is the strategy's (planning.strategy), not a key of its own.
+  }
 };
 
 /// Empty when valid, else "FIELD: RULE".

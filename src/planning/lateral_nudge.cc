@@ -8,7 +8,7 @@
 namespace slipstream {
 
 std::string Validate(const LateralNudgeParams& p) {
-  if (!(p.clearance > 0.0)) return "clearance: must be > 0 m";
+  if (!(p.clearance > 0.0 && p.clearance <= 10.0)) return "clearance: must be in (0, 10] m";
   if (!(p.range_ahead > 0.0)) return "range_ahead: must be > 0 m";
   if (!(p.range_behind >= 0.0)) return "range_behind: must be >= 0 m";
   if (!(p.max_offset >= 0.0)) return "max_offset: must be >= 0 m";

@@ -58,6 +58,23 @@ struct LateralNudgeParams {
   /// m/s: the selected line is held up (LaneSelectorInput::held_up) while the speed the gap keeping
   /// allows behind the car in its corridor is this much under the line's speed profile.
   double held_up_margin = 1.0;
+
+  template <typename Archive>
+  void Serialize(Archive& a) {
+    a.Visit("enabled", enabled);
+    a.Visit("clearance", clearance);
+    a.Visit("range_ahead", range_ahead);
+    a.Visit("range_behind", range_behind);
+    a.Visit("max_offset", max_offset);
+    a.Visit("lateral_rate", lateral_rate);
+    a.Visit("lane_change_rate", lane_change_rate);
+    a.Visit("min_points", min_points);
+    a.Visit("limit_margin", limit_margin);
+    a.Visit("max_tracking_offset", max_tracking_offset);
+    a.Visit("edge_band", edge_band);
+    a.Visit("lead_half_width", lead_half_width);
+    a.Visit("held_up_margin", held_up_margin);
+  }
 };
 
 /// Empty when valid, else "FIELD: RULE".

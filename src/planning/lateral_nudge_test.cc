@@ -132,7 +132,7 @@ TEST(LateralNudgeTest, ACarRunningWideOfItsPathIsShiftedLess) {
 
 TEST(LateralNudgeTest, ValidateNamesTheField) {
   EXPECT_EQ(Validate(LateralNudgeParams{}), "");
-  EXPECT_EQ(Validate(LateralNudgeParams{.clearance = 0.0}), "clearance: must be > 0 m");
+  EXPECT_EQ(Validate(LateralNudgeParams{.clearance = 0.0}), "clearance: must be in (0, 10] m");
   EXPECT_EQ(Validate(LateralNudgeParams{.lateral_rate = -1.0}), "lateral_rate: must be > 0 m/s");
   EXPECT_EQ(Validate(LateralNudgeParams{.max_offset = -0.1}), "max_offset: must be >= 0 m");
   EXPECT_EQ(Validate(LateralNudgeParams{.min_points = 0}), "min_points: must be >= 1");

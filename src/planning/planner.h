@@ -23,6 +23,13 @@ struct PlannerParams {
   LaneSelectorParams selector;
   LateralNudgeParams nudge;
   TrajectoryPublisherParams publisher;
+
+  template <typename Archive>
+  void Serialize(Archive& a) {
+    a.Visit("selector", selector);
+    a.Visit("nudge", nudge);
+    a.Visit("publisher", publisher);
+  }
 };
 
 /// Empty when valid, else "FIELD: RULE" with the field's path (selector.pause_scans: ...).

@@ -6,7 +6,7 @@
 namespace slipstream {
 
 std::string Validate(const TrajectoryPublisherParams& p) {
-  if (p.points < 2) return "points: must be at least 2";
+  if (p.points < 2 || p.points > 5000) return "points: must be 2..5000";
   if (!(p.standstill_gap >= 0.0)) return "standstill_gap: must be >= 0 m";
   if (!(p.time_gap >= 0.0)) return "time_gap: must be >= 0 s";
   if (!(p.gap_gain > 0.0)) return "gap_gain: must be > 0";

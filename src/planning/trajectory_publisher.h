@@ -23,6 +23,15 @@ struct TrajectoryPublisherParams {
   double time_gap = 0.5;         ///< s
   double gap_gain = 0.5;         ///< 1/s
   double max_decel = 6.0;        ///< m/s², the deceleration the gap limit may ask for
+
+  template <typename Archive>
+  void Serialize(Archive& a) {
+    a.Visit("points", points);
+    a.Visit("standstill_gap", standstill_gap);
+    a.Visit("time_gap", time_gap);
+    a.Visit("gap_gain", gap_gain);
+    a.Visit("max_decel", max_decel);
+  }
 };
 
 std::string Validate(const TrajectoryPublisherParams& params);

@@ -91,7 +91,7 @@ TEST(TrajectoryPublisherTest, ALaneOffTheTrackIsAnInputError) {
     points.push_back({110.0 * std::cos(a), 110.0 * std::sin(a)});
   }
   EXPECT_THROW(MakeLanePath(track, "wide", points, SpeedProfileParams{}), InputError);
-  EXPECT_EQ(Validate(TrajectoryPublisherParams{.points = 1}), "points: must be at least 2");
+  EXPECT_EQ(Validate(TrajectoryPublisherParams{.points = 1}), "points: must be 2..5000");
 }
 
 TEST(GapSpeedLimit, IsTheLeadsSpeedAtTheDesiredGap) {

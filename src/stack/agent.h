@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "common/enum_names.h"
 #include "control/mpc.h"
 #include "control/pure_pursuit.h"
 #include "geometry/sampled_frenet.h"
@@ -19,6 +20,8 @@
 namespace slipstream {
 
 enum class ControllerKind { kMpc, kPurePursuit };
+inline constexpr EnumNames<ControllerKind, 2> kControllerNames{
+    {{ControllerKind::kMpc, "mpc"}, {ControllerKind::kPurePursuit, "pure-pursuit"}}};
 
 /// Everything the stack is configured by (the lines it drives on are built before it, from
 /// RaceLinesParams).

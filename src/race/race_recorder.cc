@@ -1,43 +1,23 @@
-#include "cli/race_recorder.h"
+#include "race/race_recorder.h"
 
 #include <fmt/format.h>
 
 #include <cmath>
-#include <cstring>
+#include <filesystem>
+#include <tuple>
 
+#include "common/base64.h"
+#include "common/input_error.h"
 #include "common/text_file.h"
+#include "control/tracking_error.h"
 #include "io/race_report.h"
 #include "planning/ego_lane.h"
 #include "planning/lane_selector.h"
 
-namespace slipstream::cli {
+namespace slipstream {
 namespace {
 
 constexpr double kSampleRate = 10.0;  // Hz: report traces and car markers
-
-// Signed distance of `p` from the polyline through the first points of `trajectory` (left of the
-// direction of travel positive) and the planned speed at its foot point.
-std::pair<double, double> TrackingError(const msgs::Trajectory& trajectory, double x, double y) {
-  const auto& pts = trajectory.points;
-  if (pts.size() < 2) return {0.0, pts.empty() ? 0.0 : pts[0].speed};
-  double best = INFINITY, error = 0.0, speed = pts[0].speed;
-  const std::size_t n = std::min<std::size_t>(pts.size() - 1, 20);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double ax = pts[i].x, ay = pts[i].y;
-    const double dx = pts[i + 1].x - ax, dy = pts[i + 1].y - ay;
-    const double len2 = dx * dx + dy * dy;
-    if (len2 <= 0.0) continue;
-    const double u = std::clamp(((x - ax) * dx + (y - ay) * dy) / len2, 0.0, 1.0);
-    const double fx = ax + u * dx, fy = ay + u * dy;
-    const double dist = std::hypot(x - fx, y - fy);
-    if (dist < best) {
-      best = dist;
-      error = (dx * (y - ay) - dy * (x - ax)) / std::sqrt(len2);
-      speed = pts[i].speed + u * (pts[i + 1].speed - pts[i].speed);
-    }
-  }
-  return {error, speed};
-}
 
 nlohmann::json XY(const std::vector<Vec2>& points, std::size_t stride) {
   nlohmann::json xs = nlohmann::json::array(), ys = nlohmann::json::array();
@@ -50,29 +30,30 @@ nlohmann::json XY(const std::vector<Vec2>& points, std::size_t stride) {
 
 double Round(double v, double unit) { return std::round(v / unit) * unit; }
 
-// RFC 4648 base64: the report's scan points travel as packed little-endian int16 triplets, a
-// third of the size of the same numbers as JSON text.
-std::string Base64(const std::vector<std::int16_t>& values) {
-  static constexpr char kAlphabet[] =
-      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::vector<std::uint8_t> bytes(2 * values.size());
-  if (!values.empty()) std::memcpy(bytes.data(), values.data(), bytes.size());
-  std::string out;
-  out.reserve(4 * ((bytes.size() + 2) / 3));
-  for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    const std::uint32_t b0 = bytes[i];
-    const std::uint32_t b1 = i + 1 < bytes.size() ? bytes[i + 1] : 0u;
-    const std::uint32_t b2 = i + 2 < bytes.size() ? bytes[i + 2] : 0u;
-    const std::uint32_t v = (b0 << 16) | (b1 << 8) | b2;
-    out += kAlphabet[(v >> 18) & 63];
-    out += kAlphabet[(v >> 12) & 63];
-    out += i + 1 < bytes.size() ? kAlphabet[(v >> 6) & 63] : '=';
-    out += i + 2 < bytes.size() ? kAlphabet[v & 63] : '=';
-  }
-  return out;
-}
-
 }  // namespace
+
+RaceLogPaths ResolveLogPaths(const std::string& out_dir, RaceLogPaths paths) {
+  if (!out_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(out_dir, ec);
+    if (ec || !std::filesystem::is_directory(out_dir)) {
+      throw InputError(fmt::format("--out {}: cannot create the directory: {}", out_dir,
+                                   ec ? ec.message() : "not a directory"));
+    }
+    const std::filesystem::path dir(out_dir);
+    if (paths.mcap.empty()) paths.mcap = (dir / "race.mcap").string();
+    if (paths.report.empty()) paths.report = (dir / "report.html").string();
+    if (paths.ego_csv.empty()) paths.ego_csv = (dir / "ego.csv").string();
+    paths.scans_csv = (dir / "scans.csv").string();
+  }
+  for (const auto& [option, path, extension] :
+       {std::tuple{"--log", paths.mcap, ".mcap"}, std::tuple{"--report", paths.report, ".html"}}) {
+    if (!path.empty() && std::filesystem::path(path).extension() != extension) {
+      throw InputError(fmt::format("{} {}: expected a {} file", option, path, extension));
+    }
+  }
+  return paths;
+}
 
 RaceRecorder::RaceRecorder(const Track& track, const Scenario& scenario, const RaceLines& lanes,
                            const RaceLogPaths& paths)
@@ -304,8 +285,9 @@ void RaceRecorder::OnPerception(const msgs::PointCloud& cloud, const Pose2& ego,
   }
   if (report) {
     scan_point_stamps_.push_back(cloud.stamp);
-    scan_points_.push_back(
-        {{"x", Round(ego.x, 0.01)}, {"y", Round(ego.y, 0.01)}, {"p", Base64(in_box)}});
+    scan_points_.push_back({{"x", Round(ego.x, 0.01)},
+                            {"y", Round(ego.y, 0.01)},
+                            {"p", Base64(in_box.data(), 2 * in_box.size())}});
   }
   if (mcap_) {
     ros2::EncodePointCloud2(cdr_, cloud.stamp, "base_link", points_);
@@ -356,7 +338,7 @@ void RaceRecorder::AddReportScan(const ScanRecord& r, const std::string& reason)
 
 void RaceRecorder::OnControl(const msgs::Odometry& odometry, const msgs::Trajectory& trajectory,
                              const msgs::ControlCommand& command, const ControlRecord& record) {
-  const auto [error, speed] = TrackingError(trajectory, odometry.x, odometry.y);
+  const auto [error, speed] = TrackingErrorOf(trajectory, {odometry.x, odometry.y});
   lateral_error_ = error;
   planned_speed_ = speed;
   command_steering_ = command.steering_angle;
@@ -457,4 +439,4 @@ void RaceRecorder::Finish(const SimulationResult& result, const nlohmann::ordere
   written_.emplace_back("report", paths_.report, page.size());
 }
 
-}  // namespace slipstream::cli
+}  // namespace slipstream

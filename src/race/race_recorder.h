@@ -14,7 +14,7 @@
 #include "stack/agent.h"
 #include "track/track.h"
 
-namespace slipstream::cli {
+namespace slipstream {
 
 /// Where `slipstream race` writes what happened; an empty path writes nothing of that kind.
 struct RaceLogPaths {
@@ -27,6 +27,11 @@ struct RaceLogPaths {
     return !mcap.empty() || !report.empty() || !ego_csv.empty() || !scans_csv.empty();
   }
 };
+
+/// The logs of `race --out DIR --log F --report F --trace F`: DIR (created) fills in the paths not
+/// given (race.mcap, report.html, ego.csv) and adds scans.csv. Throws InputError naming the option
+/// for a directory that cannot be made or a --log / --report of another extension.
+RaceLogPaths ResolveLogPaths(const std::string& out_dir, RaceLogPaths given);
 
 /// Records one race from both sides of the boundary — the world after each physics step (ground
 /// truth, sampled at the odometry rate) and the agent's perception, plans and commands — into an
@@ -87,4 +92,4 @@ class RaceRecorder : public AgentObserver {
   std::vector<std::tuple<std::string, std::string, std::uint64_t>> written_;
 };
 
-}  // namespace slipstream::cli
+}  // namespace slipstream

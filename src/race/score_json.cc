@@ -1,8 +1,8 @@
-#include "cli/score_json.h"
+#include "race/score_json.h"
 
 #include <fmt/format.h>
 
-namespace slipstream::cli {
+namespace slipstream {
 
 nlohmann::ordered_json ScoreJson(const RaceScore& s) {
   nlohmann::ordered_json j;
@@ -29,4 +29,4 @@ void PrintScoreTable(const RaceScore& s) {
   fmt::print("speed        avg {:.2f} m/s, peak {:.2f} m/s\n", s.avg_speed, s.peak_speed);
 }
 
-}  // namespace slipstream::cli
+}  // namespace slipstream

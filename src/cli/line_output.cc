@@ -1,0 +1,73 @@
+#include "cli/line_output.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "race/vehicle_limits.h"
+
+namespace slipstream::cli {
+namespace {
+
+// Lowest and highest planned speed of a line.
+std::pair<double, double> SpeedRange(const LineEvaluation& line) {
+  const auto [low, high] = std::minmax_element(line.speed.begin(), line.speed.end());
+  return {*low, *high};
+}
+
+}  // namespace
+
+void AddProfileOptions(CLI::App& app, ProfileOptions& options) {
+  app.add_option("--vehicle", options.vehicle,
+                 "vehicle YAML (see data/vehicles/dallara_av21.yaml) or builtin:dallara-av21 "
+                 "(default)");
+  app.add_flag("--ignore-banking", options.ignore_banking,
+               "speed profile on a flat road, as tools without banking compute it");
+  app.add_option("--friction-exponent", options.friction_exponent,
+                 "exponent p of the friction ellipse (|ax|/a)^p + (|ay|/a)^p <= 1 (default 2)")
+      ->check(CLI::Range(1.0, 10.0));
+  app.add_option("--spacing", options.spacing,
+                 "spacing of the evaluated (and written) points along the line, m (default 1)")
+      ->check(CLI::Range(0.05, 50.0));
+}
+
+SpeedProfileParams ProfileParams(const ProfileOptions& options, const VehicleParams& vehicle) {
+  SpeedProfileParams p = SpeedProfileParamsOf(vehicle);
+  p.use_banking = !options.ignore_banking;
+  p.friction_exponent = options.friction_exponent;
+  return p;
+}
+
+nlohmann::ordered_json LineJson(const LineEvaluation& line, double solve_time, int iterations) {
+  nlohmann::ordered_json j;
+  j["lapTime"] = line.lap_time;
+  j["length"] = line.length;
+  j["maxAbsKappa"] = line.max_abs_curvature;
+  j["solveTime"] = solve_time;
+  j["iterations"] = iterations;
+  const auto [low, peak] = SpeedRange(line);
+  j["averageSpeed"] = line.length / line.lap_time;
+  j["peakSpeed"] = peak;
+  j["minSpeed"] = low;
+  j["minEdgeDistance"] = line.min_edge_distance;
+  j["points"] = line.s.size();
+  return j;
+}
+
+void PrintLine(const std::string& title, const LineEvaluation& line, double solve_time,
+               int iterations) {
+  const auto [low, peak] = SpeedRange(line);
+  fmt::print("{}\n", title);
+  fmt::print("lap time       {:.3f} s\n", line.lap_time);
+  fmt::print("length         {:.1f} m\n", line.length);
+  fmt::print("speed          avg {:.2f}, min {:.2f}, peak {:.2f} m/s\n",
+             line.length / line.lap_time, low, peak);
+  fmt::print("max |kappa|    {:.5f} 1/m (min radius {:.1f} m)\n", line.max_abs_curvature,
+             1.0 / line.max_abs_curvature);
+  fmt::print("edge distance  {:.2f} m at the closest point\n", line.min_edge_distance);
+  if (iterations > 0) {
+    fmt::print("solve          {:.1f} ms, {} linearizations\n", solve_time * 1e3, iterations);
+  }
+}
+
+}  // namespace slipstream::cli

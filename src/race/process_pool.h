@@ -1,0 +1,44 @@
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace slipstream {
+
+/// What a child process left: its exit status (128 + the signal that killed it) and everything it
+/// printed.
+struct ProcessResult {
+  int status = -1;
+  std::string out, err;
+};
+
+/// Hooks of RunProcesses.
+struct ProcessPoolHooks {
+  /// A child has ended; false stops the pool (the children still running are killed).
+  std::function<bool(std::size_t job, const ProcessResult& result)> on_result;
+  /// Called between waits (at most every 50 ms): an MPI rank receives its peers' results here.
+  std::function<void()> poll;
+  /// Asked before each start: true stops the pool and kills the children running (Ctrl-C).
+  std::function<bool()> stop;
+  /// How many children run now, after each change.
+  std::function<void(std::size_t running)> on_running;
+};
+
+/// Runs `exe` with `args[job]` for each job in `jobs`, `parallel` at a time, both pipes of each
+/// child drained as they fill.
+void RunProcesses(const std::string& exe, const std::vector<std::vector<std::string>>& args,
+                  const std::vector<std::size_t>& jobs, int parallel,
+                  const ProcessPoolHooks& hooks);
+
+/// Runs `exe args` to its end.
+ProcessResult RunProcess(const std::string& exe, const std::vector<std::string>& args);
+
+/// This machine's host name (a claim's pid is checked on it).
+std::string HostName();
+
+/// This executable's path (/proc/self/exe), for children of the same build.
+std::string SelfExecutable();
+
+}  // namespace slipstream

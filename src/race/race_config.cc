@@ -1,0 +1,62 @@
+#include "race/race_config.h"
+
+#include <algorithm>
+
+#include "io/config_yaml.h"
+#include "race/vehicle_limits.h"
+#include "sim/lidar_config.h"
+
+namespace slipstream {
+
+std::string Validate(const RaceConfig& c) {
+  const auto names = LidarPresetNames();
+  if (std::find(names.begin(), names.end(), c.lidar) == names.end()) {
+    std::string list;
+    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+    return "lidar: must be one of " + list + ", got '" + c.lidar + "'";
+  }
+  if (!(c.latency.perception >= 0.0 && c.latency.perception <= 10.0)) {
+    return "latency.perception: must be in [0, 10] s";
+  }
+  if (std::string e = Validate(c.perception); !e.empty()) return "perception." + e;
+  if (std::string e = Validate(c.planning.lines); !e.empty()) return "planning.lines." + e;
+  if (std::string e = Validate(c.planning.planner); !e.empty()) return "planning." + e;
+  if (!(c.control.rate > 0.0 && c.control.rate <= 1000.0)) {
+    return "control.rate: must be in (0, 1000] Hz";
+  }
+  // The car's part of the MPC and pure pursuit comes from the vehicle file, checked there.
+  if (std::string e = Validate(c.control.mpc); !e.empty()) return "control.mpc." + e;
+  if (std::string e = Validate(c.control.pure_pursuit); !e.empty()) {
+    return "control.pure_pursuit." + e;
+  }
+  return {};
+}
+
+StackParams StackParamsOf(const RaceConfig& c, const VehicleParams& vehicle) {
+  StackParams p;
+  p.perception = c.perception;
+  p.planner = c.planning.planner;
+  p.planner.selector.use_optimized = c.planning.strategy == Strategy::kPaper;
+  p.controller = c.control.controller;
+  p.control_rate = c.control.rate;
+  p.mpc = c.control.mpc;
+  ApplyVehicle(vehicle, p.mpc);
+  p.pure_pursuit = c.control.pure_pursuit;
+  p.pure_pursuit.wheelbase = vehicle.Wheelbase();
+  p.pure_pursuit.max_steering = vehicle.max_steering_angle;
+  p.perception_latency = c.latency.measured ? -1.0 : c.latency.perception;
+  return p;
+}
+
+std::string DifferencesFromDefaults(const RaceConfig& config) {
+  const std::vector<ConfigKey> defaults = ListConfigKeys(RaceConfig{});
+  const std::vector<ConfigKey> keys = ListConfigKeys(config);
+  std::string out;
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    if (keys[i].path == "name" || keys[i].value == defaults[i].value) continue;
+    out += (out.empty() ? "" : ", ") + keys[i].path + "=" + keys[i].value;
+  }
+  return out;
+}
+
+}  // namespace slipstream

@@ -1,0 +1,169 @@
+#include "race/race_runner.h"
+
+#include <chrono>
+#include <memory>
+#include <optional>
+
+#include "io/config_yaml.h"
+#include "race/race_cache.h"
+#include "race/vehicle_limits.h"
+#include "sim/lidar.h"
+
+namespace slipstream {
+namespace {
+
+// The simulator's side of the boundary: messages in, one command out.
+class StackDriver : public EgoDriver {
+ public:
+  explicit StackDriver(Agent& agent) : agent_(&agent) {}
+  msgs::ControlCommand Drive(const msgs::Odometry& odometry) override {
+    return agent_->OnOdometry(odometry);
+  }
+  void OnPointCloud(const msgs::PointCloud& cloud) override { agent_->OnPointCloud(cloud); }
+
+ private:
+  Agent* agent_;
+};
+
+}  // namespace
+
+StackRun RunStack(const Track& track, const Scenario& scenario, const RaceLines& lines,
+                  const StackParams& params, LidarSimulator& lidar, const StackRunHooks& hooks) {
+  Agent agent(track, lines, params);
+  agent.set_observer(hooks.observer);
+  StackDriver driver(agent);
+  RunOptions options;
+  options.lidar = &lidar;
+  options.stop_requested = hooks.stop_requested;
+  options.observer = hooks.on_step;
+  StackRun run;
+  const auto t0 = std::chrono::steady_clock::now();
+  run.result = RunRace(track, scenario, driver, options);
+  run.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::vector<double> perception, control;
+  EgoLane last = EgoLane::kOuter;
+  for (const ScanRecord& s : agent.scans()) {
+    perception.push_back(params.perception_latency >= 0.0 ? params.perception_latency
+                                                          : s.compute_time);
+    run.lane_switches += s.selected != last ? 1 : 0;
+    run.blocked_scans += s.reason == LaneDecisionReason::kBlocked ? 1 : 0;
+    last = s.selected;
+  }
+  double iterations = 0.0;
+  for (const ControlRecord& c : agent.controls()) {
+    control.push_back(c.compute_time);
+    iterations += c.qp_iterations;
+    run.qp_not_converged += c.qp_converged ? 0 : 1;
+  }
+  run.mean_qp_iterations =
+      agent.controls().empty() ? 0.0 : iterations / static_cast<double>(agent.controls().size());
+  run.perception = Summarize(perception);
+  run.control = Summarize(control);
+  return run;
+}
+
+RaceSummary RunRaceWithFreeLap(const LoadedScenario& loaded, const RaceConfig& config,
+                               const RaceOptions& options) {
+  const VehicleParams& vehicle = loaded.scenario.vehicle;
+  const StackParams params = StackParamsOf(config, vehicle);
+  // The cache holds repeatable runs only: the free lap not with no_npcs (it is the run, with its
+  // logs) nor with a measured latency; the lines always.
+  std::optional<RaceCache> cache;
+  RaceCacheKeys keys;
+  if (!options.cache_dir.empty()) {
+    cache.emplace(options.cache_dir);
+    keys = CacheKeysOf(loaded, options.scenario, config);
+  }
+  std::optional<RaceLines> cached_lines = cache ? cache->ReadLines(keys.lines) : std::nullopt;
+  const RaceLines lines = cached_lines ? std::move(*cached_lines)
+                                       : BuildRaceLines(loaded.track, SpeedProfileParamsOf(vehicle),
+                                                        vehicle.width, config.planning.lines);
+  if (cache && !cached_lines) cache->WriteLines(keys.lines, lines);
+
+  Scenario alone = loaded.scenario;
+  alone.npcs.clear();
+  // The logs record the race (or the free lap with no_npcs); opening them first makes a bad path
+  // fail before minutes of racing.
+  const Scenario& logged = options.no_npcs ? alone : loaded.scenario;
+  std::unique_ptr<RaceRecorder> recorder;
+  if (options.logs.Any()) {
+    recorder = std::make_unique<RaceRecorder>(loaded.track, logged, lines, options.logs);
+  }
+  const auto hooks = [&](bool logged_run) {
+    StackRunHooks h;
+    h.stop_requested = options.stop_requested;
+    if (logged_run && recorder) {
+      h.observer = recorder.get();
+      h.on_step = [r = recorder.get()](const World& w) { r->OnStep(w); };
+    }
+    return h;
+  };
+  LidarSimulator lidar(loaded.track, LidarPreset(config.lidar));
+
+  const bool cache_free_lap = cache && !options.no_npcs && !config.latency.measured;
+  const std::optional<FreeLapEntry> cached =
+      cache_free_lap ? cache->ReadFreeLap(keys.free_lap) : std::nullopt;
+  StackRun free_lap;
+  if (cached) {
+    free_lap.result.score.time = cached->time;
+    free_lap.result.score.has_finished = cached->finished;
+    free_lap.result.sim_time = cached->sim_time;
+  } else {
+    free_lap = RunStack(loaded.track, alone, lines, params, lidar, hooks(options.no_npcs));
+    if (cache_free_lap && !free_lap.result.interrupted) {
+      cache->WriteFreeLap(keys.free_lap,
+                          {free_lap.result.score.time, free_lap.result.score.has_finished,
+                           free_lap.result.sim_time});
+    }
+  }
+  const StackRun race =
+      options.no_npcs || free_lap.result.interrupted
+          ? free_lap
+          : RunStack(loaded.track, loaded.scenario, lines, params, lidar, hooks(true));
+
+  RaceSummary s;
+  s.score = race.result.score;
+  s.free_lap_finished = free_lap.result.score.has_finished;
+  s.free_lap_time = free_lap.result.score.time;
+  if (cache_free_lap) s.free_lap_cached = cached.has_value();
+  s.no_npcs = options.no_npcs;
+  s.scenario = loaded.scenario.name;
+  s.config = config.name;
+  s.strategy = std::string(NameOf(kStrategyNames, config.planning.strategy));
+  s.controller = std::string(NameOf(kControllerNames, config.control.controller));
+  s.solver = config.control.controller == ControllerKind::kMpc
+                 ? std::string(NameOf(kMpcSolverNames, config.control.mpc.solver))
+                 : "none";
+  s.lidar = config.lidar;
+  s.mpc_model = std::string(NameOf(kMpcModelNames, config.control.mpc.vehicle_model));
+  s.nudge = config.planning.planner.nudge.enabled ? "on" : "off";
+  s.grip_scale = config.planning.lines.grip_scale;
+  s.differences = DifferencesFromDefaults(config);
+  s.perception_latency = race.perception;
+  s.latency_measured = config.latency.measured;
+  s.lane_switches = race.lane_switches;
+  s.blocked_scans = race.blocked_scans;
+  s.control_latency = race.control;
+  s.mean_qp_iterations = race.mean_qp_iterations;
+  s.qp_not_converged = race.qp_not_converged;
+  s.raceline_solve_time = cached_lines ? 0.0 : lines.raceline_solve_time;
+  s.sim_time = race.result.sim_time;
+  s.wall_time = race.wall + (options.no_npcs ? 0.0 : free_lap.wall);
+  s.free_lap_sim_time = options.no_npcs || cached ? 0.0 : free_lap.result.sim_time;
+  s.interrupted = race.result.interrupted;
+  if (recorder) {
+    const nlohmann::ordered_json meta = {
+        {"scenario", s.scenario},
+        {"strategy", s.strategy},
+        {"controller", s.controller},
+        {"lidar", s.lidar},
+        {"latency", config.latency.measured ? std::string("measured")
+                                            : FormatConfigValue(config.latency.perception) + " s"},
+        {"npcs", !options.no_npcs}};
+    recorder->Finish(race.result, meta, ToJson(s));
+    for (const auto& [kind, path, bytes] : recorder->written()) s.files.emplace_back(kind, path);
+  }
+  return s;
+}
+
+}  // namespace slipstream

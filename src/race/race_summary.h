@@ -1,0 +1,71 @@
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/race_judge.h"
+
+namespace slipstream {
+
+/// A compute time's distribution over a race, s.
+struct LatencyStats {
+  double mean = 0.0, p99 = 0.0, max = 0.0;
+  int samples = 0;
+};
+
+/// The mean, 99th percentile (nearest rank below) and maximum of `values`.
+LatencyStats Summarize(std::vector<double> values);
+
+/// What a race gave: the competition's score, the free lap of the same car and stack alone, what
+/// it was raced with and how its parts did. `race --json` prints it (ToJson), `sweep` reads it
+/// back from its children (RaceSummaryFromJson), `race` prints it as a table (PrintRaceSummary).
+struct RaceSummary {
+  RaceScore score;
+  bool free_lap_finished = false;
+  double free_lap_time = 0.0;           ///< s; meaningful when free_lap_finished
+  std::optional<bool> free_lap_cached;  ///< set when a cache was asked for
+  bool no_npcs = false;                 ///< the run was the free lap alone
+
+  // What it was raced with (from the scenario and the config).
+  std::string scenario;
+  std::string config;  ///< the config's name (a preset or a file)
+  std::string strategy, controller, solver, lidar, mpc_model, nudge;
+  double grip_scale = 0.0;
+  std::string differences;  ///< the keys that differ from the paper stack's defaults
+
+  // Perception: the latency to the planner (the configured one, or measured), the planner's scans.
+  LatencyStats perception_latency;
+  bool latency_measured = false;
+  int lane_switches = 0;
+  int blocked_scans = 0;
+
+  // Control: the trajectory publisher's and controller's compute per step.
+  LatencyStats control_latency;
+  double mean_qp_iterations = 0.0;
+  int qp_not_converged = 0;
+
+  double raceline_solve_time = 0.0;  ///< s of wall time (0 when the lines came from the cache)
+  double sim_time = 0.0;             ///< s simulated in the race
+  double wall_time = 0.0;            ///< s of wall time for the race and the free lap it ran
+  double free_lap_sim_time = 0.0;    ///< s simulated in the free lap, when it was run here
+  bool interrupted = false;
+  std::vector<std::pair<std::string, std::string>> files;  ///< (kind, path) written
+
+  /// race time / free lap time; 0 when the free lap did not finish.
+  double TimeOverFreeLap() const;
+};
+
+/// The `race --json` object (docs/formats.md): the score keys of `sim --json`, freeLapTime,
+/// timeOverFreeLap, what it was raced with, and the perception and control objects.
+nlohmann::ordered_json ToJson(const RaceSummary& summary);
+
+/// Reads ToJson's object back; throws InputError naming the first key missing or of the wrong
+/// type. Keys it does not know are ignored (a newer writer's).
+RaceSummary RaceSummaryFromJson(const nlohmann::json& json);
+
+/// The table `slipstream race` prints.
+void PrintRaceSummary(const RaceSummary& summary);
+
+}  // namespace slipstream

@@ -1,0 +1,48 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace slipstream {
+
+/// What `slipstream sweep` races: every (parameter set, strategy, scenario).
+struct SweepOptions {
+  int generate = 0;  ///< N generated scenarios, seeds seed .. seed + N − 1
+  std::uint64_t seed = 1;
+  std::string scenarios_dir;  ///< or every .yaml scenario in this directory
+  std::vector<std::string> strategies = {"paper"};
+  /// Parameter sets, each "PATH=VALUE,PATH=VALUE" of config keys (docs/config.md), and
+  /// preset=NAME or config=FILE for the config they change (default: the paper's stack). None:
+  /// one set, the defaults.
+  std::vector<std::string> sets;
+  int jobs = 0;           ///< races at once (0: the number of cores)
+  std::string db;         ///< the SQLite results database
+  bool no_cache = false;  ///< run every race's free lap and lines (default: DB.cache/)
+  /// Progress: races done and pending, and running here (rank 0 only).
+  std::function<void(std::size_t done, std::size_t total, std::size_t running)> on_progress;
+  std::function<bool()> stop_requested;  ///< Ctrl-C: finish no more races
+};
+
+/// What a sweep did (rank 0's view; the other ranks' summary has `coordinator` false).
+struct SweepSummary {
+  bool coordinator = true;
+  std::size_t races = 0, scenarios = 0;
+  std::size_t finished_before = 0, claimed_elsewhere = 0;
+  std::size_t run = 0, stored = 0, failed = 0;
+  std::size_t left = 0;  ///< pending races not run (interrupted)
+  double wall = 0.0;     ///< s for the races run now
+  bool interrupted = false;
+  int ranks = 1, jobs = 1;
+  bool mpi = false;
+  std::string first_failure;  ///< "SCENARIO (STRATEGY): exit N: the first stderr line"
+};
+
+/// Runs the sweep: each race a `slipstream race --config FILE --json` child process (its
+/// effective config written as a file), J at a time, into the database (a row per race, resumable
+/// and shareable: races finished or claimed by a live sweep are skipped), split across the ranks
+/// under mpirun. A bad set or strategy is an InputError before any race or database file.
+SweepSummary RunSweep(const SweepOptions& options);
+
+}  // namespace slipstream
