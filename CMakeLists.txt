@@ -66,5 +66,8 @@ if(SLIPSTREAM_BUILD_TESTS)
   add_test(NAME sweep_test COMMAND ${PROJECT_SOURCE_DIR}/tests/sweep_test.sh $<TARGET_FILE:slipstream>)
   add_test(NAME race_golden_test COMMAND ${PROJECT_SOURCE_DIR}/tests/race_golden_test.sh
                                         $<TARGET_FILE:slipstream> ${PROJECT_SOURCE_DIR})
+  add_test(NAME cli_doc_test COMMAND ${PROJECT_SOURCE_DIR}/tests/cli_doc_test.sh $<TARGET_FILE:slipstream>
+                                     ${PROJECT_SOURCE_DIR})
+  add_test(NAME layering_test COMMAND ${PROJECT_SOURCE_DIR}/tests/layering_test.sh ${PROJECT_SOURCE_DIR})
   add_test(NAME format_test COMMAND ${PROJECT_SOURCE_DIR}/tests/format_test.sh ${PROJECT_SOURCE_DIR})
 endif()

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The README's race tables: the training scenario and generated scenarios (seeds 1..N) raced by
-# the default stack (or the stack with the race options given after N), at the paper's two
-# perception latencies. Usage:
+# A race table per scenario (docs/experiments/race-study-*.md): the training scenario and
+# generated scenarios (seeds 1..N) raced by the default stack (or the stack with the race options
+# given after N), at the paper's two perception latencies. Usage:
 #   scripts/race_study.sh [PATH/TO/slipstream] [N] [race options...]
 #   e.g. scripts/race_study.sh build/slipstream 20 --mpc-model dynamic --grip-scale 0.9
 set -euo pipefail

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The README's raceline tables: our line against TUM's own minimum-curvature racelines on the six
+# The raceline tables of docs/results.md: our line against TUM's own minimum-curvature racelines on the six
 # TUM racetrack-database tracks (both through `slipstream laptime`, same car), and the lines of the
 # IMS race map. Usage: scripts/raceline_validation.sh [PATH/TO/slipstream] [TRACKS_DIR]
 set -euo pipefail

@@ -154,7 +154,7 @@ expect_error "--objective: fastest not in" raceline --out "$tmp/x.csv" --objecti
 expect_error "vehicle 'builtin:kart': unknown built-in" laptime --line centerline --vehicle builtin:kart
 expect_error "nothing.csv: cannot read" laptime --line "$tmp/nothing.csv"
 
-# The race with the full stack: deterministic, with every key the README documents.
+# The race with the full stack: deterministic, with every key docs/formats.md documents.
 if "$bin" race --json >"$tmp/race1.json" && "$bin" race --json >"$tmp/race2.json"; then ok; else bad "race --json"; fi
 for key in time rawTime contactPenalty trackLimitPenalty hasFinished contacts overtakes npcs avgSpeed peakSpeed freeLapTime timeOverFreeLap perception control; do
   if grep -q "\"$key\":" "$tmp/race1.json"; then ok; else bad "race --json lacks $key"; fi

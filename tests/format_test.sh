@@ -16,7 +16,7 @@ if clang-format --dry-run --Werror "${existing[@]}" 2>"${TMPDIR:-/tmp}/format_te
   echo "format_test: ${#existing[@]} files formatted"
   rm -f "${TMPDIR:-/tmp}/format_test.$$"
 else
-  grep -o '^[^:]*:[0-9]*' "${TMPDIR:-/tmp}/format_test.$$" | sort -u | head -20
+  grep -o '^[^ :]*:[0-9]*:[0-9]*: ' "${TMPDIR:-/tmp}/format_test.$$" | cut -d: -f1,2 | sort -u | head -20
   echo "FAIL: not formatted: run clang-format -i on the files above"
   rm -f "${TMPDIR:-/tmp}/format_test.$$"
   exit 1

@@ -49,7 +49,7 @@ Command AddScenarioCommand(CLI::App& app) {
       "Write an 'unknown NPC' scenario on the built-in IMS map: five NPCs on the training grid, on "
       "inner/center/outer lines, speeds uniform in 30-48 m/s, maybe a speed change and a lane "
       "change "
-      "each (README, 'Generated scenarios'). The same seed gives the same scenario");
+      "each (docs/simulator.md, 'Generated scenarios'). The same seed gives the same scenario");
   gen->add_option("--seed", state->seed, "seed of the scenario's random draws")->required();
   gen->add_option("--out", state->out, "output YAML file (default: standard output)");
   CLI::App* list = cmd->add_subcommand("list", "List the built-in scenarios");

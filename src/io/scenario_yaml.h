@@ -17,8 +17,9 @@ struct ScenarioLocation {
   std::string dir;  ///< a directory on disk, or a path inside data/ when embedded
 };
 
-/// Parses a scenario file (format: README "Scenario files"). Strict: unknown keys, missing required
-/// keys, wrong types and impossible values are InputErrors naming FILE:LINE and the key.
+/// Parses a scenario file (format: docs/formats.md, "Scenario files"). Strict: unknown keys,
+/// missing required keys, wrong types and impossible values are InputErrors naming FILE:LINE and
+/// the key.
 ScenarioSpec ParseScenarioYaml(std::string_view text, const std::string& file);
 std::string FormatScenarioYaml(const ScenarioSpec& spec);
 

@@ -35,7 +35,8 @@ struct EgoStartSpec {
   double speed = 0.0;
 };
 
-/// A scenario as written in its YAML file (README: "Scenario files"), before files are read.
+/// A scenario as written in its YAML file (docs/formats.md, "Scenario files"), before files are
+/// read.
 struct ScenarioSpec {
   std::string name;
   std::string map = "builtin:ims";  ///< Lanelet2 map (or builtin:ims); exclusive with `track`

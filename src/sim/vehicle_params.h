@@ -16,7 +16,7 @@ struct TireParams {
 
 /// A car's parameters. Defaults: the Dallara AV-21 (Indy Autonomous Challenge; AWSIM racing docs,
 /// see DESIGN.md §6), with the tire, friction and speed-governor choices below documented in the
-/// README. Lengths in m, masses in kg, angles in rad, SI throughout.
+/// docs/simulator.md ("Vehicle"). Lengths in m, masses in kg, angles in rad, SI throughout.
 struct VehicleParams {
   // Mass and geometry.
   double mass = 815.0;
@@ -51,7 +51,8 @@ struct VehicleParams {
   double steering_time_constant = 0.05;  ///< s
 
   // Tires and road. μ = 0.5 makes IMS's 9° turns grip-limited at ~46 m/s on the centerline (with
-  // the downforce and the banking), below the governor, so that the line matters; see the README.
+  // the downforce and the banking), below the governor, so that the line matters
+  // (docs/simulator.md).
   double friction = 0.5;
   /// Traction control / ABS: an axle's longitudinal force is kept within this fraction of the grip
   /// its lateral force leaves (friction ellipse).

@@ -1,0 +1,165 @@
+#!/usr/bin/env bash
+# Writes docs/results.md: every figure the docs quote, measured by this script, each table with
+# the command that made it, the date and the commit. Rerun it when a change moves the figures
+# (expect ~15 minutes on 2 cores with the defaults).
+# Usage: scripts/results.sh [PATH/TO/slipstream] [SEEDS] [OUT.md]
+#   SEEDS: generated scenarios 1..SEEDS for the sweep (default 20).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bin=$(realpath "${1:-build/slipstream}")
+seeds=${2:-20}
+out=${3:-docs/results.md}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+for tool in node sqlite3; do
+  command -v $tool >/dev/null || { echo "results.sh: $tool missing: run scripts/setup.sh" >&2; exit 1; }
+done
+version=$("$bin" --version)
+commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
+stamp() { echo "Measured $(date -u +%Y-%m-%d) with \`$version\` (commit $commit) on $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')."; }
+# json FILE EXPR: a value of the JSON file (EXPR in JavaScript, the object is j).
+json() { node -e "const j = JSON.parse(require('fs').readFileSync('$1', 'utf8')); console.log($2)"; }
+progress() { echo "results.sh: $*" >&2; }
+
+{
+echo "# Results"
+echo
+echo "Written by \`bash scripts/results.sh\` (do not edit by hand: rerun it). Timings are this machine's"
+echo "and vary from run to run; a benchmark's ratio is against its baseline in the same run. Races are"
+echo "deterministic: the same build, scenario and config give the same figures on any run."
+echo
+
+# --- The two reference races -----------------------------------------------------------------
+progress "reference races"
+echo "## The training race and the blind-zone case"
+echo
+echo "\`slipstream race --preset P --scenario S --perception-latency L --json\` for each row."
+stamp
+echo
+echo "| config | scenario | latency | finished | contacts | overtakes | time | off track | free lap | time / free lap |"
+echo "|---|---|---|---|---|---|---|---|---|---|"
+for preset in paper slipstream; do
+  for scenario in aichallenge2021-train blind-zone; do
+    for latency in 0.02 0.7; do
+      "$bin" race --preset $preset --scenario $scenario --perception-latency $latency --json >"$tmp/r.json"
+      json "$tmp/r.json" "\`| $preset | $scenario | $latency s | \${j.hasFinished ? 'yes' : 'no'} | \${j.contacts} | \${j.overtakes}/\${j.npcs} | \${j.time.toFixed(3)} s | \${j.trackLimitPenalty.toFixed(2)} s | \${j.freeLapTime.toFixed(3)} s | \${j.timeOverFreeLap.toFixed(4)} |\`"
+    done
+  done
+done
+echo
+
+# --- Generated scenarios: both configs, both latencies, one sweep ---------------------------------
+progress "sweep of seeds 1..$seeds (4 sets)"
+db="$tmp/sweep.sqlite"
+"$bin" sweep --generate "$seeds" --seed 1 --jobs "$(nproc)" --db "$db" \
+  --set latency.perception=0.02 --set preset=slipstream,latency.perception=0.02 \
+  --set latency.perception=0.7 --set preset=slipstream,latency.perception=0.7 >"$tmp/sweep.out" 2>/dev/null
+echo "## Generated scenarios: the paper's stack and slipstream's, in one sweep"
+echo
+echo "\`slipstream sweep --generate $seeds --seed 1 --set latency.perception=0.02 --set preset=slipstream,latency.perception=0.02 --set latency.perception=0.7 --set preset=slipstream,latency.perception=0.7 --db DB\`"
+echo "(seeds 1–$seeds of \`scenario generate\`). A race meets the bar when it finishes with no contact, no"
+echo "time off the track and within 3 % of its free lap."
+stamp
+echo
+echo "| config | latency | races | finished | without contact | contacts | with time off the track | time / free lap (mean, finished) | meet the bar | cars passed |"
+echo "|---|---|---|---|---|---|---|---|---|---|"
+sqlite3 -separator ' ' "$db" "SELECT params, COUNT(*), SUM(has_finished), SUM(contacts = 0), SUM(contacts), SUM(track_limit_penalty > 0),
+    AVG(CASE WHEN has_finished THEN time_over_free_lap END),
+    SUM(has_finished AND contacts = 0 AND track_limit_penalty = 0 AND time_over_free_lap <= 1.03), SUM(overtakes), SUM(npcs)
+  FROM races GROUP BY params ORDER BY params LIKE 'preset%', params" |
+  while read -r params n fin clean contacts off mean bar passed npcs; do
+    config=paper; case $params in preset=slipstream*) config=slipstream ;; esac
+    latency=${params##*=}
+    printf '| %s | %s s | %d | %d | %d | %d | %d | %.2f %% | %d | %d/%d |\n' "$config" "$latency" "$n" "$fin" "$clean" "$contacts" "$off" \
+      "$(awk -v m="$mean" 'BEGIN { print 100 * (m - 1) }')" "$bar" "$passed" "$npcs"
+  done
+echo
+echo "Per seed (time / free lap, contacts in brackets):"
+echo
+echo "| seed | paper 0.02 s | slipstream 0.02 s | paper 0.7 s | slipstream 0.7 s |"
+echo "|---|---|---|---|---|"
+sqlite3 -separator '|' "$db" "SELECT seed,
+    MAX(CASE WHEN params = 'latency.perception=0.02' THEN printf('%.4f (%d)', time_over_free_lap, contacts) END),
+    MAX(CASE WHEN params = 'latency.perception=0.02,preset=slipstream' THEN printf('%.4f (%d)', time_over_free_lap, contacts) END),
+    MAX(CASE WHEN params = 'latency.perception=0.7' THEN printf('%.4f (%d)', time_over_free_lap, contacts) END),
+    MAX(CASE WHEN params = 'latency.perception=0.7,preset=slipstream' THEN printf('%.4f (%d)', time_over_free_lap, contacts) END)
+  FROM races GROUP BY seed ORDER BY seed" | sed 's/^/| /; s/$/ |/; s/|/ | /g; s/  */ /g'
+echo
+echo "\`sweep report\` of the same database:"
+echo
+"$bin" sweep report --db "$db" | tail -n +3
+echo
+
+# --- Sweep throughput ------------------------------------------------------------------------------
+progress "sweep throughput"
+echo "## Sweep throughput"
+echo
+echo "\`slipstream sweep --generate 20 --jobs 2 --db DB\` into a new database (its cache empty: the first"
+echo "races run the free lap and the lines), against the same with \`--no-cache\` (every race runs its"
+echo "free lap and solves its lines); alternated, twice each. The rate is the sweep's own line."
+stamp
+echo
+echo "| run | cache | races per minute |"
+echo "|---|---|---|"
+for i in 1 2; do
+  for mode in cache no-cache; do
+    rm -rf "$tmp/tp.sqlite"*
+    flag=""; [ $mode = no-cache ] && flag=--no-cache
+    # shellcheck disable=SC2086
+    rate=$("$bin" sweep --generate 20 --jobs 2 $flag --db "$tmp/tp.sqlite" 2>/dev/null | sed -n 's/.*, \([0-9.]*\) races per minute/\1/p')
+    echo "| $i | $mode | $rate |"
+  done
+done
+echo
+
+# --- Perception accuracy ---------------------------------------------------------------------------
+progress "perception-eval"
+echo "## Lane occupancy against the simulator's truth"
+echo
+echo "\`slipstream perception-eval --lidar L --json\`: the training race with the centerline test driver"
+echo "in the outer lane, both lane methods at every scan; a lane is truly occupied when an NPC the sensor"
+echo "saw has its footprint within 1.4 m of the lane's line inside the crop box."
+stamp
+echo
+echo "| sensor | method | scans | TP | FP | FN | TN | precision | recall | accuracy | FP points on road / car |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|"
+for lidar in competition os128; do
+  "$bin" perception-eval --lidar $lidar --json >"$tmp/pe.json"
+  for method in paper frenet; do
+    json "$tmp/pe.json" "(m => \`| $lidar | $method | \${j.scans} | \${m.truePositive} | \${m.falsePositive} | \${m.falseNegative} | \${m.trueNegative} | \${m.precision.toFixed(3)} | \${m.recall.toFixed(3)} | \${m.accuracy.toFixed(3)} | \${m.falsePositivePoints.road} / \${m.falsePositivePoints.car} |\`)(j.methods.$method)"
+  done
+done
+echo
+
+# --- Benchmarks ------------------------------------------------------------------------------------
+progress "benchmarks"
+echo "## Benchmarks"
+echo
+echo "\`slipstream bench --json\`: medians of 7 repetitions after a warm-up, one core; \`ratio\` is the"
+echo "baseline's median over this one's, both in the same run."
+stamp
+echo
+"$bin" bench --json >"$tmp/bench.json"
+echo "| benchmark | median | baseline | ratio | figures |"
+echo "|---|---|---|---|---|"
+json "$tmp/bench.json" "j.benchmarks.map(b => {
+  const t = b.median >= 1e-3 ? (1e3 * b.median).toFixed(2) + ' ms' : (1e6 * b.median).toFixed(2) + ' µs';
+  const skip = new Set(['name', 'median', 'unit', 'min', 'max', 'repetitions', 'iterations', 'baseline', 'ratio']);
+  const extra = Object.entries(b).filter(([k]) => !skip.has(k)).map(([k, v]) => k + ' ' + (Math.abs(v) >= 100 ? v.toFixed(0) : v.toPrecision(3))).join(', ');
+  return '| \`' + b.name + '\` | ' + t + ' | ' + (b.baseline ? '\`' + b.baseline + '\`' : '') + ' | ' + (b.ratio ? b.ratio.toFixed(1) + '×' : '') + ' | ' + extra + ' |';
+}).join('\n')"
+echo
+
+# --- Racelines -------------------------------------------------------------------------------------
+progress "raceline validation"
+echo "## Racelines against TUM's"
+echo
+echo "\`bash scripts/raceline_validation.sh BIN\`: TUM's own minimum-curvature line and ours through"
+echo "\`slipstream laptime\` with the AV-21 on the six TUM tracks, ours given TUM's corridor; then the"
+echo "lines of the IMS race map."
+stamp
+echo
+bash scripts/raceline_validation.sh "$bin"
+} >"$tmp/results.md"
+mv "$tmp/results.md" "$out"
+progress "wrote $out"
