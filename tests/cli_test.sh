@@ -205,13 +205,7 @@ expect_error "scenario 'nope': not a built-in scenario" race --scenario nope
 if grep -q '"nudge": "on"' "$tmp/nudge.json" && grep -q ',shifted,' "$tmp/nudge/scans.csv"; then ok
 else bad "race --nudge on: shifts the path in the training race"; fi
 if "$bin" race --no-npcs --json | grep -q '"nudge": "off"'; then ok; else bad "race: nudge off by default"; fi
-# --preset slipstream (dynamic MPC, grip scale 0.9, nudge) meets the issue's bar on the training
-# scenario: finished, no contact, no time off the track, 5/5 (measured 99.944 s, free lap 99.060 s).
-"$bin" race --preset slipstream --json >"$tmp/slipstream.json"
-if grep -q '"hasFinished": 1' "$tmp/slipstream.json" && grep -q '"contacts": 0,' "$tmp/slipstream.json" &&
-   grep -q '"trackLimitPenalty": 0.0,' "$tmp/slipstream.json" && grep -q '"overtakes": 5,' "$tmp/slipstream.json" &&
-   grep -q '"mpcModel": "dynamic"' "$tmp/slipstream.json"; then ok
-else bad "race --preset slipstream: $(grep -E 'contacts|overtakes|trackLimit|"time"' "$tmp/slipstream.json" | tr -d '\n')"; fi
+# --preset slipstream's race (99.948 s, 0 contacts, 5/5) is pinned by tests/race_golden_test.sh.
 # An option given with the preset wins over it.
 if "$bin" race --preset slipstream --nudge off --no-npcs --json | grep -q '"nudge": "off"'; then ok
 else bad "race --preset slipstream --nudge off"; fi

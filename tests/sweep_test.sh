@@ -92,7 +92,7 @@ if ASAN_OPTIONS=detect_leaks=0 OMPI_MCA_mpi_warn_on_fork=0 mpirun --allow-run-as
 # 6. Bad input: one line naming the option, exit 2, no race run.
 expect_error "--set 'speed=3': unknown key 'speed' (allowed here: name, lidar, latency" sweep --generate 1 --set speed=3 --db "$tmp/x.sqlite"
 expect_error "--set 'grip_scale': 'grip_scale' is not PATH=VALUE" sweep --generate 1 --set grip_scale --db "$tmp/x.sqlite"
-expect_error "--set 'planning.lines.grip_scale=9' with --strategy paper: --set 'planning.lines.grip_scale=9': planning.lines.grip_scale: must be in (0, 1.5]" sweep --generate 1 --set planning.lines.grip_scale=9 --db "$tmp/x.sqlite"
+expect_error "--set 'planning.lines.grip_scale=9': planning.lines.grip_scale: must be in (0, 1.5]" sweep --generate 1 --set planning.lines.grip_scale=9 --db "$tmp/x.sqlite"
 expect_error "key 'lidar' given twice" sweep --generate 1 --set lidar=os128,lidar=vlp32 --db "$tmp/x.sqlite"
 expect_error "--set 'preset=fast': config 'builtin:fast': no such built-in config" sweep --generate 1 --set preset=fast --db "$tmp/x.sqlite"
 expect_error "--strategy 'fast': expected paper or lanes" sweep --generate 1 --strategy fast --db "$tmp/x.sqlite"

@@ -94,7 +94,6 @@ int Run(SweepOptions options) {
 
 Command AddSweepCommand(CLI::App& app) {
   auto options = std::make_shared<SweepOptions>();
-  auto strategies = std::make_shared<std::string>("paper");
   CLI::App* cmd = app.add_subcommand(
       "sweep",
       "Race every (scenario, strategy, parameter set) into a SQLite database, J races at a time; "
@@ -105,8 +104,9 @@ Command AddSweepCommand(CLI::App& app) {
   cmd->add_option("--seed", options->seed, "first seed of --generate (default 1)");
   cmd->add_option("--scenarios", options->scenarios_dir,
                   "race every .yaml scenario file in this directory instead");
-  cmd->add_option("--strategy", *strategies,
-                  "comma-separated strategies (paper, lanes; default paper)");
+  cmd->add_option("--strategy", options->strategies,
+                  "comma-separated strategies (paper, lanes; default paper)")
+      ->delimiter(',');
   cmd->add_option("--set", options->sets,
                   "a parameter set: comma-separated PATH=VALUE config keys (docs/config.md), "
                   "e.g. --set planning.lines.grip_scale=0.87,planning.selector.pause_scans=20, "
@@ -119,18 +119,7 @@ Command AddSweepCommand(CLI::App& app) {
                 "run every race's free lap and lines (by default races sharing a track, start, "
                 "car and config share them, kept in DB.cache/)");
   Command report = AddSweepReportCommand(*cmd);
-  return {cmd, [options, strategies, report] {
-            if (report.app->parsed()) return report.run();
-            options->strategies.clear();
-            std::string item;
-            for (std::size_t start = 0;;) {
-              const std::size_t comma = strategies->find(',', start);
-              options->strategies.push_back(strategies->substr(start, comma - start));
-              if (comma == std::string::npos) break;
-              start = comma + 1;
-            }
-            return Run(*options);
-          }};
+  return {cmd, [options, report] { return report.app->parsed() ? report.run() : Run(*options); }};
 }
 
 }  // namespace slipstream::cli

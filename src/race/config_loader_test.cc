@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "common/input_error.h"
@@ -159,12 +158,17 @@ TEST(RaceConfigTest, DocsConfigMdListsEveryKeyWithItsDefault) {
   ASSERT_TRUE(in) << "docs/config.md";
   std::stringstream text;
   text << in.rdbuf();
-  const std::regex row(R"(^\| `([a-z_.]+)` \| `([^`]*)` \|)");
+  // Rows "| `KEY` | `DEFAULT` | ...".
   std::vector<std::pair<std::string, std::string>> documented;
   std::string line;
   while (std::getline(text, line)) {
-    std::smatch m;
-    if (std::regex_search(line, m, row)) documented.emplace_back(m[1], m[2]);
+    if (!line.starts_with("| `")) continue;
+    const std::size_t key_end = line.find("` | `", 3);
+    if (key_end == std::string::npos) continue;
+    const std::size_t value_end = line.find("` |", key_end + 5);
+    if (value_end == std::string::npos) continue;
+    documented.emplace_back(line.substr(3, key_end - 3),
+                            line.substr(key_end + 5, value_end - key_end - 5));
   }
   std::vector<std::pair<std::string, std::string>> keys;
   for (const ConfigKey& k : ListConfigKeys(RaceConfig{})) keys.emplace_back(k.path, k.value);

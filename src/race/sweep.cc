@@ -162,12 +162,8 @@ std::vector<Job> Jobs(const SweepOptions& options, const std::vector<ScenarioJob
     for (const std::string& strategy : options.strategies) {
       RaceConfigBuilder builder = parsed.config;
       builder.ApplyKey("planning.strategy", strategy, "--strategy " + strategy);
-      RaceConfig config;
-      try {
-        config = builder.Finish();
-      } catch (const InputError& e) {
-        throw InputError(fmt::format("--set '{}' with --strategy {}: {}", set, strategy, e.what()));
-      }
+      // A bad value's message names the set (or the config file) that gave it.
+      const RaceConfig config = builder.Finish();
       const std::string file = (temp_dir / fmt::format("config-{}.yaml", configs++)).string();
       WriteTextFile(file, FormatRaceConfig(config));
       for (const ScenarioJob& scenario : scenarios) {
