@@ -70,7 +70,9 @@ void LapTimeSearch(benchmark::State& state) {
   LapTimeSearchResult result;
   for (auto _ : state) {
     result = SearchLapTimeBlend(*track, MinCurvatureOptions{}, profile);
-    benchmark::DoNotOptimize(result.evaluation.lap_time);
+    // Not DoNotOptimize(result.evaluation.lap_time): Google Benchmark 1.7's "+m,r" constraint on
+    // a double field wrote a pointer's bits over it here (the lap_time_s counter read 6.95e-310).
+    benchmark::DoNotOptimize(result.lap_times.data());
   }
   state.counters["solves"] = static_cast<double>(result.weights.size());
   state.counters["lap_time_s"] = result.evaluation.lap_time;

@@ -68,8 +68,8 @@ sqlite3 -separator ' ' "$db" "SELECT params, COUNT(*), SUM(has_finished), SUM(co
     SUM(has_finished AND contacts = 0 AND track_limit_penalty = 0 AND time_over_free_lap <= 1.03), SUM(overtakes), SUM(npcs)
   FROM races GROUP BY params ORDER BY params LIKE 'preset%', params" |
   while read -r params n fin clean contacts off mean bar passed npcs; do
-    config=paper; case $params in preset=slipstream*) config=slipstream ;; esac
-    latency=${params##*=}
+    config=paper; case $params in *preset=slipstream*) config=slipstream ;; esac
+    latency=$(echo "$params" | sed 's/.*latency.perception=\([0-9.]*\).*/\1/')
     printf '| %s | %s s | %d | %d | %d | %d | %d | %.2f %% | %d | %d/%d |\n' "$config" "$latency" "$n" "$fin" "$clean" "$contacts" "$off" \
       "$(awk -v m="$mean" 'BEGIN { print 100 * (m - 1) }')" "$bar" "$passed" "$npcs"
   done
@@ -78,12 +78,10 @@ echo "Per seed (time / free lap, contacts in brackets):"
 echo
 echo "| seed | paper 0.02 s | slipstream 0.02 s | paper 0.7 s | slipstream 0.7 s |"
 echo "|---|---|---|---|---|"
-sqlite3 -separator '|' "$db" "SELECT seed,
-    MAX(CASE WHEN params = 'latency.perception=0.02' THEN printf('%.4f (%d)', time_over_free_lap, contacts) END),
-    MAX(CASE WHEN params = 'latency.perception=0.02,preset=slipstream' THEN printf('%.4f (%d)', time_over_free_lap, contacts) END),
-    MAX(CASE WHEN params = 'latency.perception=0.7' THEN printf('%.4f (%d)', time_over_free_lap, contacts) END),
-    MAX(CASE WHEN params = 'latency.perception=0.7,preset=slipstream' THEN printf('%.4f (%d)', time_over_free_lap, contacts) END)
-  FROM races GROUP BY seed ORDER BY seed" | sed 's/^/| /; s/$/ |/; s/|/ | /g; s/  */ /g'
+cell() { echo "MAX(CASE WHEN params = '$1' THEN printf('%.4f (%d)', time_over_free_lap, contacts) END)"; }
+sqlite3 "$db" "SELECT '| ' || seed || ' | ' || $(cell latency.perception=0.02) || ' | ' ||
+    $(cell latency.perception=0.02,preset=slipstream) || ' | ' || $(cell latency.perception=0.7) || ' | ' ||
+    $(cell latency.perception=0.7,preset=slipstream) || ' |' FROM races GROUP BY seed ORDER BY seed"
 echo
 echo "\`sweep report\` of the same database:"
 echo
