@@ -13,6 +13,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SLIPSTREAM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(SLIPSTREAM_BUILD_TESTS "Build the unit tests" ON)
+option(SLIPSTREAM_FUZZ "Build fuzz/ with libFuzzer (clang; implies SLIPSTREAM_SANITIZE)" OFF)
 
 include(cmake/slipstream.cmake)
 
@@ -57,6 +58,7 @@ add_subdirectory(src/race)
 add_subdirectory(data)
 add_subdirectory(bench)
 add_subdirectory(src/cli)
+add_subdirectory(fuzz)
 
 if(SLIPSTREAM_BUILD_TESTS)
   add_test(NAME cli_test COMMAND ${PROJECT_SOURCE_DIR}/tests/cli_test.sh $<TARGET_FILE:slipstream>

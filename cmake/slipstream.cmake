@@ -4,6 +4,16 @@
 set(SLIPSTREAM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
     -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual -Werror)
 
+# The fuzzing build (scripts/fuzz.sh): clang's coverage instrumentation for libFuzzer in every
+# library, under the sanitizers; fuzz/ then links libFuzzer into its targets.
+if(SLIPSTREAM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SLIPSTREAM_FUZZ needs clang (CXX=clang++-14): libFuzzer is part of clang")
+  endif()
+  set(SLIPSTREAM_SANITIZE ON)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 if(SLIPSTREAM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)

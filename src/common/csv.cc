@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "common/input_error.h"
+#include "common/quoted.h"
 
 namespace slipstream {
 namespace {
@@ -89,8 +90,8 @@ CsvTable ParseNumericCsv(std::string_view text, const std::string& name,
     std::vector<double> row(cells.size());
     for (std::size_t i = 0; i < cells.size(); ++i) {
       if (!ParseDouble(cells[i], row[i])) {
-        throw InputError(fmt::format("{}:{}: column {} is not a number: '{}'", name, line_number,
-                                     i + 1, cells[i]));
+        throw InputError(fmt::format("{}:{}: column {} is not a number: {}", name, line_number,
+                                     i + 1, QuotedInput(cells[i])));
       }
     }
     if (!table.rows.empty() && row.size() != table.rows.front().size()) {

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "common/input_error.h"
+#include "common/quoted.h"
 
 namespace slipstream {
 
@@ -34,6 +35,10 @@ void YamlConfigReader::CheckKeys(const YAML::Node& map, const std::string& path,
                                  path.empty() ? "the config" : path));
   }
   for (const auto& kv : map) {
+    if (!kv.first.IsScalar()) {
+      throw InputError(fmt::format("{}: {}keys must be names, not a list or a mapping",
+                                   Where(kv.first), path.empty() ? "" : path + ": "));
+    }
     const std::string key = kv.first.Scalar();
     bool known = false;
     for (const std::string& a : allowed) known = known || a == key;
@@ -46,8 +51,8 @@ void YamlConfigReader::CheckKeys(const YAML::Node& map, const std::string& path,
     for (const std::string& p : all_paths_) {
       if (p == key || p.ends_with("." + key)) elsewhere += (elsewhere.empty() ? "" : " or ") + p;
     }
-    throw InputError(fmt::format("{}: unknown key '{}' (allowed here: {}){}", Where(kv.first), full,
-                                 list,
+    throw InputError(fmt::format("{}: unknown key {} (allowed here: {}){}", Where(kv.first),
+                                 QuotedInput(full, 60), list,
                                  elsewhere.empty() ? "" : "; did you mean " + elsewhere + "?"));
   }
 }
@@ -55,7 +60,7 @@ void YamlConfigReader::CheckKeys(const YAML::Node& map, const std::string& path,
 namespace {
 
 std::string Shown(const YAML::Node& node) {
-  return node.IsScalar() ? "'" + node.Scalar() + "'" : node.IsNull() ? "nothing" : "a collection";
+  return node.IsScalar() ? QuotedInput(node.Scalar()) : node.IsNull() ? "nothing" : "a collection";
 }
 
 }  // namespace

@@ -5,14 +5,17 @@
 #include <cmath>
 
 #include "common/input_error.h"
+#include "common/quoted.h"
 
 namespace slipstream {
 
 YAML::Node ParseYaml(std::string_view text, const std::string& file) {
   try {
     return YAML::Load(std::string(text));
-  } catch (const YAML::ParserException& e) {
-    throw InputError(fmt::format("{}:{}: not valid YAML: {}", file, e.mark.line + 1, e.msg));
+  } catch (const YAML::Exception& e) {
+    // yaml-cpp's message may quote the offending character raw (a newline, a control byte).
+    throw InputError(fmt::format("{}:{}: not valid YAML: {}", file, e.mark.line + 1,
+                                 PrintableInput(e.msg, 120)));
   }
 }
 
@@ -24,14 +27,18 @@ YamlReader::YamlReader(std::string file, const YAML::Node& node, std::string pat
                                  node_.Mark().line + 1, path_.empty() ? "the file " : path_ + " "));
   }
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) {
+      throw InputError(fmt::format("{}:{}: {}keys must be names, not a list or a mapping", file_,
+                                   kv.first.Mark().line + 1, path_.empty() ? "" : path_ + ": "));
+    }
+    const std::string key = kv.first.Scalar();
     bool known = false;
     for (const std::string_view a : allowed) known = known || a == key;
     if (!known) {
       std::string list;
       for (const std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-      throw InputError(fmt::format("{}:{}: unknown key '{}' (allowed here: {})", file_,
-                                   kv.first.Mark().line + 1, Field(key), list));
+      throw InputError(fmt::format("{}:{}: unknown key {} (allowed here: {})", file_,
+                                   kv.first.Mark().line + 1, QuotedInput(Field(key), 60), list));
     }
   }
 }
@@ -62,8 +69,8 @@ double YamlReader::Number(std::string_view key) const {
   try {
     v = value.as<double>();
   } catch (const YAML::Exception&) {
-    Fail(key, fmt::format("must be a number, got '{}'",
-                          value.IsScalar() ? value.Scalar() : "a collection"));
+    Fail(key, fmt::format("must be a number, got {}",
+                          value.IsScalar() ? QuotedInput(value.Scalar()) : "a collection"));
   }
   if (!std::isfinite(v)) Fail(key, "must be finite");
   return v;

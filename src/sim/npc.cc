@@ -12,6 +12,8 @@
 namespace slipstream {
 namespace {
 
+constexpr double kMaxNpcCoordinate = 1e7;  // m
+
 // Segment index i with s[i] <= s < s[i+1] and the fraction along it; `hint` is where to look first
 // (NPCs move less than a segment per physics step).
 std::pair<std::size_t, double> Locate(const NpcPath& path, double s, std::size_t hint = 0) {
@@ -75,6 +77,14 @@ void FinishNpcPath(NpcPath& path, const std::string& name) {
   if (path.points.size() < 2 || path.speeds.size() != path.points.size()) {
     throw InputError(
         fmt::format("{}: an NPC path needs at least 2 points with a speed each", name));
+  }
+  for (std::size_t i = 0; i < path.points.size(); ++i) {
+    // A map frame spans a few km; 1e7 m (10,000 km) keeps every distance and arc length finite.
+    const Vec2& p = path.points[i];
+    if (!(std::abs(p.x) <= kMaxNpcCoordinate && std::abs(p.y) <= kMaxNpcCoordinate)) {
+      throw InputError(fmt::format("{}: point {} ({}, {}) is not within {:g} m of the origin", name,
+                                   i + 1, p.x, p.y, kMaxNpcCoordinate));
+    }
   }
   path.s.assign(path.points.size(), 0.0);
   for (std::size_t i = 1; i < path.points.size(); ++i) {

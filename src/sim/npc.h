@@ -21,7 +21,8 @@ struct NpcPath {
 };
 
 /// Fills NpcPath::s and NpcPath::yaw. Throws InputError naming `name` if fewer than 2 points, a
-/// speed is negative or not finite, or two consecutive points coincide.
+/// point is not within 1e7 m of the origin, a speed is negative or not finite, or two consecutive
+/// points coincide.
 void FinishNpcPath(NpcPath& path, const std::string& name);
 
 /// The competition's NPC CSV: header `x,y,z,rx,ry,rz,speed`, LGSVL/Unity coordinates (y up), so

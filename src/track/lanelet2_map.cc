@@ -120,8 +120,16 @@ BoundsSource ParseLanelet2Loop(std::string_view xml, const std::string& name,
       double e = 0.0, n = 0.0, gamma = 0.0, k = 0.0;
       int node_zone = 0;
       bool node_northp = true;
-      GeographicLib::UTMUPS::Forward(*raw.lat, *raw.lon, node_zone, node_northp, e, n, gamma, k,
-                                     zone);
+      try {
+        GeographicLib::UTMUPS::Forward(*raw.lat, *raw.lon, node_zone, node_northp, e, n, gamma, k,
+                                       zone);
+      } catch (const GeographicLib::GeographicErr&) {
+        // A node too far from the origin for its UTM zone (GeographicLib allows ~9 degrees of
+        // longitude outside it): not a map of one circuit.
+        Fail(name,
+             fmt::format("node {} at ({}, {}) cannot be projected into the origin's UTM zone {}",
+                         id, *raw.lat, *raw.lon, zone));
+      }
       return {e - origin_e, n - origin_n, raw.ele};
     }
     if (!raw.local_x || !raw.local_y) {

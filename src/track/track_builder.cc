@@ -21,6 +21,28 @@ namespace {
   throw InputError(fmt::format("{}: {}", name, what));
 }
 
+// The longest circuit slipstream builds, m: the Nordschleife with the GP circuit is 25.4 km; a
+// track ten times longer is a file in other units (mm, feet x 1000) or a broken one, and would
+// need millions of knots.
+constexpr double kMaxTrackLength = 200e3;
+constexpr double kMaxKnots = 1e6;
+
+// A track of the size the builder can hold, before anything is allocated for its knots.
+void CheckSize(const std::string& name, const std::vector<Vec2>& points,
+               const TrackBuildOptions& options) {
+  double length = Distance(points.back(), points.front());
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) length += Distance(points[i], points[i + 1]);
+  if (!(length <= kMaxTrackLength)) {
+    Fail(name, fmt::format("the centerline is {:.0f} km long; a circuit is at most {:.0f} km (are "
+                           "the coordinates in metres?)",
+                           length / 1e3, kMaxTrackLength / 1e3));
+  }
+  if (!(length / options.knot_spacing <= kMaxKnots)) {
+    Fail(name, fmt::format("knot_spacing {} m gives over {:.0f} knots on {:.1f} km",
+                           options.knot_spacing, kMaxKnots, length / 1e3));
+  }
+}
+
 void CheckClosedAndSimple(const std::string& name, const std::vector<Vec2>& points,
                           const std::vector<int>& lines) {
   const auto line = [&](std::size_t i) {
@@ -184,6 +206,14 @@ void CheckBoundaries(const std::string& name, const Track& track) {
   const TrackProfile& profile = track.profile();
   for (std::size_t k = 0; k < track.NumKnots(); ++k) {
     const double s = track.KnotS(k);
+    // The smoothed centerline may leave a narrow, sharply bent track (widths are measured from it):
+    // a width <= 0 puts the car's reference line off the racing surface.
+    if (!(profile.width_left[k] > 0.0 && profile.width_right[k] > 0.0)) {
+      const Vec2 p = track.ToMap(s, 0.0);
+      Fail(name, fmt::format("at s = {:.1f} m ({:.2f}, {:.2f}) the smoothed centerline is off the "
+                             "track: left width {:.2f} m, right {:.2f} m",
+                             s, p.x, p.y, profile.width_left[k], profile.width_right[k]));
+    }
     const double kappa = track.Curvature(s);
     const double width = kappa > 0.0 ? profile.width_left[k] : profile.width_right[k];
     if (std::abs(kappa) * width >= 1.0) {
@@ -358,6 +388,7 @@ Track BuildTrack(const CenterlineSource& source, const TrackBuildOptions& option
   const std::vector<Vec2> points(source.points.begin(),
                                  source.points.begin() + static_cast<std::ptrdiff_t>(used));
   CheckClosedAndSimple(name, points, source.source_lines);
+  CheckSize(name, points, options);
 
   const double max_width =
       std::max(*std::max_element(source.width_left.begin(), source.width_left.end()),
@@ -402,6 +433,7 @@ Track BuildTrack(const BoundsSource& source, const TrackBuildOptions& options) {
     }
   }
   CheckClosedAndSimple(name, source.center, {});
+  CheckSize(name, source.center, options);
 
   auto [shape, profile] = MeasureBounds(name, source, source.center, options);
   // Second pass: the centerline of the lane corridor, so that an apron does not pull it (and every

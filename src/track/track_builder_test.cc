@@ -135,6 +135,16 @@ TEST(TrackBuilder, BadOptions) {
             "circle.csv: surface_smoothing_length must be >= 0, got nan");
 }
 
+// A file in millimetres (or a fuzzed one with a point 75 km away): a 314 km "circuit" would need
+// 314,000 knots and seconds to build; it is refused before any is made.
+TEST(TrackBuilder, RefusesATrackLongerThanAnyCircuit) {
+  EXPECT_EQ(ErrorOf(Circle(60, 50e3)),
+            "circle.csv: the centerline is 314 km long; a circuit is at most 200 km (are the "
+            "coordinates in metres?)");
+  EXPECT_EQ(ErrorOf(Circle(), {.knot_spacing = 1e-4}),
+            "circle.csv: knot_spacing 0.0001 m gives over 1000000 knots on 0.3 km");
+}
+
 // A circular annulus from 45 m to 55 m, counter-clockwise, 90 nodes a side; the inner edge at
 // height 0, outer node k at right_height(k).
 BoundsSource Annulus(std::string name, const std::function<double(int)>& right_height) {

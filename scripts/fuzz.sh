@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Fuzzes every parser of user input (fuzz/, docs/fuzzing.md): builds the targets with clang-14,
+# libFuzzer, AddressSanitizer and UndefinedBehaviorSanitizer in build-fuzz/, then runs each for
+# SECONDS from its seed corpus (fuzz/corpus/T) and regression inputs (fuzz/regressions/T), the
+# corpus it grows kept in build-fuzz/corpus/T between runs. A crash, a broken invariant, a hang
+# (> 10 s on one input) or an input that needs over 2 GB is a finding: libFuzzer writes the input
+# to build-fuzz/findings/T/ and the script exits 1 after the other targets ran. Prints one row per
+# target: executions, time, executions per second, corpus size, findings.
+# Usage: scripts/fuzz.sh [SECONDS] [TARGET...]   (default 60 s, every target)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-60}
+shift || true
+case $seconds in '' | *[!0-9]*) echo "fuzz.sh: SECONDS must be a whole number, got '$seconds'" >&2; exit 2 ;; esac
+
+missing=()
+for p in clang-14 libfuzzer-14-dev; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}"
+fi
+
+cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=Debug \
+  -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" -DSLIPSTREAM_FUZZ=ON -DSLIPSTREAM_BUILD_TESTS=OFF >/dev/null
+cmake --build build-fuzz --target fuzz_all -j2
+
+targets=("$@")
+if [ ${#targets[@]} -eq 0 ]; then
+  targets=($(ls fuzz/corpus))
+fi
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+found=0
+printf '| target | executions | seconds | executions/s | corpus | findings |\n|---|---|---|---|---|---|\n'
+for t in "${targets[@]}"; do
+  [ -d "fuzz/corpus/$t" ] || { echo "fuzz.sh: no target '$t' (fuzz/corpus/ lists them)" >&2; exit 2; }
+  work=build-fuzz/corpus/$t findings=build-fuzz/findings/$t log=build-fuzz/logs/$t.log
+  mkdir -p "$work" "$findings" build-fuzz/logs
+  dirs=("$work" "fuzz/corpus/$t")
+  [ -d "fuzz/regressions/$t" ] && dirs+=("fuzz/regressions/$t")
+  start=$SECONDS
+  status=0
+  "build-fuzz/fuzz/${t}_fuzz" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+    -max_len=8192 -print_final_stats=1 -artifact_prefix="$findings/" "${dirs[@]}" >"$log" 2>&1 || status=$?
+  elapsed=$((SECONDS - start))
+  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
+  corpus=$(ls "$work" | wc -l)
+  artifacts=$(ls "$findings" | wc -l)
+  if [ $status -ne 0 ]; then
+    found=1
+    echo "fuzz.sh: $t found a problem (exit $status); its input is in $findings/, the log in $log:" >&2
+    grep -m3 -E 'ERROR|invariant|SUMMARY' "$log" >&2 || tail -5 "$log" >&2
+  fi
+  printf '| %s | %s | %s | %s | %s | %s |\n' "$t" "${runs:-?}" "$elapsed" "${rate:-?}" "$corpus" "$artifacts"
+done
+exit $found
