@@ -62,8 +62,8 @@ struct BoundsSource {
 
 /// Builds and validates a track. Throws InputError with a one-line message that starts with the
 /// source's name for: too few points, non-finite values, widths <= 0, a centerline that is not
-/// closed, crosses itself or is longer than 200 km (or needs over 10^6 knots), normals that cross (a width beyond the local radius of curvature) and
-/// boundaries that cross each other.
+/// closed, crosses itself or is longer than 200 km (or needs over 10^6 knots), normals that cross
+/// (a width beyond the local radius of curvature) and boundaries that cross each other.
 Track BuildTrack(const CenterlineSource& source, const TrackBuildOptions& options = {});
 Track BuildTrack(const BoundsSource& source, const TrackBuildOptions& options = {});
 
