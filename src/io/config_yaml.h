@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/enum_names.h"
+#include "common/quoted.h"
 
 namespace slipstream {
 
@@ -151,7 +152,7 @@ class YamlConfigReader {
     std::string text;
     ReadScalar(node, path, text);
     const std::optional<E> v = ValueOf(names, text);
-    if (!v) Fail(node, path, "must be " + ListNames(names) + ", got '" + text + "'");
+    if (!v) Fail(node, path, "must be " + ListNames(names) + ", got " + QuotedInput(text));
     value = *v;
     Record(node, path);
   }

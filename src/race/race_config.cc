@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "common/quoted.h"
 #include "io/config_yaml.h"
 #include "race/vehicle_limits.h"
 #include "sim/lidar_config.h"
@@ -13,7 +14,7 @@ std::string Validate(const RaceConfig& c) {
   if (std::find(names.begin(), names.end(), c.lidar) == names.end()) {
     std::string list;
     for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-    return "lidar: must be one of " + list + ", got '" + c.lidar + "'";
+    return "lidar: must be one of " + list + ", got " + QuotedInput(c.lidar);
   }
   if (!(c.latency.perception >= 0.0 && c.latency.perception <= 10.0)) {
     return "latency.perception: must be in [0, 10] s";
