@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # `slipstream sweep` end to end: rows in SQLite, resume after kill -9 without losing or repeating a
-# race, two sweeps sharing one database, the report, mpirun -np 2, and bad input.
+# race, two sweeps sharing one database, the report, mpirun -np 2, races that crash, hang or print
+# garbage (error rows, --retry-errors), and bad input.
 # Usage: sweep_test.sh PATH/TO/slipstream
 set -u
 bin=$1
@@ -89,7 +90,47 @@ if ASAN_OPTIONS=detect_leaks=0 OMPI_MCA_mpi_warn_on_fork=0 mpirun --allow-run-as
   [ "$(sqlite3 "$tmp/m.sqlite" "SELECT COUNT(DISTINCT host) FROM races WHERE host LIKE '%/rank0' OR host LIKE '%/rank1'")" = 2 ] &&
   grep -q "(2 MPI ranks x --jobs 1)" "$tmp/m.out"; then ok; else bad "mpirun -np 2: $(cat "$tmp/m.out")"; fi
 
-# 6. Bad input: one line naming the option, exit 2, no race run.
+# 6. Races that fail: a child that crashes, hangs, prints garbage or exits non-zero becomes an
+# error row and the sweep goes on; a rerun skips them, --retry-errors runs only them.
+# The wrapper fails by scenario file, or runs the real race once FLAKY_FIXED is set.
+cat >"$tmp/flaky.sh" <<EOF
+#!/bin/sh
+case "\$FLAKY_FIXED:\$3" in
+  :*/s1.yaml) echo "about to crash" >&2; kill -SEGV \$\$ ;;
+  :*/s2.yaml) echo "thinking" >&2; sleep 300 ;;
+  :*/s3.yaml) echo "not a race summary" ;;
+  :*/s4.yaml) printf 'first words\nlast words\n\n' >&2; exit 3 ;;
+esac
+exec "$bin" "\$@"
+EOF
+chmod +x "$tmp/flaky.sh"
+errors() { sqlite3 "$1" "SELECT COUNT(*) FROM errors"; }
+flaky=(sweep --scenarios "$tmp/short" --jobs 2 --db "$tmp/f.sqlite" --race-exe "$tmp/flaky.sh" --race-timeout 20)
+"$bin" "${flaky[@]}" >"$tmp/f.out" 2>"$tmp/f.err"
+status=$?
+if [ $status = 1 ] && [ "$(rows "$tmp/f.sqlite")" = 2 ] && [ "$(errors "$tmp/f.sqlite")" = 4 ] &&
+  [ "$(sqlite3 "$tmp/f.sqlite" "SELECT COUNT(*) FROM claims")" = 0 ] &&
+  grep -q "6 run now: 2 stored, 4 failed" "$tmp/f.out" && grep -q "first failure: " "$tmp/f.err"; then ok
+else bad "failing races: exit $status: $(cat "$tmp/f.out" "$tmp/f.err")"; fi
+error_of() { sqlite3 "$tmp/f.sqlite" "SELECT exit_status || ' ' || signal || ' ' || timed_out || ' ' || message FROM errors WHERE scenario = '$1.yaml'"; }
+if [ "$(error_of s1)" = "139 11 0 about to crash" ]; then ok; else bad "crash row: $(error_of s1)"; fi
+# The wrapper's `sleep` is killed with it (the child's process group), so its pipes close.
+if [ "$(error_of s2)" = "137 9 1 killed after the 20 s race timeout; last stderr line: thinking" ]; then ok; else bad "hang row: $(error_of s2)"; fi
+if [[ "$(error_of s3)" == "0 0 0 unreadable output: "* ]]; then ok; else bad "garbage row: $(error_of s3)"; fi
+if [ "$(error_of s4)" = "3 0 0 last words" ]; then ok; else bad "exit row: $(error_of s4)"; fi
+"$bin" "${flaky[@]}" >"$tmp/f2.out" 2>&1
+if grep -q "0 run now" "$tmp/f2.out" && grep -q "4 races stored as errors by an earlier run were skipped" "$tmp/f2.out"; then ok
+else bad "rerun skips errors: $(cat "$tmp/f2.out")"; fi
+if "$bin" sweep report --db "$tmp/f.sqlite" >"$tmp/fr.txt" && grep -q "2 races (.*), 4 stored as errors" "$tmp/fr.txt" &&
+  grep -qF "| s1.yaml | paper | signal 11 (SIGSEGV): about to crash |" "$tmp/fr.txt" &&
+  "$bin" sweep report --db "$tmp/f.sqlite" --json | grep -q '"timedOut": true'; then ok
+else bad "report of errors: $(cat "$tmp/fr.txt")"; fi
+FLAKY_FIXED=1 "$bin" "${flaky[@]}" --retry-errors >"$tmp/f3.out" 2>&1
+if grep -q "2 already done, 0 claimed by another sweep, 4 run now: 4 stored, 0 failed" "$tmp/f3.out" &&
+  [ "$(rows "$tmp/f.sqlite")" = 6 ] && [ "$(errors "$tmp/f.sqlite")" = 0 ]; then ok
+else bad "--retry-errors: $(cat "$tmp/f3.out")"; fi
+
+# 7. Bad input: one line naming the option, exit 2, no race run.
 expect_error "--set 'speed=3': unknown key 'speed' (allowed here: name, lidar, latency" sweep --generate 1 --set speed=3 --db "$tmp/x.sqlite"
 expect_error "--set 'grip_scale': 'grip_scale' is not PATH=VALUE" sweep --generate 1 --set grip_scale --db "$tmp/x.sqlite"
 expect_error "--set 'planning.lines.grip_scale=9': planning.lines.grip_scale: must be in (0, 1.5]" sweep --generate 1 --set planning.lines.grip_scale=9 --db "$tmp/x.sqlite"
@@ -103,6 +144,8 @@ expect_error "--jobs: Value 0 not in range" sweep --generate 1 --jobs 0 --db "$t
 expect_error "--db $tmp/missing.sqlite: no such file" sweep report --db "$tmp/missing.sqlite"
 head -c 200 /dev/urandom >"$tmp/junk.sqlite"
 expect_error "$tmp/junk.sqlite: not a slipstream results database" sweep report --db "$tmp/junk.sqlite"
+expect_error "--race-timeout: must be >= 0 s (0: no limit), got -1" sweep --generate 1 --race-timeout -1 --db "$tmp/x.sqlite"
+expect_error "--race-exe $tmp/nothing: not an executable file" sweep --generate 1 --race-exe "$tmp/nothing" --db "$tmp/x.sqlite"
 if [ ! -e "$tmp/x.sqlite" ]; then ok; else bad "a rejected sweep created its database"; fi
 
 echo "sweep_test: $passed passed, $failed failed"

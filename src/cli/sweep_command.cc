@@ -79,7 +79,18 @@ int Run(SweepOptions options) {
     fmt::print("sweep: wall {:.1f} s, {:.1f} races per minute\n", s.wall,
                60.0 * static_cast<double>(s.run) / s.wall);
   }
-  if (!s.first_failure.empty()) fmt::print(stderr, "sweep: first failure: {}\n", s.first_failure);
+  if (s.failed_before > 0) {
+    fmt::print(
+        "sweep: {} races stored as errors by an earlier run were skipped (--retry-errors "
+        "runs them again)\n",
+        s.failed_before);
+  }
+  if (!s.first_failure.empty()) {
+    fmt::print(stderr,
+               "sweep: first failure: {}\nsweep: every failure is a row of the database's errors "
+               "table (`sweep report` lists them)\n",
+               s.first_failure);
+  }
   if (s.interrupted) {
     fmt::print(stderr,
                "sweep: interrupted with {} races left; run the same command again to finish "
@@ -115,6 +126,15 @@ Command AddSweepCommand(CLI::App& app) {
   cmd->add_option("--jobs", options->jobs, "races at once (default: the number of cores)")
       ->check(CLI::Range(1, 256));
   cmd->add_option("--db", options->db, "the SQLite results database (created)");
+  cmd->add_flag("--retry-errors", options->retry_errors,
+                "run again the races an earlier sweep stored as errors (crashed, timed out, "
+                "exited non-zero, printed no result); by default they are skipped");
+  cmd->add_option("--race-timeout", options->race_timeout,
+                  "s a race may run before it is killed and stored as an error (0: no limit)")
+      ->capture_default_str();
+  cmd->add_option("--race-exe", options->race_exe,
+                  "the executable that runs each race as `EXE race ... --json` (default: this "
+                  "slipstream)");
   cmd->add_flag("--no-cache", options->no_cache,
                 "run every race's free lap and lines (by default races sharing a track, start, "
                 "car and config share them, kept in DB.cache/)");

@@ -21,17 +21,34 @@ struct ReportState {
   bool report_json = false;
 };
 
+// The races that gave no result, the first 20 of them.
+void PrintErrors(const std::vector<RaceError>& errors) {
+  if (errors.empty()) return;
+  fmt::print("| failed race | set | how it ended |\n|---|---|---|\n");
+  for (std::size_t i = 0; i < errors.size() && i < 20; ++i) {
+    const RaceError& e = errors[i];
+    fmt::print("| {} | {} | {} |\n", e.scenario,
+               e.params.empty() ? e.strategy : e.strategy + " " + e.params, HowItEnded(e));
+  }
+  if (errors.size() > 20) fmt::print("and {} more (--json lists all)\n", errors.size() - 20);
+  fmt::print("\n`sweep --retry-errors` with the sweep's own options runs them again.\n\n");
+}
+
 int RunReport(const ReportState& state) {
   if (!std::filesystem::exists(state.db)) {
     throw InputError(fmt::format("--db {}: no such file", state.db));
   }
   ResultsDb db(state.db);
   const std::vector<RaceRow> rows = db.Rows();
-  if (rows.empty()) throw InputError(fmt::format("--db {}: no races stored yet", state.db));
+  const std::vector<RaceError> errors = db.Errors();
+  if (rows.empty() && errors.empty()) {
+    throw InputError(fmt::format("--db {}: no races stored yet", state.db));
+  }
   const std::vector<SetSummary> sets = SummarizeSets(rows);
   const std::vector<SetComparison> comparisons = CompareSets(rows);
   std::set<std::string> versions;
   for (const RaceRow& r : rows) versions.insert(r.version);
+  for (const RaceError& e : errors) versions.insert(e.version);
   if (state.report_json) {
     nlohmann::ordered_json j;
     j["db"] = state.db;
@@ -48,6 +65,17 @@ int RunReport(const ReportState& state) {
            {"meanContacts", s.mean_contacts},
            {"meanOvertakes", s.mean_overtakes},
            {"timeOverFreeLap", {{"p50", s.p50}, {"p90", s.p90}, {"worst", s.worst}}}});
+    }
+    j["errors"] = nlohmann::ordered_json::array();
+    for (const RaceError& e : errors) {
+      j["errors"].push_back({{"scenario", e.scenario},
+                             {"strategy", e.strategy},
+                             {"params", e.params},
+                             {"exitStatus", e.exit_status},
+                             {"signal", e.signal},
+                             {"timedOut", e.timed_out},
+                             {"message", e.message},
+                             {"version", e.version}});
     }
     j["comparisons"] = nlohmann::ordered_json::array();
     for (const SetComparison& c : comparisons) {
@@ -67,8 +95,11 @@ int RunReport(const ReportState& state) {
   auto name = [](const std::string& strategy, const std::string& params) {
     return params.empty() ? strategy : strategy + " " + params;
   };
-  fmt::print("{}: {} races ({})\n\n", state.db, rows.size(),
-             fmt::format("{}", fmt::join(versions, ", ")));
+  fmt::print("{}: {} races ({}){}\n\n", state.db, rows.size(),
+             fmt::format("{}", fmt::join(versions, ", ")),
+             errors.empty() ? "" : fmt::format(", {} stored as errors", errors.size()));
+  PrintErrors(errors);
+  if (rows.empty()) return 0;
   fmt::print(
       "| set | races | finished | with contact | contacts/race | overtakes/race | "
       "time/free p50 | p90 | worst |\n|---|---|---|---|---|---|---|---|---|\n");

@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cstring>
 
 #include "common/input_error.h"
 
@@ -21,6 +22,12 @@ CREATE TABLE IF NOT EXISTS races (
   track_limit_penalty REAL, contacts INTEGER, overtakes INTEGER, npcs INTEGER, avg_speed REAL,
   peak_speed REAL, distance REAL, free_lap_time REAL, time_over_free_lap REAL,
   wall_time REAL, host TEXT, finished_at TEXT);
+CREATE TABLE IF NOT EXISTS errors (
+  key TEXT PRIMARY KEY,
+  scenario TEXT NOT NULL, scenario_hash TEXT NOT NULL, seed INTEGER,
+  strategy TEXT NOT NULL, params TEXT NOT NULL, params_hash TEXT NOT NULL, version TEXT NOT NULL,
+  exit_status INTEGER NOT NULL, signal INTEGER NOT NULL, timed_out INTEGER NOT NULL,
+  message TEXT NOT NULL, wall_time REAL, host TEXT, failed_at TEXT);
 CREATE TABLE IF NOT EXISTS claims (
   key TEXT PRIMARY KEY, host TEXT NOT NULL, pid INTEGER NOT NULL, claimed_at REAL NOT NULL);
 )sql";
@@ -115,7 +122,7 @@ void ResultsDb::Exec(const char* sql) {
 }
 
 JobState ResultsDb::Claim(const std::string& key, const std::string& host, std::int64_t pid,
-                          double stale_after) {
+                          double stale_after, bool retry_errors) {
   // BEGIN IMMEDIATE takes the write lock first: check-then-claim is atomic across processes.
   Exec("BEGIN IMMEDIATE");
   try {
@@ -123,6 +130,10 @@ JobState ResultsDb::Claim(const std::string& key, const std::string& host, std::
     {
       Statement finished(db_, "SELECT 1 FROM races WHERE key = ?");
       if (finished.Bind(1, key).Step()) state = JobState::kFinished;
+    }
+    if (state == JobState::kFree && !retry_errors) {
+      Statement failed(db_, "SELECT 1 FROM errors WHERE key = ?");
+      if (failed.Bind(1, key).Step()) state = JobState::kFailed;
     }
     if (state == JobState::kFree) {
       Statement claim(db_, "SELECT host, pid, claimed_at FROM claims WHERE key = ?");
@@ -181,12 +192,71 @@ bool ResultsDb::Insert(const RaceRow& r) {
     const bool added = sqlite3_changes(db_) > 0;
     Statement release(db_, "DELETE FROM claims WHERE key = ?");
     release.Bind(1, r.key).Step();
+    Statement retried(db_, "DELETE FROM errors WHERE key = ?");
+    retried.Bind(1, r.key).Step();
     Exec("COMMIT");
     return added;
   } catch (...) {
     Exec("ROLLBACK");
     throw;
   }
+}
+
+std::string HowItEnded(const RaceError& e) {
+  if (e.signal > 0) {
+    const char* name = sigabbrev_np(e.signal);
+    return fmt::format("signal {} (SIG{}): {}", e.signal, name ? name : "?", e.message);
+  }
+  return fmt::format("exit {}: {}", e.exit_status, e.message);
+}
+
+void ResultsDb::InsertError(const RaceError& e) {
+  Exec("BEGIN IMMEDIATE");
+  try {
+    Statement insert(db_, "INSERT OR REPLACE INTO errors VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+    insert.Bind(1, e.key).Bind(2, e.scenario).Bind(3, e.scenario_hash);
+    if (e.seed) {
+      insert.Bind(4, *e.seed);
+    } else {
+      insert.BindNull(4);
+    }
+    insert.Bind(5, e.strategy).Bind(6, e.params).Bind(7, e.params_hash).Bind(8, e.version);
+    insert.Bind(9, std::int64_t{e.exit_status}).Bind(10, std::int64_t{e.signal});
+    insert.Bind(11, std::int64_t{e.timed_out ? 1 : 0}).Bind(12, e.message);
+    insert.Bind(13, e.wall_time).Bind(14, e.host).Bind(15, e.failed_at);
+    insert.Step();
+    Statement release(db_, "DELETE FROM claims WHERE key = ?");
+    release.Bind(1, e.key).Step();
+    Exec("COMMIT");
+  } catch (...) {
+    Exec("ROLLBACK");
+    throw;
+  }
+}
+
+std::vector<RaceError> ResultsDb::Errors() {
+  std::vector<RaceError> errors;
+  Statement select(db_, "SELECT * FROM errors ORDER BY strategy, params, scenario_hash");
+  while (select.Step()) {
+    RaceError e;
+    e.key = select.Text(0);
+    e.scenario = select.Text(1);
+    e.scenario_hash = select.Text(2);
+    if (!select.IsNull(3)) e.seed = select.Int(3);
+    e.strategy = select.Text(4);
+    e.params = select.Text(5);
+    e.params_hash = select.Text(6);
+    e.version = select.Text(7);
+    e.exit_status = static_cast<int>(select.Int(8));
+    e.signal = static_cast<int>(select.Int(9));
+    e.timed_out = select.Int(10) != 0;
+    e.message = select.Text(11);
+    e.wall_time = select.Double(12);
+    e.host = select.Text(13);
+    e.failed_at = select.Text(14);
+    errors.push_back(std::move(e));
+  }
+  return errors;
 }
 
 void ResultsDb::Release(const std::string& key) {

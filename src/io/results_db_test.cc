@@ -80,6 +80,43 @@ TEST(ResultsDb, ClaimsExcludeOtherLiveSweepsAndExpireWithTheirProcess) {
   EXPECT_EQ(b.Claim("k", "host", getppid()), JobState::kFinished);
 }
 
+TEST(ResultsDb, AnErrorRowIsSkippedUntilRetriedAndAResultReplacesIt) {
+  const std::string path = TempDb("slipstream_results_db_errors.db");
+  ResultsDb db(path);
+  ASSERT_EQ(db.Claim("k1", "host", 10), JobState::kClaimedByUs);
+  RaceError e;
+  e.key = "k1";
+  e.scenario = "scenario-a";
+  e.scenario_hash = "hash-of-scenario-a";
+  e.strategy = "paper";
+  e.version = "test";
+  e.exit_status = 139;
+  e.signal = 11;
+  e.message = "Segmentation fault";
+  db.InsertError(e);
+  // The claim went with the error row: another sweep skips the race, a retry takes it.
+  EXPECT_EQ(db.Claim("k1", "other-host", 20), JobState::kFailed);
+  EXPECT_EQ(db.Claim("k1", "other-host", 20, 6 * 3600.0, /*retry_errors=*/true),
+            JobState::kClaimedByUs);
+  // A second failure replaces the first.
+  e.exit_status = 137;
+  e.signal = 9;
+  e.timed_out = true;
+  e.message = "killed after the 600 s race timeout";
+  db.InsertError(e);
+  std::vector<RaceError> errors = db.Errors();
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].exit_status, 137);
+  EXPECT_EQ(errors[0].signal, 9);
+  EXPECT_TRUE(errors[0].timed_out);
+  EXPECT_EQ(errors[0].message, "killed after the 600 s race timeout");
+  EXPECT_FALSE(errors[0].seed.has_value());
+  // A result of the same race (a retry that worked) removes the error row.
+  EXPECT_TRUE(db.Insert(Row("k1")));
+  EXPECT_TRUE(db.Errors().empty());
+  EXPECT_EQ(db.Claim("k1", "host", 10), JobState::kFinished);
+}
+
 TEST(ResultsDb, AFileThatIsNotAResultsDatabaseIsAnInputError) {
   const std::string path = TempDb("slipstream_results_not_db.sqlite");
   std::ofstream(path) << "this is not sqlite, but it is long enough to look like a header......";

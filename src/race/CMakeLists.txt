@@ -25,3 +25,4 @@ slipstream_library(race
 
 slipstream_test(vehicle_limits_test SOURCES vehicle_limits_test.cc DEPS slipstream_race)
 slipstream_test(config_loader_test SOURCES config_loader_test.cc DEPS slipstream_race)
+slipstream_test(process_pool_test SOURCES process_pool_test.cc DEPS slipstream_race)

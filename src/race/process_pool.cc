@@ -7,6 +7,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <stdexcept>
 
@@ -15,12 +17,19 @@ extern char** environ;
 namespace slipstream {
 namespace {
 
+// Each stream of a child is kept up to this size and drained (discarded) beyond it, so that a child
+// printing without end neither blocks on a full pipe nor fills the sweep's memory.
+constexpr std::size_t kMaxKept = 16u << 20;
+
+using Clock = std::chrono::steady_clock;
+
 // A child with its stdout and stderr read through pipes.
 struct Child {
   pid_t pid = -1;
   int out = -1, err = -1;
   ProcessResult result;
   std::size_t job = 0;
+  Clock::time_point start = Clock::now();
 };
 
 Child Spawn(const std::string& exe, const std::vector<std::string>& args, std::size_t job) {
@@ -36,9 +45,16 @@ Child Spawn(const std::string& exe, const std::vector<std::string>& args, std::s
   argv.push_back(const_cast<char*>(exe.c_str()));
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
+  // Its own process group, so that a kill reaches whatever it started too (a wrapper script's
+  // race), and the pipes close.
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attributes, 0);
   Child c;
   c.job = job;
-  const int rc = posix_spawn(&c.pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&c.pid, exe.c_str(), &actions, &attributes, argv.data(), environ);
+  posix_spawnattr_destroy(&attributes);
   posix_spawn_file_actions_destroy(&actions);
   close(out[1]);
   close(err[1]);
@@ -51,8 +67,9 @@ Child Spawn(const std::string& exe, const std::vector<std::string>& args, std::s
 }  // namespace
 
 void RunProcesses(const std::string& exe, const std::vector<std::vector<std::string>>& args,
-                  const std::vector<std::size_t>& jobs, int parallel,
+                  const std::vector<std::size_t>& jobs, const ProcessPoolOptions& options,
                   const ProcessPoolHooks& hooks) {
+  const int parallel = std::max(1, options.parallel);
   std::vector<Child> running;
   std::size_t next = 0;
   bool stopping = false;
@@ -68,7 +85,7 @@ void RunProcesses(const std::string& exe, const std::vector<std::vector<std::str
     report_running();
     if (stopping) {
       for (Child& c : running) {
-        kill(c.pid, SIGTERM);
+        kill(-c.pid, SIGTERM);
         waitpid(c.pid, nullptr, 0);
         if (c.out >= 0) close(c.out);
         if (c.err >= 0) close(c.err);
@@ -94,13 +111,22 @@ void RunProcesses(const std::string& exe, const std::vector<std::vector<std::str
         }
         const ssize_t n = read(fd, buf, sizeof(buf));
         if (n > 0) {
-          (k == 0 ? c.result.out : c.result.err).append(buf, static_cast<std::size_t>(n));
+          std::string& kept = k == 0 ? c.result.out : c.result.err;
+          kept.append(buf, std::min(static_cast<std::size_t>(n),
+                                    kMaxKept - std::min(kMaxKept, kept.size())));
         } else {
           close(fd);
           fd = -1;
         }
       }
-      if (c.out < 0 && c.err < 0) done.push_back(i);
+      if (c.out < 0 && c.err < 0) {
+        done.push_back(i);
+      } else if (options.timeout > 0.0 && !c.result.timed_out &&
+                 std::chrono::duration<double>(Clock::now() - c.start).count() > options.timeout) {
+        // Its pipes close when it dies; it is collected above on a later turn.
+        kill(-c.pid, SIGKILL);
+        c.result.timed_out = true;
+      }
     }
     for (auto it = done.rbegin(); it != done.rend(); ++it) {
       Child c = std::move(running[*it]);
@@ -109,19 +135,22 @@ void RunProcesses(const std::string& exe, const std::vector<std::vector<std::str
       int status = 0;
       waitpid(c.pid, &status, 0);
       c.result.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      c.result.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+      c.result.wall = std::chrono::duration<double>(Clock::now() - c.start).count();
       if (hooks.on_result && !hooks.on_result(c.job, c.result)) stopping = true;
     }
   }
 }
 
-ProcessResult RunProcess(const std::string& exe, const std::vector<std::string>& args) {
+ProcessResult RunProcess(const std::string& exe, const std::vector<std::string>& args,
+                         double timeout) {
   ProcessResult result;
   ProcessPoolHooks hooks;
   hooks.on_result = [&](std::size_t, const ProcessResult& r) {
     result = r;
     return true;
   };
-  RunProcesses(exe, {args}, {0}, 1, hooks);
+  RunProcesses(exe, {args}, {0}, {.parallel = 1, .timeout = timeout}, hooks);
   return result;
 }
 

@@ -7,11 +7,19 @@
 
 namespace slipstream {
 
-/// What a child process left: its exit status (128 + the signal that killed it) and everything it
-/// printed.
+/// What a child process left: its exit status (128 + the signal that killed it) and what it
+/// printed (each stream's first 16 MiB; a race's JSON is a few KB).
 struct ProcessResult {
   int status = -1;
+  int signal = 0;          ///< the signal that ended it, 0 when it exited
+  bool timed_out = false;  ///< killed (SIGKILL) after the pool's timeout
+  double wall = 0.0;       ///< s from start to end
   std::string out, err;
+};
+
+struct ProcessPoolOptions {
+  int parallel = 1;      ///< children at once
+  double timeout = 0.0;  ///< s a child may run before it is killed; 0: no limit
 };
 
 /// Hooks of RunProcesses.
@@ -26,14 +34,15 @@ struct ProcessPoolHooks {
   std::function<void(std::size_t running)> on_running;
 };
 
-/// Runs `exe` with `args[job]` for each job in `jobs`, `parallel` at a time, both pipes of each
-/// child drained as they fill.
+/// Runs `exe` with `args[job]` for each job in `jobs`, `options.parallel` at a time, both pipes of
+/// each child drained as they fill; a child that outlives `options.timeout` is killed.
 void RunProcesses(const std::string& exe, const std::vector<std::vector<std::string>>& args,
-                  const std::vector<std::size_t>& jobs, int parallel,
+                  const std::vector<std::size_t>& jobs, const ProcessPoolOptions& options,
                   const ProcessPoolHooks& hooks);
 
-/// Runs `exe args` to its end.
-ProcessResult RunProcess(const std::string& exe, const std::vector<std::string>& args);
+/// Runs `exe args` to its end (or `timeout` s, 0: no limit).
+ProcessResult RunProcess(const std::string& exe, const std::vector<std::string>& args,
+                         double timeout = 0.0);
 
 /// This machine's host name (a claim's pid is checked on it).
 std::string HostName();

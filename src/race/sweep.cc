@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <map>
@@ -15,6 +17,7 @@
 #include <sstream>
 
 #include "common/input_error.h"
+#include "common/quoted.h"
 #include "common/stable_hash.h"
 #include "common/text_file.h"
 #include "io/results_db.h"
@@ -214,6 +217,45 @@ RaceRow RowOf(const Job& job, const RaceSummary& s, const std::string& runner) {
   return r;
 }
 
+// The last non-empty line of a child's stderr, shown so that it stays one line.
+std::string LastLine(const std::string& text) {
+  std::size_t end = text.find_last_not_of("\n\r \t");
+  if (end == std::string::npos) return "";
+  const std::size_t begin = text.rfind('\n', end);
+  const std::size_t from = begin == std::string::npos ? 0 : begin + 1;
+  return PrintableInput(std::string_view(text).substr(from, end + 1 - from), 300);
+}
+
+// Why a child gave no result: its status, signal or timeout and its last words.
+RaceError ErrorOf(const Job& job, const ProcessResult& r, const std::string& unreadable,
+                  const std::string& runner, double timeout) {
+  RaceError e;
+  e.key = job.key;
+  e.scenario = job.scenario->name;
+  e.scenario_hash = job.scenario->hash;
+  e.seed = job.scenario->seed;
+  e.strategy = job.strategy;
+  e.params = job.params;
+  e.params_hash = job.params_hash;
+  e.version = Version();
+  e.exit_status = r.status;
+  e.signal = r.signal;
+  e.timed_out = r.timed_out;
+  const std::string last = LastLine(r.err);
+  if (r.timed_out) {
+    e.message = fmt::format("killed after the {:g} s race timeout{}", timeout,
+                            last.empty() ? "" : "; last stderr line: " + last);
+  } else if (!unreadable.empty()) {
+    e.message = unreadable;
+  } else {
+    e.message = last.empty() ? "(nothing on stderr)" : last;
+  }
+  e.wall_time = r.wall;
+  e.host = runner;
+  e.failed_at = UtcNow();
+  return e;
+}
+
 }  // namespace
 
 SweepSummary RunSweep(const SweepOptions& options) {
@@ -224,6 +266,13 @@ SweepSummary RunSweep(const SweepOptions& options) {
     throw InputError("--generate: must be 1..100000 scenarios");
   }
   if (options.db.empty()) throw InputError("sweep: --db FILE is required");
+  if (!(options.race_timeout >= 0.0) || !std::isfinite(options.race_timeout)) {
+    throw InputError(
+        fmt::format("--race-timeout: must be >= 0 s (0: no limit), got {}", options.race_timeout));
+  }
+  if (!options.race_exe.empty() && access(options.race_exe.c_str(), X_OK) != 0) {
+    throw InputError(fmt::format("--race-exe {}: not an executable file", options.race_exe));
+  }
   const int parallel = options.jobs > 0
                            ? options.jobs
                            : std::max(1, static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN)));
@@ -233,7 +282,7 @@ SweepSummary RunSweep(const SweepOptions& options) {
   summary.ranks = mpi.size();
   summary.mpi = mpi.active();
   summary.jobs = parallel;
-  const std::string exe = SelfExecutable();
+  const std::string exe = options.race_exe.empty() ? SelfExecutable() : options.race_exe;
   // Generated scenarios and the configs go to a directory of this process's own, removed at the
   // end.
   const std::filesystem::path temp = std::filesystem::temp_directory_path() /
@@ -259,9 +308,12 @@ SweepSummary RunSweep(const SweepOptions& options) {
       db = std::make_unique<ResultsDb>(options.db);
       claimed.emplace();
       for (std::size_t i = 0; i < jobs.size(); ++i) {
-        switch (db->Claim(jobs[i].key, host, getpid())) {
+        switch (db->Claim(jobs[i].key, host, getpid(), 6 * 3600.0, options.retry_errors)) {
           case JobState::kFinished:
             ++summary.finished_before;
+            break;
+          case JobState::kFailed:
+            ++summary.failed_before;
             break;
           case JobState::kClaimedByOther:
             ++summary.claimed_elsewhere;
@@ -296,25 +348,25 @@ SweepSummary RunSweep(const SweepOptions& options) {
   const auto store = [&](std::size_t job, const ProcessResult& r, const std::string& runner) {
     ++done;
     unfinished.erase(job);
-    std::string failure;
-    if (r.status == 0) {
+    std::string unreadable;
+    if (r.status == 0 && !r.timed_out) {
       try {
         summary.stored +=
             db->Insert(RowOf(jobs[job], RaceSummaryFromJson(nlohmann::json::parse(r.out)), runner))
                 ? 1
                 : 0;
       } catch (const std::exception& e) {
-        failure = fmt::format("unreadable output: {}", e.what());
+        // A race that exited 0 but printed something else than its JSON.
+        unreadable = "unreadable output: " + PrintableInput(e.what(), 200);
       }
-    } else {
-      failure = fmt::format("exit {}: {}", r.status, r.err.substr(0, r.err.find('\n')));
     }
-    if (!failure.empty()) {
+    if (r.status != 0 || r.timed_out || !unreadable.empty()) {
       ++summary.failed;
-      db->Release(jobs[job].key);
+      const RaceError error = ErrorOf(jobs[job], r, unreadable, runner, options.race_timeout);
+      db->InsertError(error);
       if (summary.first_failure.empty()) {
-        summary.first_failure =
-            fmt::format("{} ({}): {}", jobs[job].scenario->name, jobs[job].strategy, failure);
+        summary.first_failure = fmt::format("{} ({}): {}", jobs[job].scenario->name,
+                                            jobs[job].strategy, HowItEnded(error));
       }
     }
     progress();
@@ -334,7 +386,8 @@ SweepSummary RunSweep(const SweepOptions& options) {
   hooks.poll = [&] { mpi.Receive(store); };
   hooks.stop = options.stop_requested;
   hooks.on_running = [&](std::size_t n) { running_now = n; };
-  RunProcesses(exe, args, mpi.ShareOf(*pending), parallel, hooks);
+  RunProcesses(exe, args, mpi.ShareOf(*pending),
+               {.parallel = parallel, .timeout = options.race_timeout}, hooks);
   mpi.Finish(store);
   if (!mpi.coordinator()) {
     summary.coordinator = false;

@@ -20,6 +20,13 @@ struct SweepOptions {
   int jobs = 0;           ///< races at once (0: the number of cores)
   std::string db;         ///< the SQLite results database
   bool no_cache = false;  ///< run every race's free lap and lines (default: DB.cache/)
+  /// Races stored as errors are skipped unless this is set; then only they (and races not yet
+  /// run) are run.
+  bool retry_errors = false;
+  /// s a race may take before it is killed and stored as an error; 0: no limit.
+  double race_timeout = 600.0;
+  /// The executable that runs each race (`EXE race ... --json`); empty: this one.
+  std::string race_exe;
   /// Progress: races done and pending, and running here (rank 0 only).
   std::function<void(std::size_t done, std::size_t total, std::size_t running)> on_progress;
   std::function<bool()> stop_requested;  ///< Ctrl-C: finish no more races
@@ -30,19 +37,23 @@ struct SweepSummary {
   bool coordinator = true;
   std::size_t races = 0, scenarios = 0;
   std::size_t finished_before = 0, claimed_elsewhere = 0;
-  std::size_t run = 0, stored = 0, failed = 0;
-  std::size_t left = 0;  ///< pending races not run (interrupted)
-  double wall = 0.0;     ///< s for the races run now
+  std::size_t failed_before = 0;  ///< stored as errors by an earlier sweep, skipped
+  std::size_t run = 0, stored = 0;
+  std::size_t failed = 0;  ///< run now and stored as errors
+  std::size_t left = 0;    ///< pending races not run (interrupted)
+  double wall = 0.0;       ///< s for the races run now
   bool interrupted = false;
   int ranks = 1, jobs = 1;
   bool mpi = false;
-  std::string first_failure;  ///< "SCENARIO (STRATEGY): exit N: the first stderr line"
+  std::string first_failure;  ///< "SCENARIO (STRATEGY): WHAT" of the first error stored now
 };
 
 /// Runs the sweep: each race a `slipstream race --config FILE --json` child process (its
 /// effective config written as a file), J at a time, into the database (a row per race, resumable
 /// and shareable: races finished or claimed by a live sweep are skipped), split across the ranks
-/// under mpirun. A bad set or strategy is an InputError before any race or database file.
+/// under mpirun. A race whose child crashes, exits non-zero, outlives the timeout or prints what is
+/// not a race's JSON becomes an error row and the sweep goes on. A bad set or strategy is an
+/// InputError before any race or database file.
 SweepSummary RunSweep(const SweepOptions& options);
 
 }  // namespace slipstream

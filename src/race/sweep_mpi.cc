@@ -58,10 +58,14 @@ std::vector<std::size_t> SweepMpi::ShareOf(const std::vector<std::size_t>& pendi
 void SweepMpi::Send(std::size_t job, const ProcessResult& result) {
   const nlohmann::json j = {{"job", job},
                             {"code", result.status},
+                            {"signal", result.signal},
+                            {"timedOut", result.timed_out},
+                            {"wall", result.wall},
                             {"stdout", result.out},
                             {"stderr", result.err},
                             {"runner", Runner()}};
-  const std::string text = j.dump();
+  // A child that printed garbage (not UTF-8) must not stop the rank: its bytes are replaced.
+  const std::string text = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, 0, kTagResult, MPI_COMM_WORLD);
 }
 
@@ -84,6 +88,9 @@ void SweepMpi::Receive(const OnResult& on_result) {
     const nlohmann::json j = nlohmann::json::parse(text);
     ProcessResult r;
     r.status = j.at("code").get<int>();
+    r.signal = j.at("signal").get<int>();
+    r.timed_out = j.at("timedOut").get<bool>();
+    r.wall = j.at("wall").get<double>();
     r.out = j.at("stdout").get<std::string>();
     r.err = j.at("stderr").get<std::string>();
     on_result(j.at("job").get<std::size_t>(), r, j.at("runner").get<std::string>());
