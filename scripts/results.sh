@@ -28,6 +28,11 @@ echo "Written by \`bash scripts/results.sh\` (do not edit by hand: rerun it). Ti
 echo "and vary from run to run; a benchmark's ratio is against its baseline in the same run. Races are"
 echo "deterministic: the same build, scenario and config give the same figures on any run."
 echo
+echo "Two long measurements have files of their own, written by their scripts: the fuzzers' executions"
+echo "per target, docs/fuzz-results.md (\`bash scripts/fuzz.sh --runs 1000000 --record docs/fuzz-results.md\`),"
+echo "and a 500-race sweep's memory and file descriptors, docs/soak-results.md"
+echo "(\`bash scripts/soak.sh BIN 500 --record docs/soak-results.md\`)."
+echo
 
 # --- The two reference races -----------------------------------------------------------------
 progress "reference races"
