@@ -83,6 +83,31 @@ class Statement {
   sqlite3_stmt* stmt_ = nullptr;
 };
 
+// The columns 1-8 that `races` and `errors` share (RaceRow's and RaceError's members of the same
+// names): key, scenario, scenario_hash, seed, strategy, params, params_hash, version.
+template <class Race>
+void BindIdentity(Statement& insert, const Race& r) {
+  insert.Bind(1, r.key).Bind(2, r.scenario).Bind(3, r.scenario_hash);
+  if (r.seed) {
+    insert.Bind(4, *r.seed);
+  } else {
+    insert.BindNull(4);
+  }
+  insert.Bind(5, r.strategy).Bind(6, r.params).Bind(7, r.params_hash).Bind(8, r.version);
+}
+
+template <class Race>
+void ReadIdentity(Statement& select, Race& r) {
+  r.key = select.Text(0);
+  r.scenario = select.Text(1);
+  r.scenario_hash = select.Text(2);
+  if (!select.IsNull(3)) r.seed = select.Int(3);
+  r.strategy = select.Text(4);
+  r.params = select.Text(5);
+  r.params_hash = select.Text(6);
+  r.version = select.Text(7);
+}
+
 }  // namespace
 
 ResultsDb::ResultsDb(const std::string& path) : path_(path) {
@@ -175,13 +200,7 @@ bool ResultsDb::Insert(const RaceRow& r) {
     Statement insert(db_,
                      "INSERT OR IGNORE INTO races VALUES "
                      "(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
-    insert.Bind(1, r.key).Bind(2, r.scenario).Bind(3, r.scenario_hash);
-    if (r.seed) {
-      insert.Bind(4, *r.seed);
-    } else {
-      insert.BindNull(4);
-    }
-    insert.Bind(5, r.strategy).Bind(6, r.params).Bind(7, r.params_hash).Bind(8, r.version);
+    BindIdentity(insert, r);
     insert.Bind(9, std::int64_t{r.has_finished ? 1 : 0}).Bind(10, r.time).Bind(11, r.raw_time);
     insert.Bind(12, r.contact_penalty).Bind(13, r.track_limit_penalty);
     insert.Bind(14, std::int64_t{r.contacts}).Bind(15, std::int64_t{r.overtakes});
@@ -214,13 +233,7 @@ void ResultsDb::InsertError(const RaceError& e) {
   Exec("BEGIN IMMEDIATE");
   try {
     Statement insert(db_, "INSERT OR REPLACE INTO errors VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
-    insert.Bind(1, e.key).Bind(2, e.scenario).Bind(3, e.scenario_hash);
-    if (e.seed) {
-      insert.Bind(4, *e.seed);
-    } else {
-      insert.BindNull(4);
-    }
-    insert.Bind(5, e.strategy).Bind(6, e.params).Bind(7, e.params_hash).Bind(8, e.version);
+    BindIdentity(insert, e);
     insert.Bind(9, std::int64_t{e.exit_status}).Bind(10, std::int64_t{e.signal});
     insert.Bind(11, std::int64_t{e.timed_out ? 1 : 0}).Bind(12, e.message);
     insert.Bind(13, e.wall_time).Bind(14, e.host).Bind(15, e.failed_at);
@@ -239,14 +252,7 @@ std::vector<RaceError> ResultsDb::Errors() {
   Statement select(db_, "SELECT * FROM errors ORDER BY strategy, params, scenario_hash");
   while (select.Step()) {
     RaceError e;
-    e.key = select.Text(0);
-    e.scenario = select.Text(1);
-    e.scenario_hash = select.Text(2);
-    if (!select.IsNull(3)) e.seed = select.Int(3);
-    e.strategy = select.Text(4);
-    e.params = select.Text(5);
-    e.params_hash = select.Text(6);
-    e.version = select.Text(7);
+    ReadIdentity(select, e);
     e.exit_status = static_cast<int>(select.Int(8));
     e.signal = static_cast<int>(select.Int(9));
     e.timed_out = select.Int(10) != 0;
@@ -285,14 +291,7 @@ std::vector<RaceRow> ResultsDb::Rows() {
   Statement select(db_, "SELECT * FROM races ORDER BY strategy, params, scenario_hash");
   while (select.Step()) {
     RaceRow r;
-    r.key = select.Text(0);
-    r.scenario = select.Text(1);
-    r.scenario_hash = select.Text(2);
-    if (!select.IsNull(3)) r.seed = select.Int(3);
-    r.strategy = select.Text(4);
-    r.params = select.Text(5);
-    r.params_hash = select.Text(6);
-    r.version = select.Text(7);
+    ReadIdentity(select, r);
     r.has_finished = select.Int(8) != 0;
     r.time = select.Double(9);
     r.raw_time = select.Double(10);

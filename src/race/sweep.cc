@@ -188,8 +188,10 @@ std::vector<Job> Jobs(const SweepOptions& options, const std::vector<ScenarioJob
   return jobs;
 }
 
-RaceRow RowOf(const Job& job, const RaceSummary& s, const std::string& runner) {
-  RaceRow r;
+// A RaceRow or RaceError with what identifies the job's race filled in.
+template <class Race>
+Race IdentifiedAs(const Job& job) {
+  Race r;
   r.key = job.key;
   r.scenario = job.scenario->name;
   r.scenario_hash = job.scenario->hash;
@@ -198,6 +200,11 @@ RaceRow RowOf(const Job& job, const RaceSummary& s, const std::string& runner) {
   r.params = job.params;
   r.params_hash = job.params_hash;
   r.version = Version();
+  return r;
+}
+
+RaceRow RowOf(const Job& job, const RaceSummary& s, const std::string& runner) {
+  RaceRow r = IdentifiedAs<RaceRow>(job);
   r.has_finished = s.score.has_finished;
   r.time = s.score.time;
   r.raw_time = s.score.raw_time;
@@ -229,15 +236,7 @@ std::string LastLine(const std::string& text) {
 // Why a child gave no result: its status, signal or timeout and its last words.
 RaceError ErrorOf(const Job& job, const ProcessResult& r, const std::string& unreadable,
                   const std::string& runner, double timeout) {
-  RaceError e;
-  e.key = job.key;
-  e.scenario = job.scenario->name;
-  e.scenario_hash = job.scenario->hash;
-  e.seed = job.scenario->seed;
-  e.strategy = job.strategy;
-  e.params = job.params;
-  e.params_hash = job.params_hash;
-  e.version = Version();
+  RaceError e = IdentifiedAs<RaceError>(job);
   e.exit_status = r.status;
   e.signal = r.signal;
   e.timed_out = r.timed_out;
