@@ -1,5 +1,4 @@
 // TUM's reference track CSV (track/tum_csv.h), parsed and built into a Track.
-#include <cmath>
 #include <string>
 
 #include "fuzz_invariants.h"
@@ -13,10 +12,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::ParseOrReject([&] {
     const CenterlineSource source =
         ParseTumTrack(fuzz::AsText(data, size), std::string(fuzz::kInputName));
-    for (const Vec2& p : source.points) {
-      fuzz::Require(std::isfinite(p.x) && std::isfinite(p.y),
-                    "ParseTumTrack gave a non-finite point");
-    }
+    // ParseTumTrack reads numbers (NaN and inf too); BuildTrack is what refuses them.
     // Coarse knots (about 100 a track, a documented option) keep an input to milliseconds under
     // the sanitizers; every check BuildTrack makes still runs.
     fuzz::RequireGoodTrack(BuildTrack(source, fuzz::CoarseBuild(source.points)));

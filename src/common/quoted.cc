@@ -23,6 +23,14 @@ std::string PrintableInput(std::string_view text, std::size_t max_chars) {
   return out;
 }
 
+bool HasNoControlCharacter(std::string_view text) {
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte == 0x7f) return false;
+  }
+  return true;
+}
+
 std::string QuotedInput(std::string_view text, std::size_t max_chars) {
   // Appended, not "'" + ... + "'": GCC 12 warns (-Wrestrict, a false positive) on that form.
   std::string quoted(1, '\'');

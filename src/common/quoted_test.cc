@@ -27,5 +27,13 @@ TEST(QuotedInput, CutsLongTextSoTheMessageStaysShort) {
   EXPECT_EQ(QuotedInput("12345", 5), "'12345'");  // exactly max_chars: nothing cut
 }
 
+TEST(QuotedInput, ControlCharactersAreFoundUtf8IsNot) {
+  EXPECT_TRUE(HasNoControlCharacter("npc1.csv"));
+  EXPECT_TRUE(HasNoControlCharacter("caf\xc3\xa9.csv"));
+  EXPECT_FALSE(HasNoControlCharacter("npc1.csv\r"));
+  EXPECT_FALSE(HasNoControlCharacter("a\tb"));
+  EXPECT_FALSE(HasNoControlCharacter("\x7f"));
+}
+
 }  // namespace
 }  // namespace slipstream

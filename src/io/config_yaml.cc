@@ -99,6 +99,9 @@ void YamlConfigReader::ReadScalar(const YAML::Node& node, const std::string& pat
 void YamlConfigReader::ReadScalar(const YAML::Node& node, const std::string& path,
                                   std::string& value) const {
   if (!node.IsScalar()) Fail(node, path, "must be a string, got " + Shown(node));
+  if (!HasNoControlCharacter(node.Scalar())) {
+    Fail(node, path, std::string(kControlCharacterRule) + ", got " + Shown(node));
+  }
   value = node.Scalar();
 }
 

@@ -80,6 +80,14 @@ TEST(ScenarioYaml, UnknownKeys) {
             std::string::npos);
 }
 
+// A flow mapping in a file with CRLF line ends keeps the \r in the value (the scenario fuzz target
+// found it: fuzz/regressions/scenario_yaml/).
+TEST(ScenarioYaml, AControlCharacterInAPathIsRefused) {
+  EXPECT_EQ(ParseError("name: x\r\nego: {x: 0, y: 0}\r\nnpcs:\r\n  - {name: a, csv: a.csv\r}\r\n"),
+            "s.yaml:4: npcs[0].csv: must not contain control characters (a carriage return from a "
+            "Windows line ending?), got 'a.csv\\x0d'");
+}
+
 TEST(ScenarioYaml, ImpossibleValues) {
   EXPECT_EQ(ParseError("name: x\nego: {x: 0, y: 0}\ntime_limit: -5\n"),
             "s.yaml:3: time_limit: must be > 0, got -5");

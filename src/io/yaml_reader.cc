@@ -84,6 +84,10 @@ std::string YamlReader::String(std::string_view key) const {
   if (!Has(key)) Fail(key, "is required");
   const YAML::Node value = node_[std::string(key)];
   if (!value.IsScalar()) Fail(key, "must be a string");
+  // A CRLF file's flow mapping keeps the \r in `{csv: npc1.csv\r}`: a path no file has.
+  if (!HasNoControlCharacter(value.Scalar())) {
+    Fail(key, fmt::format("{}, got {}", kControlCharacterRule, QuotedInput(value.Scalar())));
+  }
   return value.Scalar();
 }
 
