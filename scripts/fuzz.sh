@@ -39,6 +39,8 @@ if [ ${#missing[@]} -gt 0 ]; then
   apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}"
 fi
 
+# The commit the targets are built from, taken now: the run can outlast later commits.
+built_from="$(git rev-parse --short HEAD)$(git diff --quiet HEAD -- src fuzz || echo ' (with uncommitted changes)')"
 cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=Debug \
   -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" -DSLIPSTREAM_FUZZ=ON -DSLIPSTREAM_BUILD_TESTS=OFF >/dev/null
 cmake --build build-fuzz --target fuzz_all -j2
@@ -78,7 +80,7 @@ if [ -n "$record" ]; then
     echo "# Fuzzing: executions per target"
     echo
     echo "Written by \`$command_line\` (docs/fuzzing.md). Measured $(date -u +%Y-%m-%d) at commit"
-    echo "$(git rev-parse --short HEAD)$(git diff --quiet HEAD -- src fuzz || echo ' (with uncommitted changes)'),"
+    echo "$built_from,"
     echo "clang $(clang++-14 -dumpversion), libFuzzer + ASan + UBSan, -O1, one core each, on $(nproc) cores, $(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)."
     echo "Each target started from its seed corpus and the corpus earlier runs grew; 'corpus' is its size after."
     echo
