@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Writes docs/results.md: every figure the docs quote, measured by this script, each table with
 # the command that made it, the date and the commit. Rerun it when a change moves the figures
-# (expect ~15 minutes on 2 cores with the defaults).
+# (expect ~30 minutes on 2 cores with the defaults).
 # Usage: scripts/results.sh [PATH/TO/slipstream] [SEEDS] [OUT.md]
 #   SEEDS: generated scenarios 1..SEEDS for the sweep (default 20).
 set -euo pipefail
@@ -91,6 +91,49 @@ echo
 echo "\`sweep report\` of the same database:"
 echo
 "$bin" sweep report --db "$db" | tail -n +3
+echo
+
+# --- Faults ----------------------------------------------------------------------------------------
+# One set per fault, and one that changes nothing (faults.seed=1 is the default) as the reference.
+faults=(faults.seed=1 faults.lidar_dropout=0.5 faults.scan_loss=0.3 faults.latency_spike=0.05
+  faults.latency_spike=0.2 faults.odometry_noise=0.3 faults.odometry_jump=5 faults.odometry_loss=2
+  faults.qp_iteration_cap=3 faults.controller_nan=0.05)
+progress "fault sweep of seeds 1..$seeds (${#faults[@]} sets)"
+fdb="$tmp/faults.sqlite"
+fault_sets=()
+for f in "${faults[@]}"; do fault_sets+=(--set "$f"); done
+"$bin" sweep --generate "$seeds" --seed 1 --jobs "$(nproc)" --db "$fdb" "${fault_sets[@]}" >"$tmp/faults.out" 2>/dev/null
+echo "## Faults: what each costs"
+echo
+echo "\`slipstream sweep --generate $seeds --seed 1 $(printf -- '--set %s ' "${faults[@]}")--db DB\`"
+echo "(the paper's stack; docs/faults.md). Each fault is injected into the race only: the free lap it is"
+echo "measured against runs without. 'extra time' is the mean over the seeds of the race's time with the"
+echo "fault minus the same seed's without (faults.seed=1 changes nothing: it is the reference)."
+stamp
+echo
+echo "| fault | races | finished | contacts | races with time off the track | time / free lap (mean, finished) | extra time (mean) | worst seed |"
+echo "|---|---|---|---|---|---|---|---|"
+sqlite3 -separator ' ' "$fdb" "SELECT f.params, COUNT(*), SUM(f.has_finished), SUM(f.contacts), SUM(f.track_limit_penalty > 0),
+    AVG(CASE WHEN f.has_finished THEN f.time_over_free_lap END), AVG(f.time - n.time), MAX(f.time - n.time)
+  FROM races f JOIN races n ON n.seed = f.seed AND n.params = 'faults.seed=1'
+  GROUP BY f.params ORDER BY f.params = 'faults.seed=1' DESC, f.params" |
+  while read -r params n fin contacts off ratio extra worst; do
+    name=${params#faults.}; [ "$params" = faults.seed=1 ] && name="none"
+    printf '| %s | %d | %d | %d | %d | %.2f %% | %+.2f s | %+.2f s |\n' "$name" "$n" "$fin" "$contacts" "$off" \
+      "$(awk -v m="$ratio" 'BEGIN { print 100 * (m - 1) }')" "$extra" "$worst"
+  done
+echo
+echo "What was injected and what the stack did, on the training race (\`slipstream race --fault KIND=VALUE --json\`, its \`faults\` object):"
+echo
+echo "| fault | time | contacts | injected | handled |"
+echo "|---|---|---|---|---|"
+for f in "${faults[@]:1}"; do
+  "$bin" race --set "$f" --json >"$tmp/fault.json"
+  json "$tmp/fault.json" "(({injected: i, handled: h}) => {
+    const list = o => Object.entries(o).filter(([, v]) => v > 0).map(([k, v]) => k + ' ' + v).join(', ') || '–';
+    return '| ${f#faults.} | ' + j.time.toFixed(3) + ' s | ' + j.contacts + ' | ' + list(i) + ' | ' + list(h) + ' |';
+  })(j.faults)"
+done
 echo
 
 # --- Sweep throughput ------------------------------------------------------------------------------

@@ -32,6 +32,7 @@ struct RaceState {
   std::string config;  // --config FILE or --preset NAME (builtin:NAME)
   std::string preset;
   std::vector<std::string> sets;
+  std::vector<std::string> faults;                // --fault KIND=VALUE
   std::map<std::string, std::string> shorthands;  // option → value given
   RaceOptions options;
   std::string out_dir;
@@ -48,6 +49,11 @@ RaceConfig BuildConfig(const RaceState& state, const CLI::App& cmd) {
     const std::string& given = state.shorthands.at(std::string(s.option));
     builder.ApplyKey(std::string(s.path), s.to_yaml ? s.to_yaml(given) : given,
                      fmt::format("{} {}", s.option, given));
+  }
+  for (const std::string& fault : state.faults) {
+    const std::string assignment = FaultAssignment(fault);
+    const std::size_t eq = assignment.find('=');
+    builder.ApplyKey(assignment.substr(0, eq), assignment.substr(eq + 1), "--fault " + fault);
   }
   for (const std::string& set : state.sets) builder.ApplyAssignment(set, "--set");
   return builder.Finish();
@@ -120,6 +126,14 @@ Command AddRaceCommand(CLI::App& app) {
                     fmt::format("{} (= --set {}=...)", s.help, s.path))
         ->type_name(std::string(s.value));
   }
+  std::string kinds;
+  for (const std::string_view k : FaultKinds())
+    kinds += (kinds.empty() ? "" : ", ") + std::string(k);
+  cmd->add_option("--fault", state->faults,
+                  "KIND=VALUE: inject a fault into the race (= --set faults.KIND=VALUE with _ for "
+                  "-; repeatable; seeded; the free lap runs without): " +
+                      kinds + " (docs/faults.md)")
+      ->type_name("KIND=VALUE");
   cmd->add_flag("--no-npcs", state->options.no_npcs, "the free lap alone");
   cmd->add_option("--cache", state->options.cache_dir,
                   "directory (created) of free laps and planner lines shared by races with the "

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 
 #include "common/input_error.h"
@@ -64,8 +65,32 @@ constexpr std::array kShorthands = {
                     "chunk compression of the MCAP log"},
 };
 
+// Each is faults.<the kind with underscores> (race/faults.h).
+constexpr std::array<std::string_view, 8> kFaultKinds = {
+    "lidar-dropout", "scan-loss",     "latency-spike",    "odometry-noise",
+    "odometry-jump", "odometry-loss", "qp-iteration-cap", "controller-nan"};
+
 }  // namespace
 
 std::span<const ConfigShorthand> ConfigShorthands() { return kShorthands; }
+
+std::span<const std::string_view> FaultKinds() { return kFaultKinds; }
+
+std::string FaultAssignment(const std::string& given) {
+  const std::size_t eq = given.find('=');
+  const std::string kind = given.substr(0, eq);
+  if (std::find(kFaultKinds.begin(), kFaultKinds.end(), kind) == kFaultKinds.end()) {
+    std::string list;
+    for (const std::string_view k : kFaultKinds)
+      list += (list.empty() ? "" : ", ") + std::string(k);
+    throw InputError(fmt::format("--fault '{}': the kind must be one of {}", given, list));
+  }
+  if (eq == std::string::npos || eq + 1 == given.size()) {
+    throw InputError(fmt::format("--fault '{}': expected KIND=VALUE ({}=0.1)", given, kind));
+  }
+  std::string key = kind;
+  std::replace(key.begin(), key.end(), '-', '_');
+  return "faults." + key + given.substr(eq);
+}
 
 }  // namespace slipstream

@@ -21,4 +21,11 @@ struct ConfigShorthand {
 
 std::span<const ConfigShorthand> ConfigShorthands();
 
+/// `race --fault KIND=VALUE`'s kinds (lidar-dropout, scan-loss, ...), in the order of the help.
+std::span<const std::string_view> FaultKinds();
+
+/// "faults.scan_loss=0.1" for "scan-loss=0.1" (the config key of `race --fault`); throws
+/// InputError naming the kinds for a kind that is not one, or a missing value.
+std::string FaultAssignment(const std::string& given);
+
 }  // namespace slipstream

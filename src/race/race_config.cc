@@ -30,6 +30,8 @@ std::string Validate(const RaceConfig& c) {
   if (std::string e = Validate(c.control.pure_pursuit); !e.empty()) {
     return "control.pure_pursuit." + e;
   }
+  if (std::string e = Validate(c.degraded); !e.empty()) return "degraded." + e;
+  if (std::string e = Validate(c.faults); !e.empty()) return "faults." + e;
   return {};
 }
 
@@ -46,6 +48,10 @@ StackParams StackParamsOf(const RaceConfig& c, const VehicleParams& vehicle) {
   p.pure_pursuit.wheelbase = vehicle.Wheelbase();
   p.pure_pursuit.max_steering = vehicle.max_steering_angle;
   p.perception_latency = c.latency.measured ? -1.0 : c.latency.perception;
+  p.degraded = c.degraded;
+  if (c.faults.qp_iteration_cap > 0) {
+    p.mpc.qp.max_iterations = std::min(p.mpc.qp.max_iterations, c.faults.qp_iteration_cap);
+  }
   return p;
 }
 

@@ -7,6 +7,7 @@
 #include "perception/pipeline.h"
 #include "planning/planner.h"
 #include "planning/race_lines.h"
+#include "race/faults.h"
 #include "sim/vehicle_params.h"
 #include "stack/agent.h"
 
@@ -82,6 +83,8 @@ struct RaceConfig {
   PerceptionParams perception;
   PlanningConfig planning;
   ControlConfig control;
+  DegradedModeParams degraded;  ///< what the stack does when an input fails
+  FaultConfig faults;           ///< what is injected (all off by default)
   LoggingConfig logging;
 
   template <typename Archive>
@@ -92,6 +95,8 @@ struct RaceConfig {
     a.Visit("perception", perception);
     a.Visit("planning", planning);
     a.Visit("control", control);
+    a.Visit("degraded", degraded);
+    a.Visit("faults", faults);
     a.Visit("logging", logging);
   }
 };
@@ -102,7 +107,7 @@ std::string Validate(const RaceConfig& config);
 
 /// The stack's parameters for `vehicle`: the config's, with the car's geometry and limits (the
 /// MPC's wheelbase, steering, speed governor, grip limits and dynamic model; pure pursuit's
-/// wheelbase and steering) from the vehicle.
+/// wheelbase and steering) from the vehicle, and the fault config's cap on the QP's iterations.
 StackParams StackParamsOf(const RaceConfig& config, const VehicleParams& vehicle);
 
 /// "control.mpc.model=dynamic, planning.lines.grip_scale=0.9": the keys whose values differ

@@ -1,6 +1,8 @@
 #include "race/race_runner.h"
 
 #include <chrono>
+#include <deque>
+#include <iterator>
 #include <memory>
 #include <optional>
 
@@ -12,26 +14,58 @@
 namespace slipstream {
 namespace {
 
-// The simulator's side of the boundary: messages in, one command out.
+// The simulator's side of the boundary: messages in, through the faults, one command out.
 class StackDriver : public EgoDriver {
  public:
-  explicit StackDriver(Agent& agent) : agent_(&agent) {}
+  StackDriver(Agent& agent, FaultInjector& faults) : agent_(&agent), faults_(&faults) {}
   msgs::ControlCommand Drive(const msgs::Odometry& odometry) override {
-    return agent_->OnOdometry(odometry);
+    // Late scans arrive before the odometry of their instant, as on time ones do.
+    while (!late_.empty() && late_.front().first <= odometry.stamp) {
+      agent_->OnPointCloud(late_.front().second);
+      late_.pop_front();
+    }
+    const std::optional<msgs::Odometry> received = faults_->Odometry(odometry);
+    return received ? agent_->OnOdometry(*received) : agent_->OnClock(odometry.stamp);
   }
-  void OnPointCloud(const msgs::PointCloud& cloud) override { agent_->OnPointCloud(cloud); }
+  void OnPointCloud(const msgs::PointCloud& cloud) override {
+    if (faults_->LoseScan()) return;
+    const double delay = faults_->ScanDelay();
+    if (faults_->config().lidar_dropout <= 0.0 && delay <= 0.0) {
+      agent_->OnPointCloud(cloud);
+      return;
+    }
+    msgs::PointCloud received = cloud;
+    faults_->DropPoints(received);
+    if (delay <= 0.0) {
+      agent_->OnPointCloud(received);
+    } else {
+      // In arrival order: a later scan with a shorter delay overtakes an earlier one.
+      const double arrival = cloud.stamp + delay;
+      auto at = late_.end();
+      while (at != late_.begin() && std::prev(at)->first > arrival) --at;
+      late_.insert(at, {arrival, std::move(received)});
+    }
+  }
 
  private:
   Agent* agent_;
+  FaultInjector* faults_;
+  std::deque<std::pair<double, msgs::PointCloud>> late_;  // (arrival, scan)
 };
 
 }  // namespace
 
 StackRun RunStack(const Track& track, const Scenario& scenario, const RaceLines& lines,
-                  const StackParams& params, LidarSimulator& lidar, const StackRunHooks& hooks) {
+                  const StackParams& params, LidarSimulator& lidar, const StackRunHooks& hooks,
+                  const FaultConfig& fault_config) {
   Agent agent(track, lines, params);
   agent.set_observer(hooks.observer);
-  StackDriver driver(agent);
+  FaultInjector faults(fault_config, scenario.seed);
+  if (fault_config.controller_nan > 0.0) {
+    agent.set_controller_tap(
+        [&faults](msgs::ControlCommand& c) { faults.CorruptControllerOutput(c); });
+  }
+  StackDriver driver(agent, faults);
   RunOptions options;
   options.lidar = &lidar;
   options.stop_requested = hooks.stop_requested;
@@ -59,6 +93,8 @@ StackRun RunStack(const Track& track, const Scenario& scenario, const RaceLines&
       agent.controls().empty() ? 0.0 : iterations / static_cast<double>(agent.controls().size());
   run.perception = Summarize(perception);
   run.control = Summarize(control);
+  run.injected = faults.counts();
+  run.degraded = agent.degraded();
   return run;
 }
 
@@ -66,13 +102,18 @@ RaceSummary RunRaceWithFreeLap(const LoadedScenario& loaded, const RaceConfig& c
                                const RaceOptions& options) {
   const VehicleParams& vehicle = loaded.scenario.vehicle;
   const StackParams params = StackParamsOf(config, vehicle);
+  // The free lap is the stack without faults (but for no_npcs: then it is the run).
+  RaceConfig unfaulted = config;
+  unfaulted.faults = FaultConfig{};
+  const StackParams free_lap_params = StackParamsOf(unfaulted, vehicle);
+  const FaultConfig free_lap_faults = options.no_npcs ? config.faults : FaultConfig{};
   // The cache holds repeatable runs only: the free lap not with no_npcs (it is the run, with its
   // logs) nor with a measured latency; the lines always.
   std::optional<RaceCache> cache;
   RaceCacheKeys keys;
   if (!options.cache_dir.empty()) {
     cache.emplace(options.cache_dir);
-    keys = CacheKeysOf(loaded, options.scenario, config);
+    keys = CacheKeysOf(loaded, options.scenario, unfaulted);
   }
   std::optional<RaceLines> cached_lines = cache ? cache->ReadLines(keys.lines) : std::nullopt;
   const RaceLines lines = cached_lines ? std::move(*cached_lines)
@@ -109,17 +150,18 @@ RaceSummary RunRaceWithFreeLap(const LoadedScenario& loaded, const RaceConfig& c
     free_lap.result.score.has_finished = cached->finished;
     free_lap.result.sim_time = cached->sim_time;
   } else {
-    free_lap = RunStack(loaded.track, alone, lines, params, lidar, hooks(options.no_npcs));
+    free_lap = RunStack(loaded.track, alone, lines, options.no_npcs ? params : free_lap_params,
+                        lidar, hooks(options.no_npcs), free_lap_faults);
     if (cache_free_lap && !free_lap.result.interrupted) {
       cache->WriteFreeLap(keys.free_lap,
                           {free_lap.result.score.time, free_lap.result.score.has_finished,
                            free_lap.result.sim_time});
     }
   }
-  const StackRun race =
-      options.no_npcs || free_lap.result.interrupted
-          ? free_lap
-          : RunStack(loaded.track, loaded.scenario, lines, params, lidar, hooks(true));
+  const StackRun race = options.no_npcs || free_lap.result.interrupted
+                            ? free_lap
+                            : RunStack(loaded.track, loaded.scenario, lines, params, lidar,
+                                       hooks(true), config.faults);
 
   RaceSummary s;
   s.score = race.result.score;
@@ -146,6 +188,8 @@ RaceSummary RunRaceWithFreeLap(const LoadedScenario& loaded, const RaceConfig& c
   s.control_latency = race.control;
   s.mean_qp_iterations = race.mean_qp_iterations;
   s.qp_not_converged = race.qp_not_converged;
+  s.faults_injected = race.injected;
+  s.faults_handled = race.degraded;
   s.raceline_solve_time = cached_lines ? 0.0 : lines.raceline_solve_time;
   s.sim_time = race.result.sim_time;
   s.wall_time = race.wall + (options.no_npcs ? 0.0 : free_lap.wall);

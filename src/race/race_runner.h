@@ -22,7 +22,9 @@ struct StackRun {
   int blocked_scans = 0;
   int qp_not_converged = 0;
   double mean_qp_iterations = 0.0;
-  double wall = 0.0;  ///< s
+  FaultCounts injected;         ///< the faults the run had
+  DegradedModeCounts degraded;  ///< what the stack did about them
+  double wall = 0.0;            ///< s
 };
 
 /// What may watch a run: the agent's side (the recorder, a benchmark's recorder), the world after
@@ -34,10 +36,11 @@ struct StackRunHooks {
 };
 
 /// Races `scenario` with the stack (`params` on `lines`) driving the ego through the simulator's
-/// sensors, a LiDAR of `lidar` (shared by the runs of one race, built once).
+/// sensors, a LiDAR of `lidar` (shared by the runs of one race, built once), with `faults`
+/// injected between the simulator and the stack (seeded with the scenario's seed).
 StackRun RunStack(const Track& track, const Scenario& scenario, const RaceLines& lines,
-                  const StackParams& params, LidarSimulator& lidar,
-                  const StackRunHooks& hooks = {});
+                  const StackParams& params, LidarSimulator& lidar, const StackRunHooks& hooks = {},
+                  const FaultConfig& faults = {});
 
 /// How `slipstream race` runs a race beside its free lap.
 struct RaceOptions {
@@ -53,7 +56,9 @@ struct RaceOptions {
 
 /// Races the scenario with `config` and runs (or reads from the cache) the free lap of the same
 /// car and stack alone from the same start; the logs record the race (the free lap with
-/// no_npcs). Throws InputError for a line that is not drivable or a log that cannot be written.
+/// no_npcs). The config's faults are the race's; the free lap runs without them (it is the
+/// reference their cost is measured against), but for no_npcs, where it is the run. Throws
+/// InputError for a line that is not drivable or a log that cannot be written.
 RaceSummary RunRaceWithFreeLap(const LoadedScenario& loaded, const RaceConfig& config,
                                const RaceOptions& options);
 

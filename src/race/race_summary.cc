@@ -44,6 +44,9 @@ class Reader {
   int Integer(const char* key) const {
     return Get(key, &nlohmann::json::is_number_integer).get<int>();
   }
+  std::int64_t Integer64(const char* key) const {
+    return Get(key, &nlohmann::json::is_number_integer).get<std::int64_t>();
+  }
   bool Boolean(const char* key) const { return Get(key, &nlohmann::json::is_boolean).get<bool>(); }
   std::string String(const char* key) const {
     return Get(key, &nlohmann::json::is_string).get<std::string>();
@@ -98,6 +101,21 @@ nlohmann::ordered_json ToJson(const RaceSummary& s) {
                   {"latency", LatencyJson(s.control_latency)},
                   {"meanQpIterations", s.mean_qp_iterations},
                   {"qpNotConverged", s.qp_not_converged}};
+  const FaultCounts& in = s.faults_injected;
+  const DegradedModeCounts& out = s.faults_handled;
+  j["faults"] = {{"injected",
+                  {{"pointsDropped", in.points_dropped},
+                   {"scansLost", in.scans_lost},
+                   {"scansDelayed", in.scans_delayed},
+                   {"odometryJumps", in.odometry_jumps},
+                   {"odometryLost", in.odometry_lost},
+                   {"controllerNans", in.controller_nans}}},
+                 {"handled",
+                  {{"lateScansDropped", out.late_scans_dropped},
+                   {"odometryRejected", out.odometry_rejected},
+                   {"deadReckonedSteps", out.dead_reckoned_steps},
+                   {"coastingSteps", out.coasting_steps},
+                   {"nonfiniteCommands", out.nonfinite_commands}}}};
   j["racelineSolveTime"] = s.raceline_solve_time;
   j["simTime"] = s.sim_time;
   j["wallTime"] = s.wall_time;
@@ -145,6 +163,17 @@ RaceSummary RaceSummaryFromJson(const nlohmann::json& json) {
   s.control_latency = LatencyOf(control.Object("latency"));
   s.mean_qp_iterations = control.Number("meanQpIterations");
   s.qp_not_converged = control.Integer("qpNotConverged");
+  if (r.Has("faults")) {  // written since the faults came (issue 24)
+    const Reader faults = r.Object("faults");
+    const Reader in = faults.Object("injected");
+    s.faults_injected = {in.Integer64("pointsDropped"), in.Integer("scansLost"),
+                         in.Integer("scansDelayed"),    in.Integer("odometryJumps"),
+                         in.Integer("odometryLost"),    in.Integer("controllerNans")};
+    const Reader out = faults.Object("handled");
+    s.faults_handled = {out.Integer("lateScansDropped"), out.Integer("odometryRejected"),
+                        out.Integer("deadReckonedSteps"), out.Integer("coastingSteps"),
+                        out.Integer("nonfiniteCommands")};
+  }
   s.raceline_solve_time = r.Number("racelineSolveTime");
   s.sim_time = r.Number("simTime");
   s.wall_time = r.Number("wallTime");
@@ -184,6 +213,21 @@ void PrintRaceSummary(const RaceSummary& s) {
              s.controller == "mpc" ? fmt::format(", {:.1f} QP iterations, {} not converged",
                                                  s.mean_qp_iterations, s.qp_not_converged)
                                    : "");
+  const FaultCounts& in = s.faults_injected;
+  const DegradedModeCounts& out = s.faults_handled;
+  if (in.points_dropped + in.scans_lost + in.scans_delayed + in.odometry_jumps + in.odometry_lost +
+          in.controller_nans + out.late_scans_dropped + out.odometry_rejected +
+          out.dead_reckoned_steps + out.coasting_steps + out.nonfinite_commands >
+      0) {
+    fmt::print(
+        "faults       injected: {} points dropped, {} scans lost, {} delayed, {} odometry jumps, "
+        "{} odometry messages lost, {} NaN controller outputs\n"
+        "             handled: {} late scans dropped, {} odometry rejected, {} steps "
+        "dead-reckoned, {} coasting, {} non-finite commands replaced\n",
+        in.points_dropped, in.scans_lost, in.scans_delayed, in.odometry_jumps, in.odometry_lost,
+        in.controller_nans, out.late_scans_dropped, out.odometry_rejected, out.dead_reckoned_steps,
+        out.coasting_steps, out.nonfinite_commands);
+  }
   fmt::print("wall         {:.2f} s for {:.1f} s simulated ({})\n", s.wall_time,
              s.sim_time + s.free_lap_sim_time,
              s.no_npcs ? "the free lap"

@@ -5,7 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "race/faults.h"
 #include "sim/race_judge.h"
+#include "stack/degraded_mode.h"
 
 namespace slipstream {
 
@@ -46,6 +48,10 @@ struct RaceSummary {
   double mean_qp_iterations = 0.0;
   int qp_not_converged = 0;
 
+  // Faults (race/faults.h): what was injected into the race and what the stack did about it.
+  FaultCounts faults_injected;
+  DegradedModeCounts faults_handled;
+
   double raceline_solve_time = 0.0;  ///< s of wall time (0 when the lines came from the cache)
   double sim_time = 0.0;             ///< s simulated in the race
   double wall_time = 0.0;            ///< s of wall time for the race and the free lap it ran
@@ -58,7 +64,7 @@ struct RaceSummary {
 };
 
 /// The `race --json` object (docs/formats.md): the score keys of `sim --json`, freeLapTime,
-/// timeOverFreeLap, what it was raced with, and the perception and control objects.
+/// timeOverFreeLap, what it was raced with, and the perception, control and faults objects.
 nlohmann::ordered_json ToJson(const RaceSummary& summary);
 
 /// Reads ToJson's object back; throws InputError naming the first key missing or of the wrong

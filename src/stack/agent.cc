@@ -17,6 +17,7 @@ std::string Validate(const StackParams& p) {
   if (std::string e = Validate(p.perception); !e.empty()) return "perception." + e;
   if (std::string e = Validate(p.planner); !e.empty()) return "planner." + e;
   if (std::string e = Validate(p.mpc); !e.empty()) return "mpc." + e;
+  if (std::string e = Validate(p.degraded); !e.empty()) return "degraded." + e;
   if (!std::isfinite(p.perception_latency) || p.perception_latency > 10.0) {
     return "perception_latency: must be <= 10 s (negative: measured)";
   }
@@ -36,8 +37,18 @@ Agent::Agent(const Track& track, const RaceLines& lines, const StackParams& para
 
 void Agent::OnPointCloud(const msgs::PointCloud& cloud) {
   if (!have_odometry_) return;
+  const DegradedModeParams& d = params_.degraded;
+  const std::optional<Pose2> pose = PoseAt(cloud.stamp);
+  // A scan behind one already processed would send the planner back in time; one older than the
+  // history would be placed with a pose the car left long ago.
+  if (!(cloud.stamp > last_scan_stamp_) || !pose ||
+      odometry_.stamp - cloud.stamp > d.max_scan_age) {
+    ++degraded_.late_scans_dropped;
+    return;
+  }
+  last_scan_stamp_ = cloud.stamp;
   const auto t0 = std::chrono::steady_clock::now();
-  const Pose2 ego{odometry_.x, odometry_.y, odometry_.yaw};
+  const Pose2 ego = *pose;
   const PerceptionResult result =
       perception_.Process(cloud, ego, CropLane(planner_.selected_line()));
   PerceivedScan scan;
@@ -53,35 +64,116 @@ void Agent::OnPointCloud(const msgs::PointCloud& cloud) {
   pending_.Push(scan.delivered, std::move(scan));
 }
 
+std::optional<Pose2> Agent::PoseAt(double stamp) const {
+  // The latest pose at or before the stamp (the scan is taken from there; in the simulator it is
+  // the last odometry, the scan arriving before the odometry of its own instant).
+  for (auto it = history_.rbegin(); it != history_.rend(); ++it) {
+    if (it->stamp <= stamp) return Pose2{it->x, it->y, it->yaw};
+  }
+  return std::nullopt;
+}
+
+bool Agent::BelieveOdometry(const msgs::Odometry& odometry) {
+  if (!IsFinite(odometry)) return false;
+  if (!have_odometry_) return true;
+  const DegradedModeParams& d = params_.degraded;
+  const msgs::Odometry predicted = DeadReckon(odometry_, command_.acceleration, odometry.stamp);
+  const double gate = d.odometry_gate + d.odometry_gate_growth * (odometry.stamp - last_believed_);
+  if (std::hypot(odometry.x - predicted.x, odometry.y - predicted.y) <= gate) {
+    outliers_since_.reset();
+    return true;
+  }
+  if (!outliers_since_) outliers_since_ = odometry.stamp;
+  if (odometry.stamp - *outliers_since_ < d.max_outlier_time) return false;
+  // Outliers for this long are where the car is: start the controller cold there.
+  outliers_since_.reset();
+  mpc_.Reset();
+  return true;
+}
+
 msgs::ControlCommand Agent::OnOdometry(const msgs::Odometry& odometry) {
-  odometry_ = odometry;
-  have_odometry_ = true;
+  const bool believed = BelieveOdometry(odometry);
+  if (believed) {
+    odometry_ = odometry;
+    have_odometry_ = true;
+    last_believed_ = odometry.stamp;
+  } else {
+    ++degraded_.odometry_rejected;
+    // Before any odometry was believed there is nothing to dead-reckon from, nor to drive by.
+    if (!have_odometry_ || !std::isfinite(odometry.stamp)) return command_;
+    odometry_ = DeadReckon(odometry_, command_.acceleration, odometry.stamp);
+  }
+  return Step(odometry_.stamp, !believed);
+}
+
+msgs::ControlCommand Agent::OnClock(double stamp) {
+  if (!have_odometry_ || !std::isfinite(stamp) ||
+      stamp - last_believed_ <= params_.degraded.odometry_timeout || stamp <= odometry_.stamp) {
+    return command_;
+  }
+  odometry_ = DeadReckon(odometry_, command_.acceleration, stamp);
+  return Step(stamp, true);
+}
+
+msgs::ControlCommand Agent::Step(double stamp, bool dead_reckoned) {
+  history_.push_back(odometry_);
+  while (history_.front().stamp < stamp - 1.0) history_.pop_front();
   PerceivedScan due;
-  while (pending_.PopDue(odometry.stamp, due)) {
+  while (pending_.PopDue(stamp, due)) {
     scans_.push_back(planner_.Plan(due, odometry_));
+    last_plan_ = stamp;
     if (observer_ != nullptr) observer_->OnPlan(scans_.back());
   }
-  if (odometry.stamp + 1e-9 < next_control_) return command_;
-  next_control_ = std::max(next_control_ + 1.0 / params_.control_rate, odometry.stamp);
+  if (stamp + 1e-9 < next_control_) return command_;
+  next_control_ = std::max(next_control_ + 1.0 / params_.control_rate, stamp);
 
   const auto t0 = std::chrono::steady_clock::now();
+  const msgs::Odometry& odometry = odometry_;
   const msgs::Trajectory trajectory = planner_.Trajectory(odometry);
   ControlRecord record;
-  record.stamp = odometry.stamp;
+  record.stamp = stamp;
   const double last_steering = command_.steering_angle;
+  msgs::ControlCommand command = command_;
   if (params_.controller == ControllerKind::kMpc) {
     const MpcResult r = mpc_.Control(odometry, trajectory, last_steering);
     record.qp_iterations = r.qp_iterations;
     record.qp_converged = r.status == MpcStatus::kOk;
     if (r.status != MpcStatus::kBadReference) {
-      command_ = r.command;
+      command = r.command;
     } else {
-      command_.acceleration = params_.mpc.min_acceleration;
+      command.acceleration = params_.mpc.min_acceleration;
     }
   } else {
-    command_ = PurePursuit(odometry, trajectory, params_.pure_pursuit, pure_pursuit_state_);
+    command = PurePursuit(odometry, trajectory, params_.pure_pursuit, pure_pursuit_state_);
   }
-  command_.stamp = odometry.stamp;
+  if (controller_tap_) controller_tap_(command);
+  const DegradedModeParams& d = params_.degraded;
+  if (!std::isfinite(command.steering_angle) || !std::isfinite(command.acceleration)) {
+    // One glitch: the last command again (20 ms old). Twice in a row, the controller's own state
+    // (a NaN warm start) is what makes it: brake on the last steering and start it cold. Not cold
+    // at once: that forgets the understeer estimate, and the car runs wide for a second (one NaN
+    // in 20 steps cost 10.9 s of track limits on the training race when it did).
+    ++degraded_.nonfinite_commands;
+    command = command_;
+    if (++nonfinite_in_row_ >= 2) {
+      command.acceleration = d.nonfinite_brake;
+      mpc_.Reset();
+      pure_pursuit_state_ = {};
+    }
+  } else {
+    nonfinite_in_row_ = 0;
+  }
+  if (dead_reckoned) {
+    ++degraded_.dead_reckoned_steps;
+    const bool long_blind = stamp - last_believed_ > d.dead_reckoning_brake_after;
+    command.acceleration =
+        std::min(command.acceleration, long_blind ? d.dead_reckoning_accel : 0.0);
+  } else if (last_plan_ && stamp - *last_plan_ > d.perception_timeout) {
+    ++degraded_.coasting_steps;
+    command.acceleration = std::min(command.acceleration, 0.0);
+  }
+  command_ = command;
+  command_.stamp = stamp;
   record.compute_time = Since(t0);
   controls_.push_back(record);
   if (observer_ != nullptr) observer_->OnControl(odometry, trajectory, command_, record);

@@ -1,5 +1,8 @@
 #pragma once
 
+#include <deque>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +17,7 @@
 #include "planning/perceived_scan.h"
 #include "planning/planner.h"
 #include "planning/race_lines.h"
+#include "stack/degraded_mode.h"
 #include "stack/delay_queue.h"
 #include "track/track.h"
 
@@ -36,6 +40,7 @@ struct StackParams {
   /// paper's ~20 ms.
   double perception_latency = 0.02;
   double control_rate = 50.0;  ///< Hz; the controller runs on odometry ticks at most this often
+  DegradedModeParams degraded;
 };
 
 /// Empty when valid, else "FIELD: RULE" with the field's path (planner.selector.pause_scans: ...).
@@ -74,17 +79,34 @@ class Agent {
   /// `track` and `lines` must outlive the agent.
   Agent(const Track& track, const RaceLines& lines, const StackParams& params);
 
+  /// A scan, placed with the pose the agent believed at its stamp. Dropped (and counted) before
+  /// the first odometry, when older than degraded.max_scan_age or than a scan already processed.
   void OnPointCloud(const msgs::PointCloud& cloud);
+  /// A localization: believed unless it is non-finite or an outlier (DegradedModeParams); then due
+  /// scans are planned on and, at the control rate, the controller runs.
   msgs::ControlCommand OnOdometry(const msgs::Odometry& odometry);
+  /// The control tick of a time with no odometry: after degraded.odometry_timeout the controller
+  /// runs on the pose dead-reckoned to `stamp`, braking; before it the last command holds.
+  msgs::ControlCommand OnClock(double stamp);
+
+  /// Fault injection's hook into the controller (race/faults.h): sees, and may change, each
+  /// controller output before the agent's checks. Empty (the default) for none.
+  using ControllerTap = std::function<void(msgs::ControlCommand&)>;
+  void set_controller_tap(ControllerTap tap) { controller_tap_ = std::move(tap); }
 
   const std::vector<ScanRecord>& scans() const { return scans_; }
   const std::vector<ControlRecord>& controls() const { return controls_; }
   EgoLane selected_lane() const { return planner_.selected_line(); }
   const msgs::ControlCommand& last_command() const { return command_; }
+  const DegradedModeCounts& degraded() const { return degraded_; }
   /// Not owned; null (the default) for none.
   void set_observer(AgentObserver* observer) { observer_ = observer; }
 
  private:
+  bool BelieveOdometry(const msgs::Odometry& odometry);
+  std::optional<Pose2> PoseAt(double stamp) const;
+  msgs::ControlCommand Step(double stamp, bool dead_reckoned);
+
   const Track* track_;
   StackParams params_;
   PerceptionPipeline perception_;
@@ -93,8 +115,16 @@ class Agent {
   MpcController mpc_;
   PurePursuitState pure_pursuit_state_;
   DelayQueue<PerceivedScan> pending_;
-  msgs::Odometry odometry_;
+  msgs::Odometry odometry_;  // what the agent believes: the last odometry, or dead-reckoned
   bool have_odometry_ = false;
+  double last_believed_ = 0.0;  // stamp of the last odometry believed
+  std::optional<double> outliers_since_;
+  std::deque<msgs::Odometry> history_;  // the last second of odometry_, oldest first
+  double last_scan_stamp_ = -1e300;
+  std::optional<double> last_plan_;  // when the planner last planned
+  ControllerTap controller_tap_;
+  int nonfinite_in_row_ = 0;
+  DegradedModeCounts degraded_;
   msgs::ControlCommand command_;
   double next_control_ = 0.0;
   std::vector<ScanRecord> scans_;

@@ -1,0 +1,211 @@
+// The stack under each injected fault (race/faults.h), raced through the simulator on the
+// training race's first 25 s: it must never send a non-finite command, and must say what it did.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "io/scenario_yaml.h"
+#include "race/race_config.h"
+#include "race/race_runner.h"
+#include "race/vehicle_limits.h"
+#include "sim/lidar.h"
+
+namespace slipstream {
+namespace {
+
+// Every command the agent sends, checked as it is sent.
+class CommandWatch : public AgentObserver {
+ public:
+  void OnControl(const msgs::Odometry& odometry, const msgs::Trajectory&,
+                 const msgs::ControlCommand& command, const ControlRecord&) override {
+    ++commands;
+    if (!std::isfinite(command.steering_angle) || !std::isfinite(command.acceleration)) {
+      ++nonfinite;
+    }
+    if (odometry.stamp >= window_start && odometry.stamp < window_end) {
+      max_acceleration_in_window = std::max(max_acceleration_in_window, command.acceleration);
+    }
+  }
+  int commands = 0, nonfinite = 0;
+  double window_start = 1e9, window_end = 1e9;
+  double max_acceleration_in_window = -1e9;
+};
+
+class RaceFaultsTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    loaded_ = new LoadedScenario(LoadScenario("aichallenge2021-train"));
+    loaded_->scenario.time_limit = 25.0;
+    const VehicleParams& vehicle = loaded_->scenario.vehicle;
+    lines_ = new RaceLines(BuildRaceLines(loaded_->track, SpeedProfileParamsOf(vehicle),
+                                          vehicle.width, RaceConfig{}.planning.lines));
+    lidar_ = new LidarSimulator(loaded_->track, LidarPreset("competition"));
+    baseline_ = new StackRun(Race(FaultConfig{}, nullptr));
+  }
+  static void TearDownTestSuite() {
+    delete baseline_;
+    delete lidar_;
+    delete lines_;
+    delete loaded_;
+  }
+
+  static StackRun Race(const FaultConfig& faults, CommandWatch* watch) {
+    RaceConfig config;
+    config.faults = faults;
+    StackRunHooks hooks;
+    hooks.observer = watch;
+    return RunStack(loaded_->track, loaded_->scenario, *lines_,
+                    StackParamsOf(config, loaded_->scenario.vehicle), *lidar_, hooks, faults);
+  }
+
+  // The car raced on: every command finite, and at least `share` of the baseline's distance.
+  static void ExpectDegradedGracefully(const StackRun& run, const CommandWatch& watch,
+                                       double share) {
+    EXPECT_GT(watch.commands, 1000);
+    EXPECT_EQ(watch.nonfinite, 0);
+    EXPECT_GE(run.result.score.distance, share * baseline_->result.score.distance);
+  }
+
+  static LoadedScenario* loaded_;
+  static RaceLines* lines_;
+  static LidarSimulator* lidar_;
+  static StackRun* baseline_;
+};
+
+LoadedScenario* RaceFaultsTest::loaded_ = nullptr;
+RaceLines* RaceFaultsTest::lines_ = nullptr;
+LidarSimulator* RaceFaultsTest::lidar_ = nullptr;
+StackRun* RaceFaultsTest::baseline_ = nullptr;
+
+TEST_F(RaceFaultsTest, BaselineHasNoFaultsAndNothingToHandle) {
+  EXPECT_GT(baseline_->result.score.distance, 500.0);
+  EXPECT_EQ(baseline_->injected.scans_lost + baseline_->injected.odometry_lost, 0);
+  const DegradedModeCounts& d = baseline_->degraded;
+  EXPECT_EQ(d.late_scans_dropped + d.odometry_rejected + d.dead_reckoned_steps + d.coasting_steps +
+                d.nonfinite_commands,
+            0);
+}
+
+TEST_F(RaceFaultsTest, LidarDropout) {
+  FaultConfig f;
+  f.lidar_dropout = 0.5;
+  CommandWatch watch;
+  const StackRun run = Race(f, &watch);
+  EXPECT_GT(run.injected.points_dropped, 100000);
+  ExpectDegradedGracefully(run, watch, 0.97);
+}
+
+TEST_F(RaceFaultsTest, ScanLossCoastsWithoutAPlan) {
+  FaultConfig f;
+  f.scan_loss = 0.5;
+  CommandWatch watch;
+  const StackRun run = Race(f, &watch);
+  EXPECT_GT(run.injected.scans_lost, 80);
+  EXPECT_GT(run.degraded.coasting_steps, 0);  // four scans in a row lost, a few times in 250
+  ExpectDegradedGracefully(run, watch, 0.95);
+}
+
+TEST_F(RaceFaultsTest, LatencySpikeLongerThanAScanIsDroppedAsOutOfOrder) {
+  FaultConfig f;
+  f.latency_spike = 0.2;
+  f.latency_spike_probability = 0.3;
+  CommandWatch watch;
+  const StackRun run = Race(f, &watch);
+  EXPECT_GT(run.injected.scans_delayed, 30);
+  // Dropped when a newer scan arrived first: unless the next two were late (or lost) too.
+  EXPECT_LE(run.degraded.late_scans_dropped, run.injected.scans_delayed);
+  EXPECT_GT(run.degraded.late_scans_dropped, run.injected.scans_delayed / 2);
+  ExpectDegradedGracefully(run, watch, 0.97);
+}
+
+TEST_F(RaceFaultsTest, ShortLatencySpikeIsPlacedWithThePoseOfItsStamp) {
+  FaultConfig f;
+  f.latency_spike = 0.05;
+  f.latency_spike_probability = 0.3;
+  CommandWatch watch;
+  const StackRun run = Race(f, &watch);
+  EXPECT_GT(run.injected.scans_delayed, 30);
+  EXPECT_EQ(run.degraded.late_scans_dropped, 0);
+  EXPECT_EQ(run.lane_switches, baseline_->lane_switches);
+  ExpectDegradedGracefully(run, watch, 0.99);
+}
+
+TEST_F(RaceFaultsTest, OdometryNoise) {
+  FaultConfig f;
+  f.odometry_noise = 0.3;
+  CommandWatch watch;
+  const StackRun run = Race(f, &watch);
+  ExpectDegradedGracefully(run, watch, 0.9);
+}
+
+TEST_F(RaceFaultsTest, OdometryJumpsAreRejectedAndDeadReckonedOver) {
+  FaultConfig f;
+  f.odometry_jump = 5.0;
+  f.odometry_jump_interval = 3.0;
+  CommandWatch watch;
+  const StackRun run = Race(f, &watch);
+  ASSERT_GT(run.injected.odometry_jumps, 3);
+  // Each jump's 15 messages are outliers: dead-reckoned over, none believed.
+  EXPECT_GE(run.degraded.odometry_rejected, 15 * run.injected.odometry_jumps);
+  EXPECT_LE(run.degraded.odometry_rejected, 16 * run.injected.odometry_jumps);
+  EXPECT_EQ(run.degraded.dead_reckoned_steps, run.degraded.odometry_rejected);
+  ExpectDegradedGracefully(run, watch, 0.95);  // coasting through each burst: 0.969 measured
+}
+
+TEST_F(RaceFaultsTest, OdometryLossDeadReckonsAndBrakes) {
+  FaultConfig f;
+  f.odometry_loss = 2.0;
+  f.odometry_loss_earliest = f.odometry_loss_latest = 10.0;
+  CommandWatch watch;
+  // After the timeout (0.05 s) the controller runs on the dead-reckoned pose, coasting, and after
+  // 0.5 s braking.
+  watch.window_start = 10.52;
+  watch.window_end = 12.0;
+  const StackRun run = Race(f, &watch);
+  EXPECT_EQ(run.injected.odometry_lost, 100);
+  EXPECT_GE(run.degraded.dead_reckoned_steps, 95);
+  EXPECT_LE(run.degraded.dead_reckoned_steps, 100);
+  EXPECT_LE(watch.max_acceleration_in_window, DegradedModeParams{}.dead_reckoning_accel);
+  EXPECT_EQ(run.degraded.odometry_rejected, 0);  // the pose it came back to was believed
+  ExpectDegradedGracefully(run, watch, 0.85);    // 1.5 s braking at 2 m/s²: 0.89 measured
+}
+
+TEST_F(RaceFaultsTest, QpIterationCapLeavesSolvesUnconvergedButClipped) {
+  FaultConfig f;
+  f.qp_iteration_cap = 3;
+  CommandWatch watch;
+  const StackRun run = Race(f, &watch);
+  EXPECT_GT(run.qp_not_converged, watch.commands / 2);
+  EXPECT_LE(run.mean_qp_iterations, 3.0);
+  ExpectDegradedGracefully(run, watch, 0.97);
+}
+
+TEST_F(RaceFaultsTest, ControllerNanIsNeverSent) {
+  FaultConfig f;
+  f.controller_nan = 0.05;
+  CommandWatch watch;
+  const StackRun run = Race(f, &watch);
+  EXPECT_GT(run.injected.controller_nans, 20);
+  EXPECT_EQ(run.degraded.nonfinite_commands, run.injected.controller_nans);
+  ExpectDegradedGracefully(run, watch, 0.97);
+}
+
+TEST_F(RaceFaultsTest, SameSeedSameRaceBitForBit) {
+  FaultConfig f;
+  f.scan_loss = 0.3;
+  f.odometry_noise = 0.2;
+  f.controller_nan = 0.02;
+  const StackRun a = Race(f, nullptr);
+  const StackRun b = Race(f, nullptr);
+  EXPECT_EQ(a.result.score.distance, b.result.score.distance);
+  EXPECT_EQ(a.result.score.time, b.result.score.time);
+  EXPECT_EQ(a.injected.scans_lost, b.injected.scans_lost);
+  f.seed = 2;
+  const StackRun c = Race(f, nullptr);
+  EXPECT_NE(a.injected.scans_lost + 1000 * a.injected.controller_nans,
+            c.injected.scans_lost + 1000 * c.injected.controller_nans);
+}
+
+}  // namespace
+}  // namespace slipstream
