@@ -131,7 +131,8 @@ for f in "${faults[@]:1}"; do
   "$bin" race --set "$f" --json >"$tmp/fault.json"
   json "$tmp/fault.json" "(({injected: i, handled: h}) => {
     const list = o => Object.entries(o).filter(([, v]) => v > 0).map(([k, v]) => k + ' ' + v).join(', ') || '–';
-    return '| ${f#faults.} | ' + j.time.toFixed(3) + ' s | ' + j.contacts + ' | ' + list(i) + ' | ' + list(h) + ' |';
+    const handled = j.control.qpNotConverged > 0 ? {qpNotConverged: j.control.qpNotConverged, ...h} : h;
+    return '| ${f#faults.} | ' + j.time.toFixed(3) + ' s | ' + j.contacts + ' | ' + list(i) + ' | ' + list(handled) + ' |';
   })(j.faults)"
 done
 echo
