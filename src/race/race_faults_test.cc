@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "io/scenario_yaml.h"
@@ -189,6 +190,36 @@ TEST_F(RaceFaultsTest, ControllerNanIsNeverSent) {
   EXPECT_GT(run.injected.controller_nans, 20);
   EXPECT_EQ(run.degraded.nonfinite_commands, run.injected.controller_nans);
   ExpectDegradedGracefully(run, watch, 0.97);
+}
+
+// What a bridge might hand the stack: NaN, infinite and far-future odometry between good ones.
+TEST_F(RaceFaultsTest, BrokenOdometryIsRejectedAndNeverSteers) {
+  RaceConfig config;
+  Agent agent(loaded_->track, *lines_, StackParamsOf(config, loaded_->scenario.vehicle));
+  const EgoStart& start = loaded_->scenario.ego;
+  msgs::Odometry good;
+  good.x = start.position.x;
+  good.y = start.position.y;
+  good.yaw = start.yaw;
+  good.linear_x = 30.0;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  int sent = 0;
+  for (int k = 0; k < 200; ++k) {
+    msgs::Odometry o = good;
+    o.stamp = 0.02 * k;
+    o.x += 30.0 * o.stamp * std::cos(start.yaw);
+    o.y += 30.0 * o.stamp * std::sin(start.yaw);
+    if (k % 10 == 3) o.x = nan;
+    if (k % 10 == 5) o.yaw = std::numeric_limits<double>::infinity();
+    if (k % 10 == 7) o.linear_x = nan;
+    if (k == 150) o.stamp = nan;
+    const msgs::ControlCommand c = agent.OnOdometry(o);
+    ASSERT_TRUE(std::isfinite(c.steering_angle) && std::isfinite(c.acceleration)) << "k " << k;
+    ++sent;
+  }
+  EXPECT_EQ(sent, 200);
+  EXPECT_EQ(agent.degraded().odometry_rejected, 3 * 20 + 1);  // and the NaN stamp
+  EXPECT_EQ(agent.degraded().nonfinite_commands, 0);
 }
 
 TEST_F(RaceFaultsTest, SameSeedSameRaceBitForBit) {

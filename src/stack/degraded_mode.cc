@@ -32,8 +32,10 @@ std::string Validate(const DegradedModeParams& p) {
 msgs::Odometry DeadReckon(const msgs::Odometry& odometry, double acceleration, double stamp) {
   msgs::Odometry o = odometry;
   const double span = stamp - odometry.stamp;
-  if (!(span > 0.0)) return o;
-  const int steps = static_cast<int>(std::ceil(span / 0.01));
+  if (!(span > 0.0) || !std::isfinite(span)) return o;
+  // At most 10⁴ steps (100 s at 10 ms; longer spans take longer steps): a stamp from far in the
+  // future must not hang the stack.
+  const int steps = static_cast<int>(std::min(std::ceil(span / 0.01), 1e4));
   const double dt = span / steps;
   for (int i = 0; i < steps; ++i) {
     // Midpoint in yaw and speed: the base-frame velocity rotated into the map frame.

@@ -68,7 +68,8 @@ struct DegradedModeCounts {
 
 /// Where `odometry` puts the car at `stamp` (≥ its own): its base-frame velocity and yaw rate held,
 /// its speed changing at `acceleration` (what was commanded; not below 0), integrated in steps of
-/// at most 10 ms. Pose and twist of the result are at `stamp`.
+/// 10 ms (at most 10⁴ of them). Pose and twist of the result are at `stamp`; a `stamp` not after
+/// the odometry's, or not finite, returns it unchanged.
 msgs::Odometry DeadReckon(const msgs::Odometry& odometry, double acceleration, double stamp);
 
 /// True when every field of `odometry` is finite.

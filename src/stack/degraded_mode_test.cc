@@ -51,6 +51,15 @@ TEST(DeadReckonTest, NoTimeNoChange) {
   EXPECT_DOUBLE_EQ(DeadReckon(o, 1.0, 2.0).x, 7.0);  // not backwards either
 }
 
+TEST(DeadReckonTest, AStampFarAheadStillReturns) {
+  msgs::Odometry o;
+  o.linear_x = 10.0;
+  const msgs::Odometry r = DeadReckon(o, 0.0, 1e12);  // 10⁴ steps of 10⁸ s, not 10¹⁴ of 10 ms
+  EXPECT_DOUBLE_EQ(r.stamp, 1e12);
+  EXPECT_NEAR(r.x, 1e13, 1e3);
+  EXPECT_EQ(DeadReckon(o, 0.0, std::numeric_limits<double>::infinity()).x, 0.0);
+}
+
 TEST(IsFiniteTest, AnyNonFiniteFieldFails) {
   msgs::Odometry o;
   EXPECT_TRUE(IsFinite(o));
