@@ -51,6 +51,25 @@ class RaceFaultsTest : public ::testing::Test {
     delete loaded_;
   }
 
+  // A run and what it sent, the window of the watch (for OnControl's acceleration) given.
+  struct Raced {
+    StackRun run;
+    CommandWatch watch;
+  };
+  static Raced RaceWith(const FaultConfig& faults, double window_start = 1e9,
+                        double window_end = 1e9) {
+    Raced r;
+    r.watch.window_start = window_start;
+    r.watch.window_end = window_end;
+    r.run = Race(faults, &r.watch);
+    ExpectNeverNonFinite(r);
+    return r;
+  }
+  static void ExpectNeverNonFinite(const Raced& r) {
+    EXPECT_GT(r.watch.commands, 1000);
+    EXPECT_EQ(r.watch.nonfinite, 0);
+  }
+
   static StackRun Race(const FaultConfig& faults, CommandWatch* watch) {
     RaceConfig config;
     config.faults = faults;
@@ -60,11 +79,8 @@ class RaceFaultsTest : public ::testing::Test {
                     StackParamsOf(config, loaded_->scenario.vehicle), *lidar_, hooks, faults);
   }
 
-  // The car raced on: every command finite, and at least `share` of the baseline's distance.
-  static void ExpectDegradedGracefully(const StackRun& run, const CommandWatch& watch,
-                                       double share) {
-    EXPECT_GT(watch.commands, 1000);
-    EXPECT_EQ(watch.nonfinite, 0);
+  // The car raced on: at least `share` of the baseline's distance.
+  static void ExpectDistanceShare(const StackRun& run, double share) {
     EXPECT_GE(run.result.score.distance, share * baseline_->result.score.distance);
   }
 
@@ -89,110 +105,80 @@ TEST_F(RaceFaultsTest, BaselineHasNoFaultsAndNothingToHandle) {
 }
 
 TEST_F(RaceFaultsTest, LidarDropout) {
-  FaultConfig f;
-  f.lidar_dropout = 0.5;
-  CommandWatch watch;
-  const StackRun run = Race(f, &watch);
+  const auto [run, watch] = RaceWith({.lidar_dropout = 0.5});
   EXPECT_GT(run.injected.points_dropped, 100000);
-  ExpectDegradedGracefully(run, watch, 0.97);
+  ExpectDistanceShare(run, 0.97);
 }
 
 TEST_F(RaceFaultsTest, ScanLossCoastsWithoutAPlan) {
-  FaultConfig f;
-  f.scan_loss = 0.5;
-  CommandWatch watch;
-  const StackRun run = Race(f, &watch);
+  const auto [run, watch] = RaceWith({.scan_loss = 0.5});
   EXPECT_GT(run.injected.scans_lost, 80);
   EXPECT_GT(run.degraded.coasting_steps, 0);  // four scans in a row lost, a few times in 250
-  ExpectDegradedGracefully(run, watch, 0.95);
+  ExpectDistanceShare(run, 0.95);
 }
 
 TEST_F(RaceFaultsTest, LatencySpikeLongerThanAScanIsDroppedAsOutOfOrder) {
-  FaultConfig f;
-  f.latency_spike = 0.2;
-  f.latency_spike_probability = 0.3;
-  CommandWatch watch;
-  const StackRun run = Race(f, &watch);
+  const auto [run, watch] = RaceWith({.latency_spike = 0.2, .latency_spike_probability = 0.3});
   EXPECT_GT(run.injected.scans_delayed, 30);
   // Dropped when a newer scan arrived first: unless the next two were late (or lost) too.
   EXPECT_LE(run.degraded.late_scans_dropped, run.injected.scans_delayed);
   EXPECT_GT(run.degraded.late_scans_dropped, run.injected.scans_delayed / 2);
-  ExpectDegradedGracefully(run, watch, 0.97);
+  ExpectDistanceShare(run, 0.97);
 }
 
 TEST_F(RaceFaultsTest, ShortLatencySpikeIsPlacedWithThePoseOfItsStamp) {
-  FaultConfig f;
-  f.latency_spike = 0.05;
-  f.latency_spike_probability = 0.3;
-  CommandWatch watch;
-  const StackRun run = Race(f, &watch);
+  const auto [run, watch] = RaceWith({.latency_spike = 0.05, .latency_spike_probability = 0.3});
   EXPECT_GT(run.injected.scans_delayed, 30);
   EXPECT_EQ(run.degraded.late_scans_dropped, 0);
   EXPECT_EQ(run.lane_switches, baseline_->lane_switches);
-  ExpectDegradedGracefully(run, watch, 0.99);
+  ExpectDistanceShare(run, 0.99);
 }
 
 TEST_F(RaceFaultsTest, OdometryNoise) {
-  FaultConfig f;
-  f.odometry_noise = 0.3;
-  CommandWatch watch;
-  const StackRun run = Race(f, &watch);
-  ExpectDegradedGracefully(run, watch, 0.9);
+  const auto [run, watch] = RaceWith({.odometry_noise = 0.3});
+  ExpectDistanceShare(run, 0.9);
 }
 
 TEST_F(RaceFaultsTest, OdometryJumpsAreRejectedAndDeadReckonedOver) {
-  FaultConfig f;
-  f.odometry_jump = 5.0;
-  f.odometry_jump_interval = 3.0;
-  CommandWatch watch;
-  const StackRun run = Race(f, &watch);
+  const auto [run, watch] = RaceWith({.odometry_jump = 5.0, .odometry_jump_interval = 3.0});
   ASSERT_GT(run.injected.odometry_jumps, 3);
   // Each jump's 15 messages are outliers: dead-reckoned over, none believed.
   EXPECT_GE(run.degraded.odometry_rejected, 15 * run.injected.odometry_jumps);
   EXPECT_LE(run.degraded.odometry_rejected, 16 * run.injected.odometry_jumps);
   EXPECT_EQ(run.degraded.dead_reckoned_steps, run.degraded.odometry_rejected);
-  ExpectDegradedGracefully(run, watch, 0.95);  // coasting through each burst: 0.969 measured
+  ExpectDistanceShare(run, 0.95);  // coasting through each burst: 0.969 measured
 }
 
 TEST_F(RaceFaultsTest, OdometryLossDeadReckonsAndBrakes) {
-  FaultConfig f;
-  f.odometry_loss = 2.0;
-  f.odometry_loss_earliest = f.odometry_loss_latest = 10.0;
-  CommandWatch watch;
   // After the timeout (0.05 s) the controller runs on the dead-reckoned pose, coasting, and after
   // 0.5 s braking.
-  watch.window_start = 10.52;
-  watch.window_end = 12.0;
-  const StackRun run = Race(f, &watch);
+  const auto [run, watch] =
+      RaceWith({.odometry_loss = 2.0, .odometry_loss_earliest = 10.0, .odometry_loss_latest = 10.0},
+               10.52, 12.0);
   EXPECT_EQ(run.injected.odometry_lost, 100);
   EXPECT_GE(run.degraded.dead_reckoned_steps, 95);
   EXPECT_LE(run.degraded.dead_reckoned_steps, 100);
   EXPECT_LE(watch.max_acceleration_in_window, DegradedModeParams{}.dead_reckoning_accel);
   EXPECT_EQ(run.degraded.odometry_rejected, 0);  // the pose it came back to was believed
-  ExpectDegradedGracefully(run, watch, 0.85);    // 1.5 s braking at 2 m/s²: 0.89 measured
+  ExpectDistanceShare(run, 0.85);                // 1.5 s braking at 2 m/s²: 0.89 measured
 }
 
 TEST_F(RaceFaultsTest, QpIterationCapLeavesSolvesUnconvergedButClipped) {
-  FaultConfig f;
-  f.qp_iteration_cap = 3;
-  CommandWatch watch;
-  const StackRun run = Race(f, &watch);
+  const auto [run, watch] = RaceWith({.qp_iteration_cap = 3});
   EXPECT_GT(run.qp_not_converged, watch.commands / 2);
   EXPECT_LE(run.mean_qp_iterations, 3.0);
-  ExpectDegradedGracefully(run, watch, 0.97);
+  ExpectDistanceShare(run, 0.97);
 }
 
 TEST_F(RaceFaultsTest, ControllerNanIsNeverSent) {
-  FaultConfig f;
-  f.controller_nan = 0.05;
-  CommandWatch watch;
-  const StackRun run = Race(f, &watch);
+  const auto [run, watch] = RaceWith({.controller_nan = 0.05});
   EXPECT_GT(run.injected.controller_nans, 20);
   EXPECT_EQ(run.degraded.nonfinite_commands, run.injected.controller_nans);
-  ExpectDegradedGracefully(run, watch, 0.97);
+  ExpectDistanceShare(run, 0.97);
 }
 
-// What a bridge might hand the stack: NaN, infinite and far-future odometry between good ones.
+// What a bridge might hand the stack: odometry with NaN or infinite fields, or a NaN stamp, between
+// good ones.
 TEST_F(RaceFaultsTest, BrokenOdometryIsRejectedAndNeverSteers) {
   RaceConfig config;
   Agent agent(loaded_->track, *lines_, StackParamsOf(config, loaded_->scenario.vehicle));
