@@ -1,6 +1,7 @@
 # This project's stack: the paper's with the dynamic bicycle MPC, more of the tires' grip in the
-# speed profiles, and the lateral nudge. Every other key is the paper stack's (docs/config.md).
-# Why each: docs/experiments/dynamic-mpc.md and docs/experiments/lateral-nudge.md.
+# speed profiles, the lateral nudge and a filtered odometry. Every other key is the paper stack's
+# (docs/config.md). Why each: docs/experiments/dynamic-mpc.md, docs/experiments/lateral-nudge.md and
+# docs/experiments/odometry-filter.md.
 name: slipstream
 planning:
   lines:
@@ -10,3 +11,5 @@ planning:
 control:
   mpc:
     model: dynamic
+degraded:
+  odometry_filter_gain: 0.3

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <vector>
 
 #include "io/scenario_yaml.h"
 #include "race/race_config.h"
@@ -206,6 +207,55 @@ TEST_F(RaceFaultsTest, BrokenOdometryIsRejectedAndNeverSteers) {
   EXPECT_EQ(sent, 200);
   EXPECT_EQ(agent.degraded().odometry_rejected, 3 * 20 + 1);  // and the NaN stamp
   EXPECT_EQ(agent.degraded().nonfinite_commands, 0);
+}
+
+// Records the pose the agent controlled from (its estimate).
+class EstimateWatch : public AgentObserver {
+ public:
+  void OnControl(const msgs::Odometry& odometry, const msgs::Trajectory&,
+                 const msgs::ControlCommand&, const ControlRecord&) override {
+    estimates.push_back(odometry);
+  }
+  std::vector<msgs::Odometry> estimates;
+};
+
+// degraded.odometry_filter_gain: on a straight at constant speed with 0.3 m of position noise, the
+// estimate's error is about sqrt(gain / (2 − gain)) of the noise's (0.42 at 0.3).
+TEST_F(RaceFaultsTest, OdometryFilterShrinksTheNoise) {
+  const auto rms_error = [&](double gain) {
+    RaceConfig config;
+    config.degraded.odometry_filter_gain = gain;
+    Agent agent(loaded_->track, *lines_, StackParamsOf(config, loaded_->scenario.vehicle));
+    EstimateWatch watch;
+    agent.set_observer(&watch);
+    FaultConfig noise;
+    noise.odometry_noise = 0.3;
+    FaultInjector faults(noise, 1);
+    const EgoStart& start = loaded_->scenario.ego;
+    for (int k = 0; k < 500; ++k) {
+      msgs::Odometry truth;
+      truth.stamp = 0.02 * k;
+      truth.x = start.position.x + 20.0 * truth.stamp * std::cos(start.yaw);
+      truth.y = start.position.y + 20.0 * truth.stamp * std::sin(start.yaw);
+      truth.yaw = start.yaw;
+      truth.linear_x = 20.0;
+      agent.OnOdometry(*faults.Odometry(truth));
+    }
+    double sum = 0.0;
+    int n = 0;
+    for (const msgs::Odometry& e : watch.estimates) {
+      if (e.stamp < 1.0) continue;  // past the filter's start
+      const double dx = e.x - (start.position.x + 20.0 * e.stamp * std::cos(start.yaw));
+      const double dy = e.y - (start.position.y + 20.0 * e.stamp * std::sin(start.yaw));
+      sum += dx * dx + dy * dy;
+      ++n;
+    }
+    return std::sqrt(sum / n / 2.0);  // per axis
+  };
+  const double raw = rms_error(1.0), filtered = rms_error(0.3);
+  EXPECT_NEAR(raw, 0.3, 0.03);
+  EXPECT_LT(filtered, 0.55 * raw);
+  EXPECT_GT(filtered, 0.3 * raw);
 }
 
 TEST_F(RaceFaultsTest, SameSeedSameRaceBitForBit) {

@@ -93,7 +93,14 @@ bool Agent::BelieveOdometry(const msgs::Odometry& odometry) {
 
 msgs::ControlCommand Agent::OnOdometry(const msgs::Odometry& odometry) {
   const bool believed = BelieveOdometry(odometry);
-  if (believed) {
+  const double gain = params_.degraded.odometry_filter_gain;
+  if (believed && have_odometry_ && gain < 1.0) {
+    const msgs::Odometry predicted = DeadReckon(odometry_, command_.acceleration, odometry.stamp);
+    odometry_ = odometry;
+    odometry_.x = predicted.x + gain * (odometry.x - predicted.x);
+    odometry_.y = predicted.y + gain * (odometry.y - predicted.y);
+    last_believed_ = odometry.stamp;
+  } else if (believed) {
     odometry_ = odometry;
     have_odometry_ = true;
     last_believed_ = odometry.stamp;

@@ -25,6 +25,9 @@ std::string Validate(const DegradedModeParams& p) {
   }
   if (!InRange(p.max_scan_age, 0.0, 10.0)) return "max_scan_age: must be in [0, 10] s";
   if (!InRange(p.perception_timeout, 0.0, 1e6)) return "perception_timeout: must be >= 0 s";
+  if (!(p.odometry_filter_gain > 0.0 && p.odometry_filter_gain <= 1.0)) {
+    return "odometry_filter_gain: must be in (0, 1]";
+  }
   if (!InRange(p.nonfinite_brake, -20.0, 0.0)) return "nonfinite_brake: must be in [-20, 0] m/s²";
   return {};
 }

@@ -36,6 +36,11 @@ struct DegradedModeParams {
   /// s since the planner last planned after which the controller may not accelerate (coasting
   /// until perception is back; 3.5 scans at 10 Hz).
   double perception_timeout = 0.35;
+  /// Weight of each believed odometry's position against the pose dead-reckoned from the last
+  /// estimate (a constant-gain filter: the noise's variance × gain / (2 − gain) at steady state,
+  /// for a lag of about 1 / gain ticks). 1: the odometry as it is (the competition's was ground
+  /// truth).
+  double odometry_filter_gain = 1.0;
   /// m/s² commanded, with the last steering, in place of a second non-finite controller output in
   /// a row (the first is replaced by the last command).
   double nonfinite_brake = -4.0;
@@ -50,6 +55,7 @@ struct DegradedModeParams {
     a.Visit("dead_reckoning_accel", dead_reckoning_accel);
     a.Visit("max_scan_age", max_scan_age);
     a.Visit("perception_timeout", perception_timeout);
+    a.Visit("odometry_filter_gain", odometry_filter_gain);
     a.Visit("nonfinite_brake", nonfinite_brake);
   }
 };
