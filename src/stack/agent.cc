@@ -73,44 +73,46 @@ std::optional<Pose2> Agent::PoseAt(double stamp) const {
   return std::nullopt;
 }
 
-bool Agent::BelieveOdometry(const msgs::Odometry& odometry) {
-  if (!IsFinite(odometry)) return false;
-  if (!have_odometry_) return true;
+Agent::OdometryVerdict Agent::Judge(const msgs::Odometry& odometry,
+                                    const msgs::Odometry& predicted) {
+  if (!IsFinite(odometry)) return OdometryVerdict::kRejected;
+  if (!have_odometry_) return OdometryVerdict::kRelocated;  // the first: nothing to compare with
   const DegradedModeParams& d = params_.degraded;
-  const msgs::Odometry predicted = DeadReckon(odometry_, command_.acceleration, odometry.stamp);
   const double gate = d.odometry_gate + d.odometry_gate_growth * (odometry.stamp - last_believed_);
   if (std::hypot(odometry.x - predicted.x, odometry.y - predicted.y) <= gate) {
     outliers_since_.reset();
-    return true;
+    return OdometryVerdict::kBelieved;
   }
   if (!outliers_since_) outliers_since_ = odometry.stamp;
-  if (odometry.stamp - *outliers_since_ < d.max_outlier_time) return false;
+  if (odometry.stamp - *outliers_since_ < d.max_outlier_time) return OdometryVerdict::kRejected;
   // Outliers for this long are where the car is: start the controller cold there.
   outliers_since_.reset();
   mpc_.Reset();
-  return true;
+  return OdometryVerdict::kRelocated;
 }
 
 msgs::ControlCommand Agent::OnOdometry(const msgs::Odometry& odometry) {
-  const bool believed = BelieveOdometry(odometry);
-  const double gain = params_.degraded.odometry_filter_gain;
-  if (believed && have_odometry_ && gain < 1.0) {
-    const msgs::Odometry predicted = DeadReckon(odometry_, command_.acceleration, odometry.stamp);
-    odometry_ = odometry;
-    odometry_.x = predicted.x + gain * (odometry.x - predicted.x);
-    odometry_.y = predicted.y + gain * (odometry.y - predicted.y);
-    last_believed_ = odometry.stamp;
-  } else if (believed) {
-    odometry_ = odometry;
-    have_odometry_ = true;
-    last_believed_ = odometry.stamp;
-  } else {
+  // Where the car should be at this message's stamp: the gate's reference, the filter's prior and
+  // what stands in for a rejected message.
+  const msgs::Odometry predicted =
+      have_odometry_ ? DeadReckon(odometry_, command_.acceleration, odometry.stamp) : odometry;
+  const OdometryVerdict verdict = Judge(odometry, predicted);
+  if (verdict == OdometryVerdict::kRejected) {
     ++degraded_.odometry_rejected;
     // Before any odometry was believed there is nothing to dead-reckon from, nor to drive by.
     if (!have_odometry_ || !std::isfinite(odometry.stamp)) return command_;
-    odometry_ = DeadReckon(odometry_, command_.acceleration, odometry.stamp);
+    odometry_ = predicted;
+    return Step(odometry_.stamp, true);
   }
-  return Step(odometry_.stamp, !believed);
+  odometry_ = odometry;
+  const double gain = params_.degraded.odometry_filter_gain;
+  if (verdict == OdometryVerdict::kBelieved && gain < 1.0) {
+    odometry_.x = predicted.x + gain * (odometry.x - predicted.x);
+    odometry_.y = predicted.y + gain * (odometry.y - predicted.y);
+  }
+  have_odometry_ = true;
+  last_believed_ = odometry.stamp;
+  return Step(odometry_.stamp, false);
 }
 
 msgs::ControlCommand Agent::OnClock(double stamp) {

@@ -103,7 +103,11 @@ class Agent {
   void set_observer(AgentObserver* observer) { observer_ = observer; }
 
  private:
-  bool BelieveOdometry(const msgs::Odometry& odometry);
+  // An odometry is believed (within the gate of the pose `predicted` for its stamp), rejected
+  // (non-finite, or an outlier), or taken as it is (the first, or after max_outlier_time of
+  // outliers: the car really is there).
+  enum class OdometryVerdict { kRejected, kBelieved, kRelocated };
+  OdometryVerdict Judge(const msgs::Odometry& odometry, const msgs::Odometry& predicted);
   std::optional<Pose2> PoseAt(double stamp) const;
   msgs::ControlCommand Step(double stamp, bool dead_reckoned);
 
