@@ -105,8 +105,7 @@ RaceSummary RunRaceWithFreeLap(const LoadedScenario& loaded, const RaceConfig& c
   // The free lap is the stack without faults (but for no_npcs: then it is the run).
   RaceConfig unfaulted = config;
   unfaulted.faults = FaultConfig{};
-  const StackParams free_lap_params = StackParamsOf(unfaulted, vehicle);
-  const FaultConfig free_lap_faults = options.no_npcs ? config.faults : FaultConfig{};
+  const RaceConfig& free_lap_config = options.no_npcs ? config : unfaulted;
   // The cache holds repeatable runs only: the free lap not with no_npcs (it is the run, with its
   // logs) nor with a measured latency; the lines always.
   std::optional<RaceCache> cache;
@@ -150,8 +149,8 @@ RaceSummary RunRaceWithFreeLap(const LoadedScenario& loaded, const RaceConfig& c
     free_lap.result.score.has_finished = cached->finished;
     free_lap.result.sim_time = cached->sim_time;
   } else {
-    free_lap = RunStack(loaded.track, alone, lines, options.no_npcs ? params : free_lap_params,
-                        lidar, hooks(options.no_npcs), free_lap_faults);
+    free_lap = RunStack(loaded.track, alone, lines, StackParamsOf(free_lap_config, vehicle), lidar,
+                        hooks(options.no_npcs), free_lap_config.faults);
     if (cache_free_lap && !free_lap.result.interrupted) {
       cache->WriteFreeLap(keys.free_lap,
                           {free_lap.result.score.time, free_lap.result.score.has_finished,
