@@ -296,29 +296,26 @@ std::string FormatScenarioYaml(const ScenarioSpec& spec) {
   return std::string(out.c_str()) + "\n";
 }
 
-LoadedScenario ResolveScenario(const ScenarioSpec& spec, const ScenarioLocation& location,
-                               const std::string& file) {
-  LoadedScenario loaded;
-  loaded.spec = spec;
-  // Track.
+Track BuildScenarioTrack(const ScenarioSpec& spec, const ScenarioLocation& location,
+                         const std::string& file) {
   if (!spec.track.empty()) {
-    loaded.track = BuildTrack(
+    return BuildTrack(
         ParseTumTrack(ReadReferenced(location, spec.track, file), RefName(location, spec.track)));
-  } else if (spec.map == "builtin:ims" && !spec.map_origin) {
-    loaded.track = LoadBuiltinImsTrack();
-  } else {
-    Lanelet2Options options;
-    if (spec.map_origin)
-      options.origin = GeoOrigin{spec.map_origin->first, spec.map_origin->second};
-    if (spec.map_origin_offset) {
-      options.origin_offset_lat_deg = spec.map_origin_offset->first;
-      options.origin_offset_lon_deg = spec.map_origin_offset->second;
-    }
-    loaded.track = BuildTrack(ParseLanelet2Loop(ReadReferenced(location, spec.map, file),
-                                                RefName(location, spec.map), options));
   }
-  const Track& track = loaded.track;
-  Scenario& s = loaded.scenario;
+  if (spec.map == "builtin:ims" && !spec.map_origin) return LoadBuiltinImsTrack();
+  Lanelet2Options options;
+  if (spec.map_origin) options.origin = GeoOrigin{spec.map_origin->first, spec.map_origin->second};
+  if (spec.map_origin_offset) {
+    options.origin_offset_lat_deg = spec.map_origin_offset->first;
+    options.origin_offset_lon_deg = spec.map_origin_offset->second;
+  }
+  return BuildTrack(ParseLanelet2Loop(ReadReferenced(location, spec.map, file),
+                                      RefName(location, spec.map), options));
+}
+
+Scenario ResolveScenarioOn(const Track& track, const ScenarioSpec& spec,
+                           const ScenarioLocation& location, const std::string& file) {
+  Scenario s;
   s.name = spec.name;
   s.vehicle = ParseVehicleYaml(ReadReferenced(location, spec.vehicle, file),
                                RefName(location, spec.vehicle));
@@ -378,6 +375,15 @@ LoadedScenario ResolveScenario(const ScenarioSpec& spec, const ScenarioLocation&
     }
     s.npcs.push_back(std::move(npc));
   }
+  return s;
+}
+
+LoadedScenario ResolveScenario(const ScenarioSpec& spec, const ScenarioLocation& location,
+                               const std::string& file) {
+  LoadedScenario loaded;
+  loaded.spec = spec;
+  loaded.track = BuildScenarioTrack(spec, location, file);
+  loaded.scenario = ResolveScenarioOn(loaded.track, spec, location, file);
   return loaded;
 }
 

@@ -34,6 +34,12 @@ struct LoadedScenario {
 /// is on the track.
 LoadedScenario ResolveScenario(const ScenarioSpec& spec, const ScenarioLocation& location,
                                const std::string& file);
+/// The two halves of ResolveScenario: the spec's track, and the rest on a track already built
+/// (the spec's own, or one shared by many scenarios on the same map: generated ones).
+Track BuildScenarioTrack(const ScenarioSpec& spec, const ScenarioLocation& location,
+                         const std::string& file);
+Scenario ResolveScenarioOn(const Track& track, const ScenarioSpec& spec,
+                           const ScenarioLocation& location, const std::string& file);
 
 /// The built-in scenarios, by name.
 std::vector<std::string> BuiltinScenarioNames();

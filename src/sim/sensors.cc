@@ -1,6 +1,7 @@
 #include "sim/sensors.h"
 
 #include <cmath>
+#include <random>
 
 namespace slipstream {
 
@@ -37,6 +38,33 @@ std::vector<LidarCar> NpcLidarCars(const World& world, const Track& track) {
     cars.push_back(car);
   }
   return cars;
+}
+
+msgs::Odometry MakeOdometry(const World& world, const OdometryNoise& noise,
+                            std::uint64_t& rng_state) {
+  const Vec2 base = world.EgoBaseLink();
+  const VehicleState& ego = world.Ego();
+  msgs::Odometry odom;
+  odom.stamp = world.Time();
+  odom.x = base.x;
+  odom.y = base.y;
+  odom.yaw = ego.yaw;
+  // base_link's velocity: the CG's minus the yaw rate times the lever arm lr.
+  odom.linear_x = ego.vx;
+  odom.linear_y = ego.vy - ego.yaw_rate * world.EgoParams().cg_to_rear_axle;
+  odom.angular_z = ego.yaw_rate;
+  if (noise.position > 0.0 || noise.yaw > 0.0 || noise.speed > 0.0) {
+    // A fresh generator from the carried state per message: deterministic, independent of how many
+    // numbers a distribution happens to draw.
+    std::mt19937_64 rng(rng_state);
+    rng_state = rng();
+    std::normal_distribution<double> unit(0.0, 1.0);
+    odom.x += noise.position * unit(rng);
+    odom.y += noise.position * unit(rng);
+    odom.yaw += noise.yaw * unit(rng);
+    odom.linear_x += noise.speed * unit(rng);
+  }
+  return odom;
 }
 
 }  // namespace slipstream

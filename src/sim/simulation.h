@@ -54,9 +54,4 @@ struct RunOptions {
 SimulationResult RunRace(const Track& track, const Scenario& scenario, EgoDriver& driver,
                          const RunOptions& options = {});
 
-/// The ego's localization as the competition's GNSS localizer gave it: ground truth at base_link,
-/// plus the scenario's Gaussian noise drawn from `rng`.
-msgs::Odometry MakeOdometry(const World& world, const OdometryNoise& noise,
-                            std::uint64_t& rng_state);
-
 }  // namespace slipstream
