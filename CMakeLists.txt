@@ -14,6 +14,11 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SLIPSTREAM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(SLIPSTREAM_BUILD_TESTS "Build the unit tests" ON)
 option(SLIPSTREAM_FUZZ "Build fuzz/ with libFuzzer (clang; implies SLIPSTREAM_SANITIZE)" OFF)
+option(SLIPSTREAM_PYTHON "Build the Python module python/ (pybind11-dev, python3-numpy)" ON)
+if(SLIPSTREAM_SANITIZE OR SLIPSTREAM_FUZZ)
+  # An instrumented extension cannot be loaded into the uninstrumented interpreter.
+  set(SLIPSTREAM_PYTHON OFF)
+endif()
 
 include(cmake/slipstream.cmake)
 
@@ -34,6 +39,20 @@ find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+if(SLIPSTREAM_PYTHON)
+  # Debian's interpreter, the one python3-numpy is installed for, unless told otherwise (a pyenv
+  # or venv python3 earlier on PATH would be found first and has no numpy of its own).
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG REQUIRED)
+  # Every library goes into the extension module too. Without semantic interposition -fPIC
+  # code inlines and calls within a library as the executable's PIE code does.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
 if(SLIPSTREAM_BUILD_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()
@@ -59,6 +78,9 @@ add_subdirectory(data)
 add_subdirectory(bench)
 add_subdirectory(src/cli)
 add_subdirectory(fuzz)
+if(SLIPSTREAM_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(SLIPSTREAM_BUILD_TESTS)
   add_test(NAME cli_test COMMAND ${PROJECT_SOURCE_DIR}/tests/cli_test.sh $<TARGET_FILE:slipstream>

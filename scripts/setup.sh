@@ -24,6 +24,7 @@ packages=(
   libzstd-dev liblz4-dev zlib1g-dev pkg-config  # MCAP chunk compression and CRC-32
   libsqlite3-dev sqlite3            # `slipstream sweep` results (the CLI for its test)
   libopenmpi-dev openmpi-bin        # `mpirun -np K slipstream sweep`
+  python3 python3-dev pybind11-dev python3-numpy  # python/: `import slipstream`
 )
 if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
   packages+=(nodejs npm)  # web/: uPlot for the report, the log and report tests

@@ -6,9 +6,9 @@ src=$1
 cd "$src" || exit 1
 command -v clang-format >/dev/null || { echo "FAIL: clang-format missing: run scripts/setup.sh"; exit 1; }
 if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
-  mapfile -t files < <(git ls-files --cached --others --exclude-standard -- 'src/*.cc' 'src/*.h' 'bench/*.cc' 'bench/*.h' 'fuzz/*.cc' 'fuzz/*.h' 'python/*.cc')
+  mapfile -t files < <(git ls-files --cached --others --exclude-standard -- 'src/*.cc' 'src/*.h' 'bench/*.cc' 'bench/*.h' 'fuzz/*.cc' 'fuzz/*.h' 'python/*.cc' 'python/*.h')
 else
-  mapfile -t files < <(find src bench fuzz -name '*.cc' -o -name '*.h')
+  mapfile -t files < <(find src bench fuzz python -name '*.cc' -o -name '*.h')
 fi
 existing=()
 for f in "${files[@]}"; do [ -f "$f" ] && existing+=("$f"); done

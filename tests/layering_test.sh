@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Dependencies point one way (docs/architecture.md, DESIGN.md §2): every `#include "MODULE/..."` in
 # src/ names a module on a lower layer than the including file's, or its own. The layers, top first:
-#   cli | bench | race | stack eval | io | sim planning control | perception raceline |
+#   cli python | bench | race | stack eval | io | sim planning control | perception raceline |
 #   track optim msgs | geometry data | common
 # Usage: layering_test.sh SOURCE_DIR
 set -u
 src=$1
 cd "$src" || exit 1
-layers=("cli" "bench" "race" "stack eval" "io" "sim planning control" "perception raceline"
+layers=("cli python" "bench" "race" "stack eval" "io" "sim planning control" "perception raceline"
         "track optim msgs" "geometry data" "common")
 declare -A layer_of
 for i in "${!layers[@]}"; do
@@ -15,8 +15,8 @@ for i in "${!layers[@]}"; do
 done
 failed=0
 checked=0
-for file in src/*/*.h src/*/*.cc bench/*.h bench/*.cc; do
-  case $file in bench/*) mine=bench ;; *) mine=$(echo "$file" | cut -d/ -f2) ;; esac
+for file in src/*/*.h src/*/*.cc bench/*.h bench/*.cc python/src/*.h python/src/*.cc; do
+  case $file in bench/*) mine=bench ;; python/*) mine=python ;; *) mine=$(echo "$file" | cut -d/ -f2) ;; esac
   [ -n "${layer_of[$mine]:-}" ] || { echo "FAIL: $file: module '$mine' is in no layer"; failed=1; continue; }
   # Tests may use test support from their own layer or below, like the code they test.
   while read -r included; do

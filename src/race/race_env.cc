@@ -77,7 +77,7 @@ void RaceEnv::Reset(std::optional<std::uint64_t> seed) {
   hooks.lidar = lidar_.get();
   sim_ = std::make_unique<RaceSimulation>(track_, scenario, hooks);
   if (options_.perception) pipeline_.emplace(track_, layout_, config_.perception);
-  latest_scan_ = {};
+  latest_scan_ = std::make_shared<msgs::PointCloud>();
   perception_result_ = {};
   lidar_new_ = false;
   last_progress_ = 0.0;
@@ -97,7 +97,7 @@ void RaceEnv::TakeScans() {
           pipeline_->Process(scan.cloud, {odom.x, odom.y, odom.yaw}, NearestLane(layout_, d));
     }
   }
-  if (lidar_new_) latest_scan_ = sim_->scans().back().cloud;
+  if (lidar_new_) latest_scan_ = std::make_shared<msgs::PointCloud>(sim_->scans().back().cloud);
 }
 
 RaceEnvAction RaceEnv::ActionLow() const {

@@ -91,8 +91,10 @@ class RaceEnv {
   bool simulation_started() const { return sim_ != nullptr; }
   const msgs::Odometry& odometry() const { return sim_->odometry(); }
   /// The newest scan (empty before the first; with no LiDAR always) and whether it arrived in the
-  /// last step (or the reset).
-  const msgs::PointCloud& lidar() const { return latest_scan_; }
+  /// last step (or the reset). Shared, so that a view of its points (Python's numpy array) can
+  /// outlive the step without a copy.
+  const msgs::PointCloud& lidar() const { return *latest_scan_; }
+  std::shared_ptr<const msgs::PointCloud> lidar_shared() const { return latest_scan_; }
   bool lidar_new() const { return lidar_new_; }
   /// The newest scan's lane counts and occupancy (outer, center, inner), with perception on.
   std::array<int, 3> lane_counts() const { return perception_result_.occupancy.counts; }
@@ -127,7 +129,7 @@ class RaceEnv {
   std::unique_ptr<RaceSimulation> sim_;
   std::uint64_t seed_ = 0;
   bool seeded_ = false;
-  msgs::PointCloud latest_scan_;
+  std::shared_ptr<const msgs::PointCloud> latest_scan_ = std::make_shared<msgs::PointCloud>();
   bool lidar_new_ = false;
   PerceptionResult perception_result_;
   double last_progress_ = 0.0, last_penalty_ = 0.0;
