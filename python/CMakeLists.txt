@@ -32,4 +32,10 @@ if(SLIPSTREAM_BUILD_TESTS)
            WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
   set_tests_properties(python_test PROPERTIES
                        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SLIPSTREAM_SOURCE_DIR=${PROJECT_SOURCE_DIR};SLIPSTREAM_BINARY=${PROJECT_BINARY_DIR}/slipstream")
+  # The README's example: a pure-pursuit driver in Python finishes the training race.
+  add_test(NAME python_example_test
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/examples/pure_pursuit.py)
+  set_tests_properties(python_example_test PROPERTIES
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python"
+                       PASS_REGULAR_EXPRESSION "finished True")
 endif()

@@ -58,7 +58,7 @@ def _observation_space(core, batch=None):
         entries["lidar"] = spaces.PointCloud()
     if core.perception:
         entries["lane_counts"] = box(0, np.iinfo(np.int32).max, (3,), np.int32)
-        entries["lane_occupied"] = box(0, 1, (3,), np.bool_)
+        entries["lane_occupied"] = spaces.MultiBinary((3,) if batch is None else (batch, 3))
     return spaces.Dict(entries)
 
 

@@ -20,6 +20,7 @@ POINT_DTYPE = np.dtype({"names": ["x", "y", "z", "intensity", "ring", "time"],
 if HAVE_GYMNASIUM:
     Box = _gym.spaces.Box
     Dict = _gym.spaces.Dict
+    MultiBinary = _gym.spaces.MultiBinary
     Space = _gym.spaces.Space
 else:
 
@@ -54,6 +55,21 @@ else:
 
         def __repr__(self):
             return f"Box({self.low}, {self.high}, {self.shape}, {self.dtype})"
+
+    class MultiBinary(Space):
+        """Gymnasium's MultiBinary: an array of `n` zeros and ones (booleans)."""
+
+        def __init__(self, n, seed=None):
+            super().__init__((n,) if isinstance(n, int) else tuple(n), np.int8, seed)
+            self.n = n
+
+        def contains(self, x):
+            x = np.asarray(x)
+            return (x.shape == self.shape and np.can_cast(x.dtype, np.int8)
+                    and bool(np.all((x == 0) | (x == 1))))
+
+        def sample(self):
+            return self.np_random.integers(0, 2, self.shape, dtype=np.int8)
 
     class Dict(Space):
         """Gymnasium's Dict: a mapping of spaces."""

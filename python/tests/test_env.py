@@ -110,6 +110,8 @@ class RaceEnvTest(unittest.TestCase):
         self.assertGreater(obs["lane_counts"].sum(), 0)  # the five NPCs ahead on the grid
         self.assertTrue(env.observation_space["odometry"].contains(obs["odometry"]))
         self.assertTrue(env.observation_space["lidar"].contains(obs["lidar"]))
+        self.assertTrue(env.observation_space["lane_counts"].contains(obs["lane_counts"]))
+        self.assertTrue(env.observation_space["lane_occupied"].contains(obs["lane_occupied"]))
         first = obs["lidar"]
         for _ in range(5):  # 10 Hz scans at 50 Hz control: a new scan every fifth step
             obs, _, _, _, info = env.step([1.0, 0.0])

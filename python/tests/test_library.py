@@ -67,8 +67,13 @@ class TrackTest(unittest.TestCase):
         with tempfile.NamedTemporaryFile("w", suffix=".csv") as f:
             f.write("# x_m,y_m,w_tr_right_m,w_tr_left_m\n0,0,5,5\n1,zero,5,5\n")
             f.flush()
-            with self.assertRaisesRegex(ValueError, f"{f.name}:3"):
+            with self.assertRaisesRegex(ValueError, f"{f.name}:3") as raised:
                 slipstream.Track.load(f.name)
+            # The command line's message, word for word.
+            cli = subprocess.run([BINARY, "track", "info", "--track", f.name],
+                                 capture_output=True, text=True)
+            self.assertNotEqual(cli.returncode, 0)
+            self.assertEqual(cli.stderr.strip(), f"slipstream: {raised.exception}")
         with self.assertRaisesRegex(ValueError, "knot_spacing = -1"):
             slipstream.Track.load(knot_spacing=-1)
         with self.assertRaisesRegex(ValueError, r"xy: expected shape \(2,\) or \(n, 2\)"):
