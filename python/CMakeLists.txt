@@ -26,6 +26,14 @@ endforeach()
 add_custom_target(slipstream_python_package ALL DEPENDS ${slipstream_python_copies})
 add_dependencies(slipstream_python slipstream_python_package)
 
+# build/python/python: the interpreter the module was built for, with the package on its path
+# (so that `build/python/python script.py` works whatever python3 comes first on PATH).
+file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/python/python
+     CONTENT "#!/bin/sh\n# Written by CMake (python/CMakeLists.txt).\nPYTHONPATH=\"${PROJECT_BINARY_DIR}/python\${PYTHONPATH:+:\$PYTHONPATH}\" exec \"${Python3_EXECUTABLE}\" \"\$@\"\n"
+     @ONLY)
+file(CHMOD ${PROJECT_BINARY_DIR}/python/python
+     PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+
 if(SLIPSTREAM_BUILD_TESTS)
   add_test(NAME python_test
            COMMAND ${Python3_EXECUTABLE} -m unittest discover -v -s ${CMAKE_CURRENT_SOURCE_DIR}/tests

@@ -7,7 +7,7 @@ of the 6-car training race). The loop replays the actions of the simulator's tes
 (slipstream._core.centerline_actions), so that the C++ loop (_core.replay) and the Python loop
 (env.step per action) race the same lap; their difference is what Python adds per step.
 
-Usage: PYTHONPATH=build/python python3 scripts/python_bench.py [--repetitions N] [--markdown]
+Usage: build/python/python scripts/python_bench.py [--repetitions N] [--markdown]
 """
 
 import argparse

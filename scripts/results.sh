@@ -201,15 +201,14 @@ echo
 progress "python module"
 echo "## Python: environment steps"
 echo
-echo "\`PYTHONPATH=build/python python3 scripts/python_bench.py --markdown\` (docs/python.md): one RaceEnv"
+echo "\`build/python/python scripts/python_bench.py --markdown\` (docs/python.md): one RaceEnv"
 echo "on one core, stepped through Python and by the same loop in C++ in the same process (a lap of"
 echo "the training race, 6 cars, one step = one 50 Hz control tick), medians of 5; then"
 echo "VectorRaceEnv's environment steps per second over 1 and 2 threads."
 stamp
 echo
-# The interpreter the build made the module for (CMake's Python3_EXECUTABLE).
-python=$(sed -n 's/^Python3_EXECUTABLE:[A-Z]*=//p' "$(dirname "$bin")/CMakeCache.txt")
-PYTHONPATH="$(dirname "$bin")/python" "${python:-python3}" scripts/python_bench.py --markdown
+# The build's launcher: the interpreter the module was built for, with the package on its path.
+"$(dirname "$bin")/python/python" scripts/python_bench.py --markdown
 echo
 
 # --- Racelines -------------------------------------------------------------------------------------

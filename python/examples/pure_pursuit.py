@@ -1,7 +1,7 @@
 """A driver in a dozen lines: pure pursuit on a line 4 m outside the centerline of the built-in
 IMS map, at 40 m/s or what the curvature ahead allows, racing the training race's five NPCs.
 
-    PYTHONPATH=build/python /usr/bin/python3 python/examples/pure_pursuit.py
+    build/python/python python/examples/pure_pursuit.py
 """
 
 import numpy as np
