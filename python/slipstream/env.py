@@ -39,7 +39,7 @@ def _config_arg(config):
         return ""
     if not isinstance(config, str):
         raise ValueError(f"config = {config!r}: expected a preset name, builtin:NAME or a path")
-    return "builtin:" + config if config in _core.builtin_configs() else config
+    return config
 
 
 def _core_kwargs(scenario, config, lidar, perception, no_npcs, progress_weight, penalty_weight):

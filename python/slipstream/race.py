@@ -2,19 +2,10 @@
 
 import json
 
-import numpy as np
-
 from . import _core
 from . import raceline as _raceline
 from . import scenario as _scenario
-
-
-def _config_args(config, sets):
-    if config is not None and not isinstance(config, str):
-        raise ValueError(f"config = {config!r}: expected a preset name, builtin:NAME or a path")
-    if isinstance(sets, str):
-        sets = [sets]
-    return config or "", list(sets)
+from .env import RaceEnv, _config_arg
 
 
 def race(scenario="aichallenge2021-train", config=None, *, sets=(), no_npcs=False, cache=None,
@@ -33,10 +24,9 @@ def race(scenario="aichallenge2021-train", config=None, *, sets=(), no_npcs=Fals
     if driver is None:
         if lidar is not None:
             raise ValueError("lidar: the stack races with its config's LiDAR (sets=['lidar=PRESET'])")
-        config, sets = _config_args(config, sets)
-        return json.loads(_core.race_json(name, yaml, config, sets, no_npcs, cache or ""))
-    from .env import RaceEnv
-
+        sets = [sets] if isinstance(sets, str) else list(sets)
+        return json.loads(_core.race_json(name, yaml, _config_arg(config), sets, no_npcs,
+                                          cache or ""))
     env = RaceEnv(scenario, config=config, lidar=lidar, no_npcs=no_npcs)
     obs, info = env.reset()
     done = False

@@ -100,7 +100,7 @@ RaceEnvOptions Options(const std::string& scenario, const std::string& yaml,
   RaceEnvOptions o;
   o.scenario = scenario;
   o.scenario_yaml = yaml;
-  o.config = config;
+  o.config = ConfigFile(config);
   o.lidar = lidar;
   o.perception = perception;
   o.no_npcs = no_npcs;

@@ -18,16 +18,10 @@ namespace py = pybind11;
 namespace slipstream::python {
 namespace {
 
-// A config as `race` takes it: a shipped preset's name, builtin:NAME or a file, then PATH=VALUE
-// assignments (as --set).
+// A config as `race` takes it (ConfigFile), then PATH=VALUE assignments (as --set).
 RaceConfig BuildConfig(const std::string& config, const std::vector<std::string>& sets) {
   RaceConfigBuilder builder;
-  const std::vector<std::string> presets = BuiltinConfigNames();
-  if (std::find(presets.begin(), presets.end(), config) != presets.end()) {
-    builder.ApplyFile("builtin:" + config);
-  } else if (!config.empty()) {
-    builder.ApplyFile(config);
-  }
+  if (!config.empty()) builder.ApplyFile(ConfigFile(config));
   for (const std::string& set : sets) builder.ApplyAssignment(set, "set");
   return builder.Finish();
 }
@@ -39,6 +33,12 @@ LoadedScenario Scenario(const std::string& name_or_file, const std::string& yaml
 }
 
 }  // namespace
+
+std::string ConfigFile(const std::string& config) {
+  const std::vector<std::string> presets = BuiltinConfigNames();
+  const bool preset = std::find(presets.begin(), presets.end(), config) != presets.end();
+  return preset ? "builtin:" + config : config;
+}
 
 void BindRace(py::module_& m) {
   m.def("builtin_scenarios", &BuiltinScenarioNames);
