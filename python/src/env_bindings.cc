@@ -1,7 +1,6 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
-#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -122,11 +121,9 @@ py::array_t<double> CenterlineActions(RaceEnv& env, std::uint64_t seed) {
     py::gil_scoped_release release;
     env.Reset(seed);
     CenterlineDriver driver(env.track(), {}, env.scenario().vehicle.Wheelbase());
-    const RaceEnvAction lo = env.ActionLow(), hi = env.ActionHigh();
     while (!env.Done()) {
       const msgs::ControlCommand c = driver.Drive(env.odometry());
-      const RaceEnvAction a{std::clamp(c.acceleration, lo.acceleration, hi.acceleration),
-                            std::clamp(c.steering_angle, lo.steering_angle, hi.steering_angle)};
+      const RaceEnvAction a = env.Clamp({c.acceleration, c.steering_angle});
       env.Step(a);
       actions.push_back(a);
     }

@@ -26,10 +26,9 @@ RaceConfig BuildConfig(const std::string& config, const std::vector<std::string>
   return builder.Finish();
 }
 
-// A scenario by name or file, or from a scenario file's text (`label` names it in messages).
+// A scenario by name or file, or from a scenario file's text (`name_or_file` then labels it).
 LoadedScenario Scenario(const std::string& name_or_file, const std::string& yaml) {
-  if (yaml.empty()) return LoadScenario(name_or_file);
-  return ResolveScenario(ParseScenarioYaml(yaml, name_or_file), {false, "."}, name_or_file);
+  return yaml.empty() ? LoadScenario(name_or_file) : LoadScenarioText(yaml, name_or_file);
 }
 
 }  // namespace

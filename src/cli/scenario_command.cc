@@ -23,7 +23,7 @@ int RunGenerate(const ScenarioState& state) {
   const ScenarioSpec spec = GenerateScenario(track, state.seed);
   const std::string yaml = FormatScenarioYaml(spec);
   // Prove it loads before handing it out.
-  ResolveScenario(ParseScenarioYaml(yaml, "generated"), {false, "."}, "generated");
+  LoadScenarioText(yaml, "generated");
   if (state.out.empty()) {
     std::cout << yaml;
   } else {

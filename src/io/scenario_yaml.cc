@@ -415,4 +415,8 @@ LoadedScenario LoadScenario(const std::string& name_or_file) {
   return ResolveScenario(spec, {false, dir.empty() ? "." : dir}, name_or_file);
 }
 
+LoadedScenario LoadScenarioText(std::string_view yaml, const std::string& label) {
+  return ResolveScenario(ParseScenarioYaml(yaml, label), {false, "."}, label);
+}
+
 }  // namespace slipstream

@@ -45,5 +45,8 @@ Scenario ResolveScenarioOn(const Track& track, const ScenarioSpec& spec,
 std::vector<std::string> BuiltinScenarioNames();
 /// A built-in scenario by name, or a scenario file by path.
 LoadedScenario LoadScenario(const std::string& name_or_file);
+/// A scenario file's text (`label` names it in messages; its references resolve from the working
+/// directory).
+LoadedScenario LoadScenarioText(std::string_view yaml, const std::string& label);
 
 }  // namespace slipstream

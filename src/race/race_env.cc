@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -31,18 +32,11 @@ RaceEnv::RaceEnv(const RaceEnvOptions& options)
   generated_ = options_.scenario_yaml.empty() && options_.scenario == kGenerated;
   if (generated_) {
     track_ = LoadBuiltinImsTrack();
-    location_ = {false, "."};
-    spec_ = GenerateScenario(track_, 0);
-    scenario_ = ResolveScenarioOn(track_, spec_, location_, "generated:0");
-  } else if (!options_.scenario_yaml.empty()) {
-    location_ = {false, "."};
-    spec_ = ParseScenarioYaml(options_.scenario_yaml, options_.scenario);
-    LoadedScenario loaded = ResolveScenario(spec_, location_, options_.scenario);
-    track_ = std::move(loaded.track);
-    scenario_ = std::move(loaded.scenario);
+    scenario_ = Generated(0);
   } else {
-    LoadedScenario loaded = LoadScenario(options_.scenario);
-    spec_ = std::move(loaded.spec);
+    LoadedScenario loaded = options_.scenario_yaml.empty()
+                                ? LoadScenario(options_.scenario)
+                                : LoadScenarioText(options_.scenario_yaml, options_.scenario);
     track_ = std::move(loaded.track);
     scenario_ = std::move(loaded.scenario);
   }
@@ -59,6 +53,11 @@ RaceEnv::RaceEnv(const RaceEnvOptions& options)
 
 RaceEnv::~RaceEnv() = default;
 
+Scenario RaceEnv::Generated(std::uint64_t seed) const {
+  return ResolveScenarioOn(track_, GenerateScenario(track_, seed), {false, "."},
+                           fmt::format("generated:{}", seed));
+}
+
 void RaceEnv::Reset(std::optional<std::uint64_t> seed) {
   if (seed) {
     seed_ = *seed;
@@ -66,10 +65,7 @@ void RaceEnv::Reset(std::optional<std::uint64_t> seed) {
     seed_ += options_.seed_stride;
   }
   seeded_ = true;
-  if (generated_) {
-    spec_ = GenerateScenario(track_, seed_);
-    scenario_ = ResolveScenarioOn(track_, spec_, location_, fmt::format("generated:{}", seed_));
-  }
+  if (generated_) scenario_ = Generated(seed_);
   Scenario scenario = scenario_;
   scenario.seed = seed_;
   if (options_.no_npcs) scenario.npcs.clear();
@@ -82,7 +78,6 @@ void RaceEnv::Reset(std::optional<std::uint64_t> seed) {
   lidar_new_ = false;
   last_progress_ = 0.0;
   last_penalty_ = 0.0;
-  steps_ = 0;
   TakeScans();
 }
 
@@ -110,6 +105,12 @@ RaceEnvAction RaceEnv::ActionHigh() const {
   return {v.max_drive_force / v.mass, v.max_steering_angle};
 }
 
+RaceEnvAction RaceEnv::Clamp(const RaceEnvAction& action) const {
+  const RaceEnvAction low = ActionLow(), high = ActionHigh();
+  return {std::clamp(action.acceleration, low.acceleration, high.acceleration),
+          std::clamp(action.steering_angle, low.steering_angle, high.steering_angle)};
+}
+
 std::string RaceEnv::CheckAction(const RaceEnvAction& action) const {
   const RaceEnvAction low = ActionLow(), high = ActionHigh();
   const auto check = [](const char* field, double value, double lo, double hi, const char* unit) {
@@ -134,7 +135,6 @@ RaceEnvStep RaceEnv::Step(const RaceEnvAction& action) {
   command.acceleration = action.acceleration;
   command.steering_angle = action.steering_angle;
   sim_->Advance(command);
-  ++steps_;
   TakeScans();
   const RaceScore score = sim_->Score();
   const double progress = sim_->judge().EgoProgress();

@@ -84,6 +84,8 @@ class RaceEnv {
   /// The action's bounds: the car's steering travel, its brakes' and drive's force over its mass.
   RaceEnvAction ActionLow() const;
   RaceEnvAction ActionHigh() const;
+  /// The action moved into its bounds (for drivers that do not know them).
+  RaceEnvAction Clamp(const RaceEnvAction& action) const;
   /// "action.steering_angle = 0.5: must be within [-0.279, 0.279] rad" or empty.
   std::string CheckAction(const RaceEnvAction& action) const;
 
@@ -111,16 +113,14 @@ class RaceEnv {
   const Track& track() const { return track_; }
   const Scenario& scenario() const { return scenario_; }
   const RaceSimulation& simulation() const { return *sim_; }
-  int episode_steps() const { return steps_; }
 
  private:
   void TakeScans();
+  Scenario Generated(std::uint64_t seed) const;  // the generated scenario of a seed, on track_
 
   RaceEnvOptions options_;
   RaceConfig config_;
   bool generated_ = false;
-  ScenarioLocation location_;
-  ScenarioSpec spec_;
   Track track_;
   Scenario scenario_;
   std::unique_ptr<LidarSimulator> lidar_;
@@ -133,7 +133,6 @@ class RaceEnv {
   bool lidar_new_ = false;
   PerceptionResult perception_result_;
   double last_progress_ = 0.0, last_penalty_ = 0.0;
-  int steps_ = 0;
 };
 
 }  // namespace slipstream

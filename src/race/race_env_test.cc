@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 
 #include "common/input_error.h"
@@ -15,9 +14,7 @@ namespace {
 
 // The test driver's command within the environment's action bounds.
 RaceEnvAction Clamped(const msgs::ControlCommand& c, const RaceEnv& env) {
-  const RaceEnvAction lo = env.ActionLow(), hi = env.ActionHigh();
-  return {std::clamp(c.acceleration, lo.acceleration, hi.acceleration),
-          std::clamp(c.steering_angle, lo.steering_angle, hi.steering_angle)};
+  return env.Clamp({c.acceleration, c.steering_angle});
 }
 
 // RunRace's driver with the same clamp.
