@@ -132,6 +132,15 @@ lap() { awk -F': ' '/^  "lapTime"/ { gsub(",", "", $2); print $2 }' "$1"; }
 if awk -v ours="$(lap "$tmp/rl.json")" -v again="$(lap "$tmp/lt.json")" -v tum="$(lap "$tmp/tum.json")" \
      'BEGIN { d = ours - again; if (d < 0) d = -d; exit !(ours > 0 && d < 1e-3 * ours && again <= tum) }'
 then ok; else bad "raceline/laptime consistency"; fi
+# The same trajectory as TUM's tool writes traj_race_cl.csv: a run id and a parameter hash before the
+# header, and the first point repeated as the last row with s = the lap length.
+{ printf '# 6b1c3f0e-2d5a-4c8b-9e7f-0a1b2c3d4e5f\n# da39a3ee5e6b4b0d3255bfef95601890afd80709\n'
+  cat "$tmp/monza_traj.csv"
+  sed -n 2p "$tmp/monza_traj.csv" | awk -F'; ' -v OFS='; ' -v L="$(awk -F': ' '/^  "length"/ { gsub(",", "", $2); print $2 }' "$tmp/lt.json")" '{ $1 = sprintf("%.7f", L); print }'
+} >"$tmp/traj_race_cl.csv"
+if "$bin" laptime --track "$shared/tracks/tracks/Monza.csv" --line "$tmp/traj_race_cl.csv" --json >"$tmp/cl.json" &&
+   [ "$(lap "$tmp/cl.json")" = "$(lap "$tmp/lt.json")" ]; then ok
+else bad "laptime on a traj_race_cl.csv as TUM writes it: $(cat "$tmp/cl.json")"; fi
 for line in centerline lane:inner lane:center lane:outer; do
   if "$bin" laptime --line "$line" | grep -q "^lap time"; then ok; else bad "laptime --line $line"; fi
 done

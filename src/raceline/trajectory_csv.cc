@@ -13,14 +13,16 @@
 namespace slipstream {
 namespace {
 
-// The delimiter of the first line that is not blank: ';' if it has one, else ','.
+// The delimiter of the first data row: ';' if it has one, else ','. Comment lines do not decide:
+// TUM's traj_race_cl.csv opens with a run id and a hash before its '; '-separated header.
 char DetectDelimiter(std::string_view text) {
   std::size_t pos = 0;
   while (pos < text.size()) {
     std::size_t end = text.find('\n', pos);
     if (end == std::string_view::npos) end = text.size();
     const std::string_view line = text.substr(pos, end - pos);
-    if (line.find_first_not_of(" \t\r#") != std::string_view::npos) {
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if (first != std::string_view::npos && line[first] != '#') {
       return line.find(';') != std::string_view::npos ? ';' : ',';
     }
     pos = end + 1;
@@ -74,6 +76,12 @@ LineCsv ParseLineCsv(std::string_view text, const std::string& name) {
     }
     line.points.push_back(p);
     line.lines.push_back(table.lines[r]);
+  }
+  // TUM's traj_race_cl.csv repeats its first point as the last row (with s = the lap length): it
+  // closes the loop, which a closed line does implicitly.
+  if (line.points.size() > 1 && Distance(line.points.front(), line.points.back()) < 1e-9) {
+    line.points.pop_back();
+    line.lines.pop_back();
   }
   if (line.points.size() < 3) {
     throw InputError(fmt::format("{}: a closed line needs at least 3 points, found {}", name,

@@ -21,7 +21,9 @@ double TumPsiFromYaw(double yaw);
 /// A closed line read from CSV text, points in file order, with the source line of each:
 /// - `x_m,y_m` (TUM's racelines/*.csv) or any ','-separated table whose header names `x_m` and
 ///   `y_m` (a TUM track file gives its centerline);
-/// - a ';'-separated trajectory (the format above), read by its `x_m`/`y_m` columns.
+/// - a ';'-separated trajectory (the format above), read by its `x_m`/`y_m` columns, also as TUM's
+///   tool writes it: any number of `#` lines (its run id and parameter hash) before the header, and
+///   a last row that repeats the first point (dropped: the line is closed anyway).
 /// Without a header the first two columns are x and y. Throws InputError naming the file and line
 /// for non-numbers, ragged rows, NaN/inf, fewer than 3 points or a missing column.
 struct LineCsv {
