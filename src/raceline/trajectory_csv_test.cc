@@ -53,6 +53,27 @@ TEST(TrajectoryCsvTest, WritesTumsColumnsAndReadsItsOwnOutputBack) {
   EXPECT_EQ(read.lines[0], 2);
 }
 
+// traj_race_cl.csv as global_racetrajectory_optimization's export_traj_race.py writes it: a run id
+// (uuid4) and the SHA-1 of the ggv file as comment lines before the np.savetxt header, '; '
+// between %.7f values, and the first point again as the last row with s = the lap length.
+TEST(TrajectoryCsvTest, ReadsTrajRaceClAsTumsToolWritesIt) {
+  const std::string text =
+      "# 6b1c3f0e-2d5a-4c8b-9e7f-0a1b2c3d4e5f\n"
+      "# da39a3ee5e6b4b0d3255bfef95601890afd80709\n"
+      "# s_m; x_m; y_m; psi_rad; kappa_radpm; vx_mps; ax_mps2\n"
+      "0.0000000; 10.0000000; 0.0000000; 0.0000000; 0.1000000; 20.0000000; 0.0000000\n"
+      "15.7079633; 0.0000000; 10.0000000; 1.5707963; 0.1000000; 20.0000000; 0.0000000\n"
+      "31.4159265; -10.0000000; 0.0000000; -3.1415927; 0.1000000; 20.0000000; 0.0000000\n"
+      "47.1238898; 0.0000000; -10.0000000; -1.5707963; 0.1000000; 20.0000000; 0.0000000\n"
+      "62.8318531; 10.0000000; 0.0000000; 0.0000000; 0.1000000; 20.0000000; 0.0000000\n";
+  const LineCsv read = ParseLineCsv(text, "traj_race_cl.csv");
+  ASSERT_EQ(read.points.size(), 4u);  // the repeated closing row is dropped
+  EXPECT_DOUBLE_EQ(read.points[1].y, 10.0);
+  EXPECT_DOUBLE_EQ(read.points[3].y, -10.0);
+  EXPECT_EQ(read.lines.front(), 4);
+  EXPECT_EQ(read.lines.back(), 7);
+}
+
 TEST(TrajectoryCsvTest, ReadsTumRacelinesAndTrackFilesByColumnName) {
   const LineCsv raceline = ParseLineCsv("# x_m,y_m\n0,0\n1,0\n1,1\n", "r.csv");
   EXPECT_EQ(raceline.points.size(), 3u);
