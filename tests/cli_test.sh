@@ -156,6 +156,8 @@ expect_error "half.csv:402: point (500.00, 500.00) is" laptime --track "$shared/
 { head -1 "$shared/tracks/racelines/Monza.csv"; tail -n +2 "$shared/tracks/racelines/Monza.csv" | tac; } >"$tmp/reverse.csv"
 expect_error "it must go once round, the same way as the track" laptime --track "$shared/tracks/tracks/Monza.csv" --line "$tmp/reverse.csv"
 expect_error "narrower than the car (30.00 m)" raceline --out "$tmp/x.csv" --vehicle-width 30
+expect_error "--vehicle-width: must be a finite number > 0, got 0 (see --help)" raceline --out "$tmp/x.csv" --vehicle-width 0
+expect_error "--margin: must be a finite number >= 0, got -1 (see --help)" raceline --out "$tmp/x.csv" --margin -1
 expect_error "fold.csv: normals cross" raceline --track "$tmp/fold.csv" --out "$tmp/x.csv"
 expect_error "--line 'lane:middle': unknown lane" laptime --line lane:middle
 expect_error "--out is required" raceline

@@ -9,6 +9,7 @@
 
 #include "cli/commands.h"
 #include "cli/line_output.h"
+#include "cli/number_validators.h"
 #include "cli/track_source.h"
 #include "common/input_error.h"
 #include "common/text_file.h"
@@ -118,7 +119,7 @@ Command AddLaptimeCommand(CLI::App& app) {
   cmd->add_option("--edge-tolerance", state->edge_tolerance,
                   "how far past a track limit the line may go and still count as on the track, m "
                   "(default 0.02)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegativeNumber());
   cmd->add_option("--out", state->out,
                   "also write the evaluated line as a trajectory CSV (the format `raceline` "
                   "writes)");

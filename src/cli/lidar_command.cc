@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/number_validators.h"
 #include "common/input_error.h"
 #include "common/text_file.h"
 #include "io/pcd.h"
@@ -64,7 +65,7 @@ Command AddLidarCommand(CLI::App& app) {
   cmd->add_option("--scenario", state->scenario,
                   "built-in scenario name or scenario YAML (default aichallenge2021-train)");
   cmd->add_option("--time", state->time, "race time of the scan, s (default 0)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegativeNumber());
   cmd->add_option("--lidar,--preset", state->preset,
                   "sensor: competition, vlp32 or os128 (default competition)")
       ->check(CLI::IsMember(LidarPresetNames()));

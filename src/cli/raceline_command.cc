@@ -9,6 +9,7 @@
 
 #include "cli/commands.h"
 #include "cli/line_output.h"
+#include "cli/number_validators.h"
 #include "cli/track_source.h"
 #include "common/input_error.h"
 #include "common/text_file.h"
@@ -127,10 +128,10 @@ Command AddRacelineCommand(CLI::App& app) {
   cmd->add_option("--margin", state->margin,
                   "safety margin between the car's side and the lane corridor's edge, m "
                   "(default 0.5)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegativeNumber());
   cmd->add_option("--vehicle-width", state->vehicle_width,
                   "car width for the bounds, m (default: the vehicle file's width)")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveNumber());
   cmd->add_option("--objective", state->objective,
                   "lap-time (default): the fastest blend of minimum curvature and shortest path "
                   "under the speed profile; min-curvature: minimum curvature alone (with "
@@ -139,7 +140,7 @@ Command AddRacelineCommand(CLI::App& app) {
   cmd->add_option("--length-weight", state->length_weight,
                   "with --objective min-curvature: weight of the path-length term (0 = pure "
                   "minimum curvature, 1 = as much as the curvature on the centerline)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegativeNumber());
   cmd->add_flag("--json", state->json, "print the result as JSON");
   return {cmd, [state] { return RunRaceline(*state); }};
 }

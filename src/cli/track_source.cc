@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "cli/number_validators.h"
 #include "common/input_error.h"
 #include "track/builtin_tracks.h"
 #include "track/lanelet2_map.h"
@@ -52,7 +53,7 @@ void AddTrackSourceOptions(CLI::App& app, TrackSourceOptions& options) {
       ->needs(map);
   app.add_option("--knot-spacing", options.knot_spacing,
                  "centerline knot spacing in metres (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveNumber());
   app.add_option("--centerline-tolerance", options.centerline_tolerance,
                  "how far (m) the smoothed centerline may move from the given centre points; 0 "
                  "interpolates them exactly (default 0.2)")
