@@ -141,6 +141,11 @@ then ok; else bad "raceline/laptime consistency"; fi
 if "$bin" laptime --track "$shared/tracks/tracks/Monza.csv" --line "$tmp/traj_race_cl.csv" --json >"$tmp/cl.json" &&
    [ "$(lap "$tmp/cl.json")" = "$(lap "$tmp/lt.json")" ]; then ok
 else bad "laptime on a traj_race_cl.csv as TUM writes it: $(cat "$tmp/cl.json")"; fi
+# A 2 cm corridor on 5 m points: the splines of weights 2 and 4 leave Catalunya's left limit by up
+# to 0.2 m; the search skips them, says so, and returns a line on the track.
+if "$bin" raceline --track "$shared/tracks/tracks/Catalunya.csv" --vehicle-width 0.02 --margin 0 --step 5 \
+     --out "$tmp/cat.csv" --json >"$tmp/cat.json" && grep -q '"reason": "the line leaves the track' "$tmp/cat.json"; then ok
+else bad "raceline skips a blend that leaves the track: $(cat "$tmp/cat.json")"; fi
 for line in centerline lane:inner lane:center lane:outer; do
   if "$bin" laptime --line "$line" | grep -q "^lap time"; then ok; else bad "laptime --line $line"; fi
 done

@@ -50,6 +50,7 @@ int RunRaceline(const RacelineState& state) {
   double solve_time = 0.0, length_weight = state.length_weight;
   int iterations = 0;
   nlohmann::ordered_json search = nlohmann::ordered_json::array();
+  std::vector<SkippedBlend> skipped;
   if (state.objective == "lap-time") {
     LapTimeSearchResult found = SearchLapTimeBlend(track, options, profile, {}, evaluation);
     if (!found.ok) {
@@ -58,6 +59,7 @@ int RunRaceline(const RacelineState& state) {
     for (std::size_t i = 0; i < found.weights.size(); ++i) {
       search.push_back({{"lengthWeight", found.weights[i]}, {"lapTime", found.lap_times[i]}});
     }
+    skipped = std::move(found.skipped);
     result = std::move(found.line);
     line = std::move(found.evaluation);
     solve_time = found.solve_time;
@@ -96,6 +98,13 @@ int RunRaceline(const RacelineState& state) {
     j["curvatureError"] = result.curvature_error;
     j["qpIterations"] = result.qp_iterations;
     if (!search.empty()) j["search"] = search;
+    if (state.objective == "lap-time") {
+      nlohmann::ordered_json left_out = nlohmann::ordered_json::array();
+      for (const SkippedBlend& b : skipped) {
+        left_out.push_back({{"lengthWeight", b.length_weight}, {"reason", b.message}});
+      }
+      j["skipped"] = left_out;
+    }
     j["out"] = state.out;
     std::cout << j.dump(2) << "\n";
   } else {
@@ -103,6 +112,9 @@ int RunRaceline(const RacelineState& state) {
               solve_time, iterations);
     if (state.objective == "lap-time") {
       fmt::print("length weight  {:.3f} (best of {} tried)\n", length_weight, search.size());
+      for (const SkippedBlend& b : skipped) {
+        fmt::print("skipped        length weight {}: {}\n", b.length_weight, b.message);
+      }
     }
   }
   return 0;

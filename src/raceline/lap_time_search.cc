@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 namespace slipstream {
 
@@ -34,67 +35,84 @@ LapTimeSearchResult SearchLapTimeBlend(const Track& track, const MinCurvatureOpt
   }
   std::vector<double> warm;
   double best_time = INFINITY;
-  // Solves and times one weight; false with the message set when the solve or evaluation failed.
-  const auto try_weight = [&](double weight) {
+  // Solves and times one weight: its lap time, INFINITY when the blend was skipped (a failed solve
+  // or a line that leaves the track), nullopt when the corridor itself is infeasible (every weight
+  // would fail the same way; result.message says why).
+  const auto try_weight = [&](double weight) -> std::optional<double> {
     MinCurvatureOptions o = line_options;
     o.length_weight = weight;
     MinCurvatureResult line = OptimizeMinimumCurvature(track, o, warm);
     result.iterations += line.iterations;
-    if (line.status != MinCurvatureStatus::kConverged &&
-        line.status != MinCurvatureStatus::kMaxIterations) {
-      result.message = fmt::format("length weight {}: {}", weight, line.message);
-      return false;
+    if (line.status == MinCurvatureStatus::kTrackTooNarrow ||
+        line.status == MinCurvatureStatus::kInvalidOptions) {
+      result.message = line.message;
+      return std::nullopt;
+    }
+    if (line.status == MinCurvatureStatus::kSolverFailed) {
+      result.skipped.push_back({weight, line.message});
+      return INFINITY;
     }
     LineEvaluation e = EvaluateLine(track, line.points, profile, evaluation);
     if (e.status != LineEvaluationStatus::kOk) {
-      result.message = fmt::format("length weight {}: {}", weight, e.message);
-      return false;
+      result.skipped.push_back({weight, e.message});
+      return INFINITY;
     }
     result.weights.push_back(weight);
     result.lap_times.push_back(e.lap_time);
     warm = line.offset;
-    if (e.lap_time < best_time) {
-      best_time = e.lap_time;
+    const double lap_time = e.lap_time;
+    if (lap_time < best_time) {
+      best_time = lap_time;
       result.line = std::move(line);
       result.evaluation = std::move(e);
       result.length_weight = weight;
     }
-    return true;
+    return lap_time;
   };
 
-  for (const double w : options.length_weights) {
-    if (!try_weight(w)) return result;
-  }
-  // Golden section on the bracket around the best grid weight.
   const auto& grid = options.length_weights;
+  std::vector<double> grid_times;
+  for (const double w : grid) {
+    const std::optional<double> lap = try_weight(w);
+    if (!lap) return result;
+    grid_times.push_back(*lap);
+  }
+  if (!std::isfinite(best_time)) {
+    const SkippedBlend& first = result.skipped.front();
+    result.message = fmt::format("every length weight failed; weight {}: {}", first.length_weight,
+                                 first.message);
+    return result;
+  }
+  // Golden section on the bracket around the best grid weight; a skipped blend counts as slower
+  // than any line, so the bracket moves away from it.
   const auto best = static_cast<std::size_t>(
-      std::find(grid.begin(), grid.end(), result.length_weight) - grid.begin());
+      std::min_element(grid_times.begin(), grid_times.end()) - grid_times.begin());
   double a = grid[best > 0 ? best - 1 : 0];
   double b = grid[std::min(best + 1, grid.size() - 1)];
   constexpr double kInverseGolden = 0.6180339887498949;
-  double lap_c = INFINITY, lap_d = INFINITY;
+  std::optional<double> lap_c, lap_d;
   double c = b - kInverseGolden * (b - a), d = a + kInverseGolden * (b - a);
   for (int k = 0; k < options.refinements && b > a; ++k) {
-    if (!std::isfinite(lap_c)) {
-      if (!try_weight(c)) return result;
-      lap_c = result.lap_times.back();
+    if (!lap_c) {
+      lap_c = try_weight(c);
+      if (!lap_c) return result;
     }
-    if (!std::isfinite(lap_d)) {
-      if (!try_weight(d)) return result;
-      lap_d = result.lap_times.back();
+    if (!lap_d) {
+      lap_d = try_weight(d);
+      if (!lap_d) return result;
     }
-    if (lap_c < lap_d) {
+    if (*lap_c < *lap_d) {
       b = d;
       d = c;
       lap_d = lap_c;
       c = b - kInverseGolden * (b - a);
-      lap_c = INFINITY;
+      lap_c.reset();
     } else {
       a = c;
       c = d;
       lap_c = lap_d;
       d = a + kInverseGolden * (b - a);
-      lap_d = INFINITY;
+      lap_d.reset();
     }
   }
   result.ok = true;

@@ -20,6 +20,13 @@ struct LapTimeSearchOptions {
 /// Empty when valid, else "FIELD: RULE".
 std::string Validate(const LapTimeSearchOptions& options);
 
+/// A blend the search tried and left out: its solve failed, or its line, splined through the
+/// optimized points, leaves the track between them (a corridor of a few centimetres on a 5 m step).
+struct SkippedBlend {
+  double length_weight = 0.0;
+  std::string message;  ///< why, e.g. "the line leaves the track 0.20 m beyond the left limit ..."
+};
+
 struct LapTimeSearchResult {
   bool ok = false;
   std::string message;
@@ -28,6 +35,7 @@ struct LapTimeSearchResult {
   double length_weight = 0.0;   ///< its weight
   std::vector<double> weights;  ///< every weight tried, in order
   std::vector<double> lap_times;
+  std::vector<SkippedBlend> skipped;  ///< blends that failed, in the order tried
   int iterations = 0;       ///< linearizations over all solves
   double solve_time = 0.0;  ///< s, all solves and evaluations
 };
@@ -36,7 +44,9 @@ struct LapTimeSearchResult {
 /// curvature alone is not minimum time — where a car is power-limited rather than grip-limited a
 /// shorter line wins — so the length weight is searched for the lowest lap time of the speed
 /// profile. Each solve starts from the previous one's offsets. The lap time is not guaranteed
-/// unimodal in the weight: this returns the best line it tried, with the whole list.
+/// unimodal in the weight: this returns the best line it tried, with the whole list. A blend that
+/// fails (solver, or a line off the track) is skipped and the search goes on; it fails only when
+/// the corridor itself is infeasible (too narrow for the car, bad options) or no blend succeeds.
 LapTimeSearchResult SearchLapTimeBlend(const Track& track, const MinCurvatureOptions& line_options,
                                        const SpeedProfileParams& profile,
                                        const LapTimeSearchOptions& options = {},
