@@ -113,6 +113,20 @@ expect_error "--out is required" lidar --time 1
 expect_error "--lidar: kinect not in" perception-eval --lidar kinect
 expect_error "--time 400 is past the scenario's time limit 300" lidar --time 400 --out "$tmp/x.pcd"
 
+# Suzuka crosses itself at its crossover bridge: it loads, lists the crossing, and gets a raceline.
+suzuka="$src/tests/data/tum/Suzuka.csv"
+if "$bin" track info --track "$suzuka" | grep -q "^crossing     at (-924.6, 101.1), s = .* (a bridge)$" &&
+   "$bin" track info --track "$suzuka" --json | grep -q '"sSecond"'; then ok
+else bad "track info on Suzuka: $("$bin" track info --track "$suzuka" 2>&1)"; fi
+if "$bin" raceline --track "$suzuka" --out "$tmp/suzuka.csv" >/dev/null &&
+   "$bin" laptime --track "$suzuka" --line "$tmp/suzuka.csv" | grep -q "^lap time"; then ok
+else bad "raceline on Suzuka"; fi
+# A circle with a 9 m curl: the centerline crosses itself 11.6 m apart along it, a fold.
+awk 'BEGIN { pi = atan2(0, -1); print "# x_m,y_m,w_tr_right_m,w_tr_left_m"
+  for (k = 0; k < 720; k++) { a = 2 * pi * k / 720; b = exp(-((a - 1) / 0.05) ^ 2); t = a + 60 * (a - 1)
+    printf "%.4f,%.4f,2,2\n", 100 * cos(a) + 9 * b * cos(t), 100 * sin(a) + 9 * b * sin(t) } }' >"$tmp/curl.csv"
+expect_error "curl.csv: centerline crosses itself near (61.64, 79.00), between line 105 and line 113, 11.6 m apart along it: a loop that folds back" track info --track "$tmp/curl.csv"
+
 # Raceline: optimize, write TUM's trajectory CSV, evaluate it and TUM's own line on equal terms.
 # TUM's Monza line comes within 0.44 m of an edge: give ours the same corridor (--vehicle-width
 # 0.88 --margin 0) for the comparison.

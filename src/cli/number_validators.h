@@ -22,7 +22,7 @@ inline CLI::Validator NumberAtLeast(bool strict, const char* rule) {
         }
         return {};
       },
-      strict ? "NUMBER > 0" : "NUMBER >= 0");
+      strict ? "POSITIVE" : "NONNEGATIVE");
 }
 }  // namespace detail
 

@@ -65,6 +65,16 @@ int RunInfo(const TrackState& state) {
     j["points"] = track.NumKnots();
     j["knotSpacing"] = track.centerline().KnotSpacing();
     j["direction"] = direction;
+    nlohmann::ordered_json crossings = nlohmann::ordered_json::array();
+    for (const TrackCrossing& c : track.crossings()) {
+      crossings.push_back({{"sFirst", c.s_first},
+                           {"sSecond", c.s_second},
+                           {"x", c.point.x},
+                           {"y", c.point.y},
+                           {"angle", c.angle},
+                           {"radius", c.radius}});
+    }
+    j["crossings"] = crossings;
     std::cout << j.dump(2) << "\n";
     return 0;
   }
@@ -78,6 +88,11 @@ int RunInfo(const TrackState& state) {
   fmt::print("elevation    {:.2f} .. {:.2f} m\n", elevation.min, elevation.max);
   fmt::print("points       {} knots, {:.3f} m apart\n", track.NumKnots(),
              track.centerline().KnotSpacing());
+  for (const TrackCrossing& c : track.crossings()) {
+    fmt::print(
+        "crossing     at ({:.1f}, {:.1f}), s = {:.1f} m and {:.1f} m, {:.0f} deg (a bridge)\n",
+        c.point.x, c.point.y, c.s_first, c.s_second, RadToDeg(c.angle));
+  }
   return 0;
 }
 
@@ -100,9 +115,11 @@ Command AddTrackCommand(CLI::App& app) {
   CLI::App* info = track->add_subcommand(
       "info", "Print lap length, width, curvature, banking and elevation ranges of a track");
   AddTrackSourceOptions(*info, state->source);
-  info->add_flag("--json", state->json,
-                 "print JSON: lapLength, widthMin, widthMax, kappaMax (max |curvature|, 1/m), "
-                 "bankingMax (max |banking|, rad), points, ... in SI units");
+  info->add_flag(
+      "--json", state->json,
+      "print JSON: lapLength, widthMin, widthMax, kappaMax (max |curvature|, 1/m), "
+      "bankingMax (max |banking|, rad), points, crossings (where the circuit crosses itself: "
+      "sFirst, sSecond, x, y, angle, radius), ... in SI units");
 
   CLI::App* exp = track->add_subcommand(
       "export", "Write a track's centerline, widths and banking at its knots to a file");

@@ -74,15 +74,38 @@ bool SegmentsIntersect(const Vec2& a0, const Vec2& a1, const Vec2& b0, const Vec
          (d3 == 0 && OnSegment(a0, a1, b0)) || (d4 == 0 && OnSegment(a0, a1, b1));
 }
 
-std::optional<SegmentCrossing> FindSelfIntersection(std::span<const Vec2> closed) {
+namespace {
+
+// Sorted by (first, second) without duplicates: a pair of segments spanning several grid cells is
+// found once per shared cell.
+std::vector<SegmentCrossing> Unique(std::vector<SegmentCrossing> crossings) {
+  const auto key = [](const SegmentCrossing& c) { return std::pair(c.first, c.second); };
+  std::sort(crossings.begin(), crossings.end(),
+            [&](const SegmentCrossing& a, const SegmentCrossing& b) { return key(a) < key(b); });
+  crossings.erase(std::unique(crossings.begin(), crossings.end(),
+                              [&](const SegmentCrossing& a, const SegmentCrossing& b) {
+                                return key(a) == key(b);
+                              }),
+                  crossings.end());
+  return crossings;
+}
+
+std::optional<SegmentCrossing> First(const std::vector<SegmentCrossing>& crossings) {
+  if (crossings.empty()) return std::nullopt;
+  return crossings.front();
+}
+
+}  // namespace
+
+std::vector<SegmentCrossing> FindSelfIntersections(std::span<const Vec2> closed) {
   const std::size_t n = closed.size();
-  if (n < 4) return std::nullopt;
+  if (n < 4) return {};
   SegmentGrid grid = MakeGrid(closed, {});
   for (std::size_t i = 0; i < n; ++i) {
     grid.ForCells(closed[i], closed[(i + 1) % n],
                   [&](std::int64_t key) { grid.cells[key].push_back(i); });
   }
-  std::optional<SegmentCrossing> best;
+  std::vector<SegmentCrossing> found;
   for (const auto& [key, ids] : grid.cells) {
     for (std::size_t u = 0; u < ids.size(); ++u) {
       for (std::size_t v = u + 1; v < ids.size(); ++v) {
@@ -91,26 +114,30 @@ std::optional<SegmentCrossing> FindSelfIntersection(std::span<const Vec2> closed
         if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // neighbours share a point
         const Vec2 &a0 = closed[i], &a1 = closed[(i + 1) % n];
         const Vec2 &b0 = closed[j], &b1 = closed[(j + 1) % n];
-        if (SegmentsIntersect(a0, a1, b0, b1) && (!best || i < best->first)) {
-          best = SegmentCrossing{i, j, CrossingPoint(a0, a1, b0, b1)};
+        if (SegmentsIntersect(a0, a1, b0, b1)) {
+          found.push_back(SegmentCrossing{i, j, CrossingPoint(a0, a1, b0, b1)});
         }
       }
     }
   }
-  return best;
+  return Unique(std::move(found));
 }
 
-std::optional<SegmentCrossing> FindIntersection(std::span<const Vec2> closed_a,
-                                                std::span<const Vec2> closed_b) {
+std::optional<SegmentCrossing> FindSelfIntersection(std::span<const Vec2> closed) {
+  return First(FindSelfIntersections(closed));
+}
+
+std::vector<SegmentCrossing> FindIntersections(std::span<const Vec2> closed_a,
+                                               std::span<const Vec2> closed_b) {
   const std::size_t na = closed_a.size();
   const std::size_t nb = closed_b.size();
-  if (na < 2 || nb < 2) return std::nullopt;
+  if (na < 2 || nb < 2) return {};
   SegmentGrid grid = MakeGrid(closed_a, closed_b);
   for (std::size_t i = 0; i < na; ++i) {
     grid.ForCells(closed_a[i], closed_a[(i + 1) % na],
                   [&](std::int64_t key) { grid.cells[key].push_back(i); });
   }
-  std::optional<SegmentCrossing> best;
+  std::vector<SegmentCrossing> found;
   for (std::size_t j = 0; j < nb; ++j) {
     const Vec2 &b0 = closed_b[j], &b1 = closed_b[(j + 1) % nb];
     grid.ForCells(b0, b1, [&](std::int64_t key) {
@@ -118,13 +145,18 @@ std::optional<SegmentCrossing> FindIntersection(std::span<const Vec2> closed_a,
       if (it == grid.cells.end()) return;
       for (const std::size_t i : it->second) {
         const Vec2 &a0 = closed_a[i], &a1 = closed_a[(i + 1) % na];
-        if (SegmentsIntersect(a0, a1, b0, b1) && (!best || i < best->first)) {
-          best = SegmentCrossing{i, j, CrossingPoint(a0, a1, b0, b1)};
+        if (SegmentsIntersect(a0, a1, b0, b1)) {
+          found.push_back(SegmentCrossing{i, j, CrossingPoint(a0, a1, b0, b1)});
         }
       }
     });
   }
-  return best;
+  return Unique(std::move(found));
+}
+
+std::optional<SegmentCrossing> FindIntersection(std::span<const Vec2> closed_a,
+                                                std::span<const Vec2> closed_b) {
+  return First(FindIntersections(closed_a, closed_b));
 }
 
 bool PointInPolygon(const Vec2& p, std::span<const Vec2> polygon) {

@@ -19,11 +19,17 @@ struct SegmentCrossing {
 /// Whether the closed segments [a0, a1] and [b0, b1] share a point (touching counts).
 bool SegmentsIntersect(const Vec2& a0, const Vec2& a1, const Vec2& b0, const Vec2& b1);
 
-/// The first crossing of two non-adjacent segments of a closed polyline (the last point joins the
-/// first), found with a uniform grid: O(n) for tracks whose segments are of similar length.
+/// Every crossing of two non-adjacent segments of a closed polyline (the last point joins the
+/// first), ordered by (first, second), found with a uniform grid: O(n) for tracks whose segments
+/// are of similar length and that cross themselves a few times at most.
+std::vector<SegmentCrossing> FindSelfIntersections(std::span<const Vec2> closed);
+/// The first of them (lowest `first`), if any.
 std::optional<SegmentCrossing> FindSelfIntersection(std::span<const Vec2> closed);
 
-/// The first crossing between two closed polylines.
+/// Every crossing between two closed polylines, ordered by (first, second); first indexes a.
+std::vector<SegmentCrossing> FindIntersections(std::span<const Vec2> closed_a,
+                                               std::span<const Vec2> closed_b);
+/// The first of them (lowest `first`), if any.
 std::optional<SegmentCrossing> FindIntersection(std::span<const Vec2> closed_a,
                                                 std::span<const Vec2> closed_b);
 

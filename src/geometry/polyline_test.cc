@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace slipstream {
@@ -17,6 +19,30 @@ TEST(Polyline, FigureEightCrossesItself) {
   ASSERT_TRUE(crossing);
   EXPECT_NEAR(crossing->point.x, 5.0, 1e-12);
   EXPECT_NEAR(crossing->point.y, 5.0, 1e-12);
+}
+
+// A lemniscate of Gerono sampled finely crosses itself once, at the origin, between the two
+// lobes; found once although the crossing segments share several grid cells.
+TEST(Polyline, ListsEveryCrossingOnce) {
+  std::vector<Vec2> lemniscate;
+  constexpr int kPoints = 401;  // odd: no sample lands exactly on the crossing
+  for (int k = 0; k < kPoints; ++k) {
+    const double t = 2.0 * 3.14159265358979323846 * k / kPoints;
+    lemniscate.push_back({100.0 * std::cos(t), 100.0 * std::sin(t) * std::cos(t)});
+  }
+  const std::vector<SegmentCrossing> once = FindSelfIntersections(lemniscate);
+  ASSERT_EQ(once.size(), 1u);
+  EXPECT_NEAR(once[0].point.x, 0.0, 1e-3);  // the chords pass beside the curve's crossing
+  EXPECT_NEAR(once[0].point.y, 0.0, 1e-3);
+  EXPECT_LT(once[0].first, once[0].second);
+  // Two overlapping squares: their edges cross twice, listed in (first, second) order.
+  const std::vector<Vec2> shifted = {{5, 5}, {15, 5}, {15, 15}, {5, 15}};
+  const std::vector<SegmentCrossing> four = FindIntersections(kSquare, shifted);
+  ASSERT_EQ(four.size(), 2u);
+  EXPECT_TRUE(std::is_sorted(four.begin(), four.end(), [](const auto& a, const auto& b) {
+    return std::pair(a.first, a.second) < std::pair(b.first, b.second);
+  }));
+  EXPECT_TRUE(FindSelfIntersections(kSquare).empty());
 }
 
 TEST(Polyline, FindsCrossingBetweenTwoPolylines) {

@@ -36,8 +36,8 @@ struct LapTimeSearchResult {
   std::vector<double> weights;  ///< every weight tried, in order
   std::vector<double> lap_times;
   std::vector<SkippedBlend> skipped;  ///< blends that failed, in the order tried
-  int iterations = 0;       ///< linearizations over all solves
-  double solve_time = 0.0;  ///< s, all solves and evaluations
+  int iterations = 0;                 ///< linearizations over all solves
+  double solve_time = 0.0;            ///< s, all solves and evaluations
 };
 
 /// The fastest of the minimum-curvature / shortest-path blends (Braghin et al. 2008): minimum

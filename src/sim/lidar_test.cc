@@ -128,6 +128,42 @@ TEST(Lidar, WallsAreSeenAndLabelled) {
   EXPECT_GT(walls, 20);
 }
 
+// A scan from the middle of a figure eight's crossing: each pass's walls stop where they would
+// stand on the other pass's road, so no wall point lies on either road there.
+TEST(Lidar, ABridgeHasNoWallsAcrossTheOtherPass) {
+  const Track track = fixtures::FigureEightTrack({});
+  ASSERT_EQ(track.crossings().size(), 1u);
+  const TrackCrossing& c = track.crossings()[0];
+  for (const double pass : {c.s_first, c.s_second}) {
+    LidarPose pose;
+    pose.position = {c.point.x, c.point.y, 1.0};
+    pose.yaw = track.Heading(pass);
+    const LidarConfig config = LidarPreset("competition");
+    LidarSimulator lidar(track, config);
+    const LidarScan scan = lidar.Scan(0.0, pose, {}, 1);
+    int walls = 0, on_a_road = 0;
+    for (std::size_t i = 0; i < scan.truth.size(); ++i) {
+      if (scan.truth[i].kind != PointTruth::Kind::kWall) continue;
+      ++walls;
+      const auto& p = scan.cloud.points[i];
+      const Vec2 forward = UnitFromAngle(pose.yaw);
+      // Points are in the sensor frame, mounted ahead of base_link (level, not yawed).
+      const Vec2 p_map =
+          c.point + forward * (config.mount.x + p.x) + LeftNormal(forward) * (config.mount.y + p.y);
+      for (const double at : {c.s_first, c.s_second}) {
+        const FrenetPoint f = track.ToFrenet(p_map, at);
+        // 20 cm inside either road's limits, within the crossing.
+        if (std::abs(PeriodicDifference(f.s, at, track.Length())) < c.radius &&
+            std::abs(f.d) < track.WidthLeft(f.s) - 0.2) {
+          ++on_a_road;
+        }
+      }
+    }
+    EXPECT_GT(walls, 20);  // the walls further along are still there
+    EXPECT_EQ(on_a_road, 0);
+  }
+}
+
 TEST(Lidar, DeterministicForASeedAndNoisyAcrossSeeds) {
   const Track track = Circle();
   LidarConfig config = LidarPreset("competition");

@@ -25,7 +25,10 @@ std::vector<LidarCar> NpcLidarCars(const World& world, const Track& track) {
   for (std::size_t i = 0; i < world.NumNpcs(); ++i) {
     const NpcPose& pose = world.NpcPoseOf(i);
     const OrientedBox box = world.NpcBox(i);
-    const FrenetPoint f = track.ToFrenet(pose.position);
+    // At a crossing the hint keeps the car on its own pass (and level).
+    const FrenetPoint f = track.crossings().empty()
+                              ? track.ToFrenet(pose.position)
+                              : track.ToFrenet(pose.position, world.NpcTrackS(i));
     const RoadAngles road = RoadUnder(track, f.s, pose.yaw);
     LidarCar car;
     car.position = {pose.position.x, pose.position.y, track.SurfaceHeight(f.s, f.d)};

@@ -22,6 +22,11 @@ World::World(const Track& track, const Scenario& scenario)
   ego_.vx = scenario.ego.speed;
   ego_frenet_ = track.ToFrenet(scenario.ego.position);
   for (const Npc& npc : npcs_) npc_states_.push_back(slipstream::NpcStateAt(npc.path, npc.start_s));
+  if (!track.crossings().empty()) {
+    for (const NpcState& npc : npc_states_) {
+      npc_track_s_.push_back(track.ToFrenet(npc.pose.position).s);
+    }
+  }
   const std::size_t cars = npcs_.size() + 1;
   touching_.assign(cars, std::vector<bool>(cars, false));
 }
@@ -37,6 +42,10 @@ Vec2 World::EgoBaseLink() const {
 
 OrientedBox World::EgoBox() const {
   return {{ego_.x, ego_.y}, ego_.yaw, 0.5 * params_.length, 0.5 * params_.width};
+}
+
+double World::NpcTrackS(std::size_t i) const {
+  return npc_track_s_.empty() ? track_->ToFrenet(NpcPoseOf(i).position).s : npc_track_s_[i];
 }
 
 OrientedBox World::NpcBox(std::size_t i) const {
@@ -69,7 +78,13 @@ std::vector<ContactEvent> World::Step(double dt) {
   ego_frenet_ = track_->ToFrenet(EgoBaseLink(), ego_frenet_.s);
   for (std::size_t i = 0; i < npcs_.size(); ++i)
     npc_states_[i] = AdvanceNpc(npc_states_[i], npcs_[i].path, dt);
+  for (std::size_t i = 0; i < npc_track_s_.size(); ++i) {
+    npc_track_s_[i] = track_->ToFrenet(npc_states_[i].pose.position, npc_track_s_[i]).s;
+  }
   t_ += dt;
+  const auto car_track_s = [&](std::size_t car) {
+    return car == 0 ? ego_frenet_.s : npc_track_s_[car - 1];
+  };
 
   std::vector<ContactEvent> events;
   const std::size_t cars = npcs_.size() + 1;
@@ -79,7 +94,8 @@ std::vector<ContactEvent> World::Step(double dt) {
   for (std::size_t a = 0; a < cars; ++a) {
     for (std::size_t b = a + 1; b < cars; ++b) {
       // Cheap reject before the separating-axis test.
-      if (SquaredNorm(boxes[a].center - boxes[b].center) > 36.0) {
+      if (SquaredNorm(boxes[a].center - boxes[b].center) > 36.0 ||
+          (!npc_track_s_.empty() && !track_->SamePass(car_track_s(a), car_track_s(b)))) {
         touching_[a][b] = false;
         continue;
       }

@@ -30,6 +30,8 @@ struct ContactEvent {
 /// Response: NPCs are kinematic (infinitely heavy, as LGSVL's waypoint NPCs were), so the ego is
 /// pushed out along the contact normal and loses its approaching normal velocity (restitution 0.2);
 /// NPC pairs get no response. An NPC whose own front made the contact stops for good.
+/// On a circuit that crosses itself (Track::crossings()) the crossing is a bridge: cars at it on
+/// different passes are on different levels and do not touch.
 class World {
  public:
   World(const Track& track, const Scenario& scenario);
@@ -54,6 +56,10 @@ class World {
   const NpcState& NpcStateAt(std::size_t i) const { return npc_states_[i]; }
   const NpcPose& NpcPoseOf(std::size_t i) const { return npc_states_[i].pose; }
   OrientedBox NpcBox(std::size_t i) const;
+  /// Centerline s of NPC i: on a track that crosses itself, followed step by step from its start
+  /// (a global projection at the crossing could pick the other pass); elsewhere the global
+  /// projection of its position.
+  double NpcTrackS(std::size_t i) const;
   /// The road under the ego, in its frame (banking and grade turned by its heading error).
   RoadAngles EgoRoad() const;
 
@@ -67,6 +73,7 @@ class World {
   VehicleInput input_;
   std::vector<Npc> npcs_;
   std::vector<NpcState> npc_states_;
+  std::vector<double> npc_track_s_;          // followed only on a track with crossings
   std::vector<std::vector<bool>> touching_;  // [i][j], i < j, over all cars
 };
 

@@ -1,7 +1,32 @@
 #include "sim/world_mesh.h"
 
+#include <cmath>
+#include <vector>
+
+#include "geometry/angles.h"
+
 namespace slipstream {
 namespace {
+
+// Per knot: whether the boundary point at `d` lies on the other pass's road at a crossing — where
+// the road of one pass runs under (or over) the other, which has no wall across it.
+std::vector<bool> OnOtherPass(const Track& track, bool left) {
+  std::vector<bool> open(track.NumKnots(), false);
+  for (const TrackCrossing& c : track.crossings()) {
+    for (std::size_t k = 0; k < track.NumKnots(); ++k) {
+      const double s = track.KnotS(k);
+      const auto near = [&](double at) {
+        return std::abs(PeriodicDifference(s, at, track.Length())) <= c.radius;
+      };
+      if (!near(c.s_first) && !near(c.s_second)) continue;
+      const double other = near(c.s_first) ? c.s_second : c.s_first;
+      const double d = left ? track.profile().width_left[k] : -track.profile().width_right[k];
+      const FrenetPoint f = track.ToFrenet(track.ToMap(s, d), other);
+      if (!track.SamePass(f.s, s) && track.Contains(f)) open[k] = true;
+    }
+  }
+  return open;
+}
 
 void AddQuad(TriangleMesh& mesh, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d,
              SurfaceKind kind) {
@@ -39,15 +64,21 @@ TriangleMesh BuildWorldMesh(const Track& track, const WorldMeshParams& params) {
     mesh.vertices.push_back({left.x, left.y, zl + left_wall});
     mesh.vertices.push_back({right.x, right.y, zr + right_wall});
   }
+  const std::vector<bool> left_open = OnOtherPass(track, true);
+  const std::vector<bool> right_open = OnOtherPass(track, false);
   for (std::size_t k = 0; k < n; ++k) {
     const auto a = static_cast<std::uint32_t>(k * kPerKnot);
     const auto b = static_cast<std::uint32_t>(((k + 1) % n) * kPerKnot);
     AddQuad(mesh, a + kLeft, a + kRight, b + kRight, b + kLeft, SurfaceKind::kRoad);
     AddQuad(mesh, a + kLeft, b + kLeft, b + kLeftFar, a + kLeftFar, SurfaceKind::kGround);
     AddQuad(mesh, a + kRight, a + kRightFar, b + kRightFar, b + kRight, SurfaceKind::kGround);
-    const bool left_wall = (inside > 0 ? params.inner_wall_height : params.outer_wall_height) > 0.0;
+    const std::size_t next = (k + 1) % n;
+    const bool left_wall =
+        (inside > 0 ? params.inner_wall_height : params.outer_wall_height) > 0.0 && !left_open[k] &&
+        !left_open[next];
     const bool right_wall =
-        (inside > 0 ? params.outer_wall_height : params.inner_wall_height) > 0.0;
+        (inside > 0 ? params.outer_wall_height : params.inner_wall_height) > 0.0 &&
+        !right_open[k] && !right_open[next];
     if (left_wall)
       AddQuad(mesh, a + kLeft, b + kLeft, b + kLeftTop, a + kLeftTop, SurfaceKind::kWall);
     if (right_wall)

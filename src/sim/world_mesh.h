@@ -27,7 +27,10 @@ struct WorldMeshParams {
 
 /// The static world the LiDAR sees: the track surface between the limits (banked: its height across
 /// the track follows Track::SurfaceHeight), flat ground beyond both edges, and walls along the
-/// edges. One quad per centerline knot interval, so 1 m resolution along the track.
+/// edges. One quad per centerline knot interval, so 1 m resolution along the track. Where a circuit
+/// crosses itself (a bridge) the walls stop where each pass meets the other's road; both roads are
+/// at the heights their profiles give them (a flat TUM track puts both passes at z = 0, so the
+/// LiDAR sees the crossing as a level junction).
 TriangleMesh BuildWorldMesh(const Track& track, const WorldMeshParams& params = {});
 
 }  // namespace slipstream

@@ -65,6 +65,39 @@ TEST(World, RearEndingAnNpcIsOneContactAndTheNpcDrivesOn) {
   EXPECT_GT(min_gap, -0.031);
 }
 
+// The ego and an NPC reach the crossing of a figure eight at the same moment on its two passes:
+// their boxes overlap in the map plane, but one is on the bridge and one under it.
+TEST(World, CarsOnTheTwoPassesOfABridgeDoNotTouch) {
+  const Track track = fixtures::FigureEightTrack({});
+  ASSERT_EQ(track.crossings().size(), 1u);
+  const TrackCrossing& c = track.crossings()[0];
+  Scenario scenario = BaseScenario();
+  scenario.ego.position = track.ToMap(c.s_first - 30.0, 0.0);
+  scenario.ego.yaw = track.Heading(c.s_first - 30.0);
+  scenario.ego.speed = 20.0;
+  scenario.time_limit = 3.0;
+  Npc npc;
+  npc.name = "npc";
+  for (double s = c.s_second - 28.0; s < c.s_second + 200.0; s += 1.0) {
+    npc.path.points.push_back(track.ToMap(s, 0.0));
+    npc.path.speeds.push_back(20.0);
+  }
+  FinishNpcPath(npc.path, "npc");
+  scenario.npcs.push_back(npc);
+  ConstantDriver driver(0.0, 0.0);
+  bool overlapped = false;
+  RunOptions options;
+  options.observer = [&](const World& world) {
+    if (FindBoxContact(world.EgoBox(), world.NpcBox(0))) {
+      overlapped = true;
+      EXPECT_FALSE(track.SamePass(world.EgoTrackS(), world.NpcTrackS(0)));
+    }
+  };
+  const SimulationResult result = RunRace(track, scenario, driver, options);
+  EXPECT_TRUE(overlapped);  // the test means something: the footprints did cross
+  EXPECT_EQ(result.score.contacts, 0);
+}
+
 TEST(World, NpcThatHitsTheEgoWithItsFrontStops) {
   const Track track = Oval();
   Scenario scenario = BaseScenario();

@@ -10,7 +10,7 @@ if(SLIPSTREAM_BUILD_TESTS)
 endif()
 
 slipstream_test(track_test SOURCES track_test.cc DEPS slipstream_track_test_support)
-slipstream_test(track_builder_test SOURCES track_builder_test.cc DEPS slipstream_track)
+slipstream_test(track_builder_test SOURCES track_builder_test.cc DEPS slipstream_track slipstream_track_test_support)
 slipstream_test(lane_test SOURCES lane_test.cc DEPS slipstream_track_test_support)
 slipstream_test(tum_csv_test SOURCES tum_csv_test.cc DEPS slipstream_track)
 slipstream_test(lanelet2_map_test SOURCES lanelet2_map_test.cc DEPS slipstream_track)

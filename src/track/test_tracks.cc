@@ -35,4 +35,21 @@ Track OvalTrack(const OvalSpec& spec) {
   return BuildTrack(source, {.centerline_tolerance = 0.0});
 }
 
+CenterlineSource FigureEightSource(const FigureEightSpec& spec) {
+  CenterlineSource source;
+  source.name = "eight.csv";
+  for (int k = 0; k < spec.points; ++k) {
+    const double a = kTwoPi * k / spec.points;
+    source.points.push_back({spec.half_length * std::sin(a), spec.half_height * std::sin(2.0 * a)});
+  }
+  const auto n = static_cast<std::size_t>(spec.points);
+  source.width_left.assign(n, spec.width);
+  source.width_right.assign(n, spec.width);
+  return source;
+}
+
+Track FigureEightTrack(const FigureEightSpec& spec) {
+  return BuildTrack(FigureEightSource(spec), {.centerline_tolerance = 0.0});
+}
+
 }  // namespace slipstream::fixtures

@@ -24,4 +24,15 @@ struct OvalSpec {
 };
 Track OvalTrack(const OvalSpec& spec);
 
+/// A figure eight x = half_length sin a, y = half_height sin 2a, a from 0: it crosses itself at the
+/// origin (a = 0 and a = π), the passes half a lap apart (a bridge), at 90° for the defaults.
+struct FigureEightSpec {
+  double half_length = 200.0;
+  double half_height = 100.0;
+  double width = 4.0;  ///< each side of the centerline
+  int points = 400;
+};
+CenterlineSource FigureEightSource(const FigureEightSpec& spec);
+Track FigureEightTrack(const FigureEightSpec& spec);
+
 }  // namespace slipstream::fixtures

@@ -5,12 +5,17 @@
 
 #include "common/check.h"
 #include "geometry/angles.h"
+#include "geometry/polyline.h"
 #include "geometry/uniform_samples.h"
 
 namespace slipstream {
 
-Track::Track(std::string name, FrenetFrame frame, TrackProfile profile)
-    : name_(std::move(name)), frame_(std::move(frame)), profile_(std::move(profile)) {
+Track::Track(std::string name, FrenetFrame frame, TrackProfile profile,
+             std::vector<TrackCrossing> crossings)
+    : name_(std::move(name)),
+      frame_(std::move(frame)),
+      profile_(std::move(profile)),
+      crossings_(std::move(crossings)) {
   const std::size_t n = frame_.curve().NumKnots();
   for (const auto* v : {&profile_.width_left, &profile_.width_right, &profile_.lane_width_left,
                         &profile_.lane_width_right, &profile_.banking, &profile_.elevation}) {
@@ -21,7 +26,14 @@ Track::Track(std::string name, FrenetFrame frame, TrackProfile profile)
   elevation_ = PeriodicSpline::Uniform(profile_.elevation, Length());
   // Total turning of a simple closed curve is ±2π; its sign is the driving direction.
   double turning = 0.0;
-  for (std::size_t k = 0; k < n; ++k) turning += Curvature(KnotS(k));
+  const double ds = Length() / static_cast<double>(n);
+  for (std::size_t k = 0; k < n; ++k) turning += Curvature(KnotS(k)) * ds;
+  if (std::abs(turning) < kPi) {
+    // Turning number 0 (a figure eight): the larger loop decides.
+    std::vector<Vec2> knots(n);
+    for (std::size_t k = 0; k < n; ++k) knots[k] = ToMap(KnotS(k), 0.0);
+    turning = SignedDoubleArea(knots);
+  }
   direction_ = turning >= 0.0 ? TrackDirection::kCounterClockwise : TrackDirection::kClockwise;
 }
 
@@ -38,7 +50,23 @@ FrenetPoint Track::ToFrenet(const Vec2& p_map, double s_hint) const {
   // local foot point at which the point lies inside the limits is the global one.
   const FrenetFrame::LocalProjection local = frame_.ProjectLocal(p_map, s_hint);
   if (local.converged && Contains(local.point)) return local.point;
-  return frame_.ToFrenet(p_map);
+  const FrenetPoint global = frame_.ToFrenet(p_map);
+  // Off the road beside a bridge, the nearest foot point may be the other pass's.
+  if (local.converged && !SamePass(s_hint, global.s)) return local.point;
+  return global;
+}
+
+bool Track::SamePass(double s_a, double s_b) const {
+  for (const TrackCrossing& c : crossings_) {
+    const auto near = [&](double s, double at) {
+      return std::abs(PeriodicDifference(s, at, Length())) <= c.radius;
+    };
+    if ((near(s_a, c.s_first) && near(s_b, c.s_second)) ||
+        (near(s_a, c.s_second) && near(s_b, c.s_first))) {
+      return false;
+    }
+  }
+  return true;
 }
 
 bool Track::Contains(const FrenetPoint& p) const {

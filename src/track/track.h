@@ -32,6 +32,19 @@ struct TrackProfile {
   std::vector<double> elevation;  ///< m, of the centerline
 };
 
+/// Where a circuit crosses itself (Suzuka's crossover): a bridge, one pass over the other, each at
+/// the height its own profile gives it. Found on the smoothed centerline when the track is built
+/// (track_builder.h: the passes must be far apart along s, or it is a fold, not a bridge).
+struct TrackCrossing {
+  double s_first = 0.0;   ///< m, centerline s of the first pass at the crossing
+  double s_second = 0.0;  ///< m, of the second pass (s_second > s_first)
+  Vec2 point;             ///< map frame
+  double angle = 0.0;     ///< rad in (0, π/2], between the two passes
+  /// m: around `point` and within this distance along each pass's s, the two roads overlap in the
+  /// map plane — half the diagonal of their overlap, (W₁ + W₂) / (2 sin angle), plus 10 m.
+  double radius = 0.0;
+};
+
 /// Direction in which a closed track is driven.
 enum class TrackDirection { kCounterClockwise, kClockwise };
 
@@ -41,7 +54,8 @@ class Track {
  public:
   Track() = default;
   /// The profile's vectors must each have one value per centerline knot (checked, aborts).
-  Track(std::string name, FrenetFrame frame, TrackProfile profile);
+  Track(std::string name, FrenetFrame frame, TrackProfile profile,
+        std::vector<TrackCrossing> crossings = {});
 
   const std::string& name() const { return name_; }
   const FrenetFrame& frame() const { return frame_; }
@@ -50,6 +64,9 @@ class Track {
   double Length() const { return frame_.Length(); }
   std::size_t NumKnots() const { return frame_.curve().NumKnots(); }
   double KnotS(std::size_t k) const { return frame_.curve().KnotS(k); }
+  /// The sign of the centerline's total turning; for a circuit that crosses itself (turning number
+  /// 0, a figure eight) the sign of its enclosed signed area, i.e. the direction of its larger
+  /// loop.
   TrackDirection Direction() const { return direction_; }
   /// +1 when the inside of the track is to the left (counter-clockwise), -1 otherwise.
   double InsideSign() const { return direction_ == TrackDirection::kCounterClockwise ? 1.0 : -1.0; }
@@ -76,8 +93,15 @@ class Track {
 
   FrenetPoint ToFrenet(const Vec2& p_map) const { return frame_.ToFrenet(p_map); }
   /// Hinted projection for something moving along the track: O(1) while the point stays on the
-  /// track near the hint, the global search otherwise.
+  /// track near the hint, the global search otherwise — except that near a crossing a point off
+  /// the hinted pass stays on it rather than jumping to the other pass.
   FrenetPoint ToFrenet(const Vec2& p_map, double s_hint) const;
+
+  /// Where the centerline crosses itself; empty for almost every circuit.
+  const std::vector<TrackCrossing>& crossings() const { return crossings_; }
+  /// False when s_a and s_b are at one crossing on its two different passes (a car on the bridge
+  /// and one under it); true otherwise, and always on a track that does not cross itself.
+  bool SamePass(double s_a, double s_b) const;
   Vec2 ToMap(double s, double d) const { return frame_.ToMap(s, d); }
 
   /// Inside the track limits (boundary counts as inside).
@@ -103,6 +127,7 @@ class Track {
   TrackProfile profile_;
   PeriodicSpline banking_;
   PeriodicSpline elevation_;
+  std::vector<TrackCrossing> crossings_;
   TrackDirection direction_ = TrackDirection::kCounterClockwise;
 };
 

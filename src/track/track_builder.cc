@@ -43,8 +43,16 @@ void CheckSize(const std::string& name, const std::vector<Vec2>& points,
   }
 }
 
+// Cumulative arc length of a closed polyline at each point, and its total length.
+std::pair<std::vector<double>, double> ArcLengths(const std::vector<Vec2>& points) {
+  std::vector<double> s(points.size(), 0.0);
+  for (std::size_t i = 1; i < points.size(); ++i)
+    s[i] = s[i - 1] + Distance(points[i - 1], points[i]);
+  return {s, s.back() + Distance(points.back(), points.front())};
+}
+
 void CheckClosedAndSimple(const std::string& name, const std::vector<Vec2>& points,
-                          const std::vector<int>& lines) {
+                          const std::vector<int>& lines, const TrackBuildOptions& options) {
   const auto line = [&](std::size_t i) {
     return lines.empty() ? fmt::format("point {}", i + 1) : fmt::format("line {}", lines[i]);
   };
@@ -63,11 +71,65 @@ void CheckClosedAndSimple(const std::string& name, const std::vector<Vec2>& poin
                      "{:.0f}x the median spacing of {:.2f} m",
                      line(points.size() - 1), gap, gap / median, median));
   }
-  if (const auto crossing = FindSelfIntersection(points)) {
-    Fail(name, fmt::format("centerline crosses itself near ({:.2f}, {:.2f}), between {} and {}",
-                           crossing->point.x, crossing->point.y, line(crossing->first),
-                           line(crossing->second)));
+  const auto [arc, length] = ArcLengths(points);
+  for (const SegmentCrossing& c : FindSelfIntersections(points)) {
+    const double apart =
+        std::min(arc[c.second] - arc[c.first], length - (arc[c.second] - arc[c.first]));
+    if (apart < options.min_crossing_separation) {
+      Fail(name, fmt::format("centerline crosses itself near ({:.2f}, {:.2f}), between {} and {}, "
+                             "{:.1f} m apart along it: a loop that folds back (a circuit may cross "
+                             "itself only where its passes are at least {:.0f} m apart, a bridge)",
+                             c.point.x, c.point.y, line(c.first), line(c.second), apart,
+                             options.min_crossing_separation));
+    }
   }
+}
+
+// The crossings of the smoothed centerline (its knot polyline), each with the extent of the
+// overlap of the two roads (TrackCrossing::radius).
+std::vector<TrackCrossing> FindTrackCrossings(const std::string& name, const FrenetFrame& frame,
+                                              const TrackProfile& profile,
+                                              const TrackBuildOptions& options) {
+  const ClosedCurve& curve = frame.curve();
+  const std::size_t n = curve.NumKnots();
+  std::vector<Vec2> knots(n);
+  for (std::size_t k = 0; k < n; ++k) knots[k] = curve.Position(curve.KnotS(k));
+  std::vector<TrackCrossing> crossings;
+  const double spacing = frame.Length() / static_cast<double>(n);
+  for (const SegmentCrossing& c : FindSelfIntersections(knots)) {
+    TrackCrossing crossing;
+    const auto along = [&](std::size_t k) {
+      return curve.KnotS(k) +
+             Distance(knots[k], c.point) / Distance(knots[k], knots[(k + 1) % n]) * spacing;
+    };
+    crossing.s_first = along(c.first);
+    crossing.s_second = along(c.second);
+    crossing.point = c.point;
+    const double apart =
+        std::abs(PeriodicDifference(crossing.s_second, crossing.s_first, frame.Length()));
+    if (apart < options.min_crossing_separation) {
+      Fail(name,
+           fmt::format("the smoothed centerline crosses itself near ({:.2f}, {:.2f}) at s = {:.1f} "
+                       "and {:.1f} m, {:.1f} m apart along it: a loop that folds back (a "
+                       "circuit may cross itself only where its passes are at least {:.0f} m "
+                       "apart, a bridge)",
+                       c.point.x, c.point.y, crossing.s_first, crossing.s_second, apart,
+                       options.min_crossing_separation));
+    }
+    const double sin_angle =
+        std::abs(Cross(curve.Evaluate(crossing.s_first).d1, curve.Evaluate(crossing.s_second).d1)) /
+        (Norm(curve.Evaluate(crossing.s_first).d1) * Norm(curve.Evaluate(crossing.s_second).d1));
+    crossing.angle = std::asin(std::clamp(sin_angle, 0.0, 1.0));
+    const auto width = [&](std::size_t k) {
+      return profile.width_left[k] + profile.width_right[k];
+    };
+    // Passes that meet at a grazing angle overlap over a long stretch: bounded at 1/sin 10°.
+    crossing.radius =
+        (width(c.first) + width(c.second)) / (2.0 * std::max(sin_angle, std::sin(DegToRad(10.0)))) +
+        10.0;
+    crossings.push_back(crossing);
+  }
+  return crossings;
 }
 
 // Frenet coordinates of each input point on the centerline, s increasing from the first one's.
@@ -226,14 +288,22 @@ void CheckBoundaries(const std::string& name, const Track& track) {
   }
   const std::vector<Vec2> left = track.LeftBoundary();
   const std::vector<Vec2> right = track.RightBoundary();
-  const auto where = [&](const SegmentCrossing& c, const char* what) {
-    const FrenetPoint f = track.ToFrenet(c.point);
-    Fail(name,
-         fmt::format("{} near ({:.2f}, {:.2f}), s = {:.1f} m", what, c.point.x, c.point.y, f.s));
+  // Boundary segment k runs from knot k to k + 1; at a crossing the edges of one pass cross those
+  // of the other (four times), which is the bridge, not a fold.
+  const auto at_bridge = [&](const SegmentCrossing& c) {
+    return !track.SamePass(track.KnotS(c.first), track.KnotS(c.second));
   };
-  if (const auto c = FindSelfIntersection(left)) where(*c, "left boundary crosses itself");
-  if (const auto c = FindSelfIntersection(right)) where(*c, "right boundary crosses itself");
-  if (const auto c = FindIntersection(left, right)) where(*c, "left and right boundaries cross");
+  const auto check = [&](const std::vector<SegmentCrossing>& crossings, const char* what) {
+    for (const SegmentCrossing& c : crossings) {
+      if (at_bridge(c)) continue;
+      const FrenetPoint f = track.ToFrenet(c.point, track.KnotS(c.first));
+      Fail(name,
+           fmt::format("{} near ({:.2f}, {:.2f}), s = {:.1f} m", what, c.point.x, c.point.y, f.s));
+    }
+  };
+  check(FindSelfIntersections(left), "left boundary crosses itself");
+  check(FindSelfIntersections(right), "right boundary crosses itself");
+  check(FindIntersections(left, right), "left and right boundaries cross");
 }
 
 FrenetFrame MakeFrame(const std::vector<Vec2>& points, double max_width,
@@ -255,6 +325,11 @@ void CheckOptions(const std::string& name, const TrackBuildOptions& options) {
       !std::isfinite(options.surface_smoothing_length)) {
     Fail(name, fmt::format("surface_smoothing_length must be >= 0, got {}",
                            options.surface_smoothing_length));
+  }
+  if (!(options.min_crossing_separation >= 0.0) ||
+      !std::isfinite(options.min_crossing_separation)) {
+    Fail(name, fmt::format("min_crossing_separation must be >= 0, got {}",
+                           options.min_crossing_separation));
   }
 }
 
@@ -387,7 +462,7 @@ Track BuildTrack(const CenterlineSource& source, const TrackBuildOptions& option
   };
   const std::vector<Vec2> points(source.points.begin(),
                                  source.points.begin() + static_cast<std::ptrdiff_t>(used));
-  CheckClosedAndSimple(name, points, source.source_lines);
+  CheckClosedAndSimple(name, points, source.source_lines, options);
   CheckSize(name, points, options);
 
   const double max_width =
@@ -413,7 +488,8 @@ Track BuildTrack(const CenterlineSource& source, const TrackBuildOptions& option
                           : ResampleAtKnots(frame, point_s, take(source.elevation));
   // TUM widths describe the racing surface itself: no apron to cut out.
   FillLaneCorridor(profile, 0.0);
-  Track track(name, std::move(frame), std::move(profile));
+  std::vector<TrackCrossing> crossings = FindTrackCrossings(name, frame, profile, options);
+  Track track(name, std::move(frame), std::move(profile), std::move(crossings));
   CheckBoundaries(name, track);
   return track;
 }
@@ -432,7 +508,7 @@ Track BuildTrack(const BoundsSource& source, const TrackBuildOptions& options) {
       }
     }
   }
-  CheckClosedAndSimple(name, source.center, {});
+  CheckClosedAndSimple(name, source.center, {}, options);
   CheckSize(name, source.center, options);
 
   auto [shape, profile] = MeasureBounds(name, source, source.center, options);
@@ -449,7 +525,8 @@ Track BuildTrack(const BoundsSource& source, const TrackBuildOptions& options) {
       std::max(*std::max_element(profile.width_left.begin(), profile.width_left.end()),
                *std::max_element(profile.width_right.begin(), profile.width_right.end()));
   FrenetFrame frame(shape.curve(), {.tube_radius = max_width + 1.0});
-  Track track(name, std::move(frame), std::move(profile));
+  std::vector<TrackCrossing> crossings = FindTrackCrossings(name, frame, profile, options);
+  Track track(name, std::move(frame), std::move(profile), std::move(crossings));
   CheckBoundaries(name, track);
   return track;
 }

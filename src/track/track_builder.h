@@ -34,6 +34,10 @@ struct TrackBuildOptions {
   /// road, rise smoothly there (builtin_tracks_test compares the surface with them). 0 = as
   /// measured.
   double surface_smoothing_length = 20.0;
+  /// A centerline may cross itself — a bridge, as at Suzuka — where its two passes are at least
+  /// this far apart along it, m; a crossing closer than that is a loop that folds back (noise, or
+  /// points out of order) and is rejected. Checked on the given points and on the smoothed line.
+  double min_crossing_separation = 100.0;
 };
 
 /// A track given as a centerline with widths (TUM reftrack format). All vectors are per point.
@@ -62,8 +66,10 @@ struct BoundsSource {
 
 /// Builds and validates a track. Throws InputError with a one-line message that starts with the
 /// source's name for: too few points, non-finite values, widths <= 0, a centerline that is not
-/// closed, crosses itself or is longer than 200 km (or needs over 10^6 knots), normals that cross
-/// (a width beyond the local radius of curvature) and boundaries that cross each other.
+/// closed, folds back on itself (crosses itself where the passes are closer than
+/// min_crossing_separation along it) or is longer than 200 km (or needs over 10^6 knots), normals
+/// that cross (a width beyond the local radius of curvature) and boundaries that cross themselves
+/// or each other anywhere but where the two passes of a crossing overlap (Track::crossings()).
 Track BuildTrack(const CenterlineSource& source, const TrackBuildOptions& options = {});
 Track BuildTrack(const BoundsSource& source, const TrackBuildOptions& options = {});
 

@@ -10,6 +10,7 @@
 #include "common/input_error.h"
 #include "geometry/angles.h"
 #include "geometry/polyline.h"
+#include "track/test_tracks.h"
 
 namespace slipstream {
 namespace {
@@ -82,19 +83,74 @@ TEST(TrackBuilder, OpenCenterline) {
       << ErrorOf(source);
 }
 
-TEST(TrackBuilder, SelfCrossingCenterline) {
+// A figure eight 200 m across: its passes cross at the origin, half a lap apart — a bridge.
+CenterlineSource FigureEight() {
+  return fixtures::FigureEightSource({.half_length = 100.0, .half_height = 50.0, .points = 160});
+}
+
+TEST(TrackBuilder, AFigureEightBuildsWithItsCrossing) {
+  const Track track = BuildTrack(FigureEight());
+  ASSERT_EQ(track.crossings().size(), 1u);
+  const TrackCrossing& c = track.crossings()[0];
+  EXPECT_NEAR(c.point.x, 0.0, 0.05);
+  EXPECT_NEAR(c.point.y, 0.0, 0.05);
+  EXPECT_NEAR(c.s_second - c.s_first, 0.5 * track.Length(), 1.0);
+  // dy/dx = 2 · 50 / 100 = 1 on both passes, mirrored: they cross at 90°.
+  EXPECT_NEAR(RadToDeg(c.angle), 90.0, 1.0);
+  EXPECT_GT(c.radius, 8.0);
+  EXPECT_FALSE(track.SamePass(c.s_first, c.s_second));
+  EXPECT_FALSE(track.SamePass(c.s_second + 3.0, c.s_first - 2.0));
+  EXPECT_TRUE(track.SamePass(c.s_first, c.s_first + 5.0));
+  EXPECT_TRUE(track.SamePass(c.s_first, c.s_second - 0.25 * track.Length()));
+  // The turning number is 0; the lobes are equal, so the direction is the sign of a near-zero area:
+  // only that it is one of the two is checked.
+  EXPECT_TRUE(track.Direction() == TrackDirection::kClockwise ||
+              track.Direction() == TrackDirection::kCounterClockwise);
+}
+
+TEST(TrackBuilder, AtACrossingTheHintPicksThePass) {
+  const Track track = BuildTrack(FigureEight());
+  const TrackCrossing& c = track.crossings().at(0);
+  for (const double pass : {c.s_first, c.s_second}) {
+    // On the road at the crossing, and 1 m beside it: the hinted pass, not the other.
+    for (const Vec2 p : {Vec2{0.3, 0.2}, Vec2{-0.5, 0.8}}) {
+      const FrenetPoint f = track.ToFrenet(p, pass - 5.0);
+      EXPECT_LT(std::abs(PeriodicDifference(f.s, pass, track.Length())), 2.0) << f.s;
+    }
+    // Off the road (6 m beside the pass, its widths are 4 m) and on the other pass's road: a
+    // hinted query still keeps its pass.
+    const Vec2 beside = track.ToMap(pass, 6.0);
+    const FrenetPoint f = track.ToFrenet(beside, pass);
+    EXPECT_LT(std::abs(PeriodicDifference(f.s, pass, track.Length())), 1e-6) << f.s;
+    EXPECT_NEAR(f.d, 6.0, 1e-6);
+  }
+}
+
+TEST(TrackBuilder, ALoopThatFoldsBackIsRejected) {
+  // A circle with a 9 m curl: the centerline crosses itself about 30 m apart along it.
   CenterlineSource source;
-  source.name = "eight.csv";
-  for (int k = 0; k < 80; ++k) {
-    const double a = kTwoPi * k / 80.0;
-    source.points.push_back({100.0 * std::sin(a), 50.0 * std::sin(2.0 * a)});  // a figure eight
+  source.name = "curl.csv";
+  for (int k = 0; k < 720; ++k) {
+    const double a = kTwoPi * k / 720.0;
+    const double bump = std::exp(-std::pow((a - 1.0) / 0.05, 2));
+    source.points.push_back({100.0 * std::cos(a) + 9.0 * bump * std::cos(a + 60.0 * (a - 1.0)),
+                             100.0 * std::sin(a) + 9.0 * bump * std::sin(a + 60.0 * (a - 1.0))});
     source.width_left.push_back(2.0);
     source.width_right.push_back(2.0);
   }
-  EXPECT_NE(ErrorOf(source).find("eight.csv: centerline crosses itself near"), std::string::npos)
-      << ErrorOf(source);
-  EXPECT_NE(ErrorOf(source).find("between point 41 and point 80"), std::string::npos)
-      << ErrorOf(source);
+  const std::string error = ErrorOf(source);
+  EXPECT_NE(error.find("curl.csv: centerline crosses itself near"), std::string::npos) << error;
+  EXPECT_NE(error.find("m apart along it: a loop that folds back (a circuit may cross itself only "
+                       "where its passes are at least 100 m apart, a bridge)"),
+            std::string::npos)
+      << error;
+  // The same figure eight with a separation rule longer than half its lap is a fold.
+  EXPECT_NE(ErrorOf(FigureEight(), {.min_crossing_separation = 400.0})
+                .find("eight.csv: centerline crosses itself near"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(FigureEight(), {.min_crossing_separation = -1.0})
+                .find("min_crossing_separation must be >= 0, got -1"),
+            std::string::npos);
 }
 
 TEST(TrackBuilder, NormalsCrossWhenWidthExceedsTheRadius) {
