@@ -127,6 +127,16 @@ awk 'BEGIN { pi = atan2(0, -1); print "# x_m,y_m,w_tr_right_m,w_tr_left_m"
     printf "%.4f,%.4f,2,2\n", 100 * cos(a) + 9 * b * cos(t), 100 * sin(a) + 9 * b * sin(t) } }' >"$tmp/curl.csv"
 expect_error "curl.csv: centerline crosses itself near (61.64, 79.00), between line 105 and line 113, 11.6 m apart along it: a loop that folds back" track info --track "$tmp/curl.csv"
 
+# Monza as a raw GPS trace (every point moved by up to 0.8 m): at the default 0.2 m of smoothing its
+# normals cross; the builder smooths more, says so, and the track loads with the defaults.
+awk 'BEGIN { FS = "," } /^#/ { print; next }
+  { printf "%.6f,%.6f,%s,%s\n", $1 + 0.8 * sin(NR * 2.39996), $2 + 0.8 * sin(NR * 1.31 + 0.7), $3, $4 }' \
+  "$shared/tracks/tracks/Monza.csv" >"$tmp/noisy_monza.csv"
+expect_error "noisy_monza.csv: normals cross at s = " track info --track "$tmp/noisy_monza.csv" --max-centerline-tolerance 0
+if "$bin" track info --track "$tmp/noisy_monza.csv" 2>"$tmp/note.txt" | grep -q "^smoothing    1.25 m (raised: with 0.50 m: normals cross" &&
+   grep -q "^slipstream: note: .*noisy_monza.csv: centerline smoothed to 1.25 m" "$tmp/note.txt"; then ok
+else bad "a noisy centerline is smoothed until it loads: $(cat "$tmp/note.txt")"; fi
+
 # Raceline: optimize, write TUM's trajectory CSV, evaluate it and TUM's own line on equal terms.
 # TUM's Monza line comes within 0.44 m of an edge: give ours the same corridor (--vehicle-width
 # 0.88 --margin 0) for the comparison.

@@ -75,6 +75,8 @@ int RunInfo(const TrackState& state) {
                            {"radius", c.radius}});
     }
     j["crossings"] = crossings;
+    j["centerlineTolerance"] = track.build_report().centerline_tolerance;
+    j["smoothingRaisedBecause"] = track.build_report().smoothing_raised_because;
     std::cout << j.dump(2) << "\n";
     return 0;
   }
@@ -88,6 +90,11 @@ int RunInfo(const TrackState& state) {
   fmt::print("elevation    {:.2f} .. {:.2f} m\n", elevation.min, elevation.max);
   fmt::print("points       {} knots, {:.3f} m apart\n", track.NumKnots(),
              track.centerline().KnotSpacing());
+  const TrackBuildReport& report = track.build_report();
+  fmt::print("smoothing    {:.2f} m{}\n", report.centerline_tolerance,
+             report.smoothing_raised_because.empty()
+                 ? ""
+                 : fmt::format(" (raised: {})", report.smoothing_raised_because));
   for (const TrackCrossing& c : track.crossings()) {
     fmt::print(
         "crossing     at ({:.1f}, {:.1f}), s = {:.1f} m and {:.1f} m, {:.0f} deg (a bridge)\n",
@@ -119,7 +126,8 @@ Command AddTrackCommand(CLI::App& app) {
       "--json", state->json,
       "print JSON: lapLength, widthMin, widthMax, kappaMax (max |curvature|, 1/m), "
       "bankingMax (max |banking|, rad), points, crossings (where the circuit crosses itself: "
-      "sFirst, sSecond, x, y, angle, radius), ... in SI units");
+      "sFirst, sSecond, x, y, angle, radius), centerlineTolerance (the smoothing used), "
+      "smoothingRaisedBecause, ... in SI units");
 
   CLI::App* exp = track->add_subcommand(
       "export", "Write a track's centerline, widths and banking at its knots to a file");

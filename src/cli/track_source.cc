@@ -58,6 +58,10 @@ void AddTrackSourceOptions(CLI::App& app, TrackSourceOptions& options) {
                  "how far (m) the smoothed centerline may move from the given centre points; 0 "
                  "interpolates them exactly (default 0.2)")
       ->check(CLI::Range(0.0, 100.0));
+  app.add_option("--max-centerline-tolerance", options.max_centerline_tolerance,
+                 "TUM tracks: when normals or boundaries cross at --centerline-tolerance, smooth "
+                 "more (2.5x each time) up to this many metres and say so; 0 = never (default 2)")
+      ->check(CLI::Range(0.0, 100.0));
   app.add_option("--surface-smoothing", options.surface_smoothing,
                  "maps: half-width (m) over which the elevation and banking measured from the "
                  "node heights are smoothed along the track; 0 keeps them as measured (default "
@@ -66,10 +70,20 @@ void AddTrackSourceOptions(CLI::App& app, TrackSourceOptions& options) {
 }
 
 Track LoadSelectedTrack(const TrackSourceOptions& options) {
-  const TrackBuildOptions build{.knot_spacing = options.knot_spacing,
-                                .centerline_tolerance = options.centerline_tolerance,
-                                .surface_smoothing_length = options.surface_smoothing};
-  if (!options.track_path.empty()) return LoadTumTrack(options.track_path, build);
+  TrackBuildOptions build;
+  build.knot_spacing = options.knot_spacing;
+  build.centerline_tolerance = options.centerline_tolerance;
+  build.max_centerline_tolerance = options.max_centerline_tolerance;
+  build.surface_smoothing_length = options.surface_smoothing;
+  if (!options.track_path.empty()) {
+    Track track = LoadTumTrack(options.track_path, build);
+    const TrackBuildReport& report = track.build_report();
+    if (!report.smoothing_raised_because.empty()) {
+      fmt::print(stderr, "slipstream: note: {}: centerline smoothed to {:.2f} m ({})\n",
+                 track.name(), report.centerline_tolerance, report.smoothing_raised_because);
+    }
+    return track;
+  }
   if (options.map_path.empty()) return LoadBuiltinImsTrack(build);
   Lanelet2Options map_options;
   if (!options.origin.empty()) {

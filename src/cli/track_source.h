@@ -17,12 +17,15 @@ struct TrackSourceOptions {
   std::string projector = "auto";
   double knot_spacing = 1.0;
   double centerline_tolerance = 0.2;
+  double max_centerline_tolerance = 2.0;
   double surface_smoothing = 20.0;
 };
 
 void AddTrackSourceOptions(CLI::App& app, TrackSourceOptions& options);
 
-/// Loads the selected track; throws InputError for bad files or options.
+/// Loads the selected track; throws InputError for bad files or options. When the builder had to
+/// smooth a TUM centerline more than asked (TrackBuildOptions::max_centerline_tolerance) it says so
+/// on stderr.
 Track LoadSelectedTrack(const TrackSourceOptions& options);
 
 }  // namespace slipstream::cli

@@ -10,12 +10,11 @@
 
 namespace slipstream {
 
-Track::Track(std::string name, FrenetFrame frame, TrackProfile profile,
-             std::vector<TrackCrossing> crossings)
+Track::Track(std::string name, FrenetFrame frame, TrackProfile profile, TrackBuildReport report)
     : name_(std::move(name)),
       frame_(std::move(frame)),
       profile_(std::move(profile)),
-      crossings_(std::move(crossings)) {
+      report_(std::move(report)) {
   const std::size_t n = frame_.curve().NumKnots();
   for (const auto* v : {&profile_.width_left, &profile_.width_right, &profile_.lane_width_left,
                         &profile_.lane_width_right, &profile_.banking, &profile_.elevation}) {
@@ -57,7 +56,7 @@ FrenetPoint Track::ToFrenet(const Vec2& p_map, double s_hint) const {
 }
 
 bool Track::SamePass(double s_a, double s_b) const {
-  for (const TrackCrossing& c : crossings_) {
+  for (const TrackCrossing& c : report_.crossings) {
     const auto near = [&](double s, double at) {
       return std::abs(PeriodicDifference(s, at, Length())) <= c.radius;
     };

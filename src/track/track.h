@@ -45,6 +45,16 @@ struct TrackCrossing {
   double radius = 0.0;
 };
 
+/// How the builder made the track from its source, for `track info` and notes to the user.
+struct TrackBuildReport {
+  std::vector<TrackCrossing> crossings;
+  /// m, how far the smoothed centerline was allowed to move from the given points.
+  double centerline_tolerance = 0.0;
+  /// Empty when the requested tolerance gave a valid track; else why it was raised (the check that
+  /// failed at the last smaller tolerance, e.g. "normals cross at s = ...").
+  std::string smoothing_raised_because;
+};
+
 /// Direction in which a closed track is driven.
 enum class TrackDirection { kCounterClockwise, kClockwise };
 
@@ -54,8 +64,7 @@ class Track {
  public:
   Track() = default;
   /// The profile's vectors must each have one value per centerline knot (checked, aborts).
-  Track(std::string name, FrenetFrame frame, TrackProfile profile,
-        std::vector<TrackCrossing> crossings = {});
+  Track(std::string name, FrenetFrame frame, TrackProfile profile, TrackBuildReport report = {});
 
   const std::string& name() const { return name_; }
   const FrenetFrame& frame() const { return frame_; }
@@ -98,7 +107,8 @@ class Track {
   FrenetPoint ToFrenet(const Vec2& p_map, double s_hint) const;
 
   /// Where the centerline crosses itself; empty for almost every circuit.
-  const std::vector<TrackCrossing>& crossings() const { return crossings_; }
+  const std::vector<TrackCrossing>& crossings() const { return report_.crossings; }
+  const TrackBuildReport& build_report() const { return report_; }
   /// False when s_a and s_b are at one crossing on its two different passes (a car on the bridge
   /// and one under it); true otherwise, and always on a track that does not cross itself.
   bool SamePass(double s_a, double s_b) const;
@@ -127,7 +137,7 @@ class Track {
   TrackProfile profile_;
   PeriodicSpline banking_;
   PeriodicSpline elevation_;
-  std::vector<TrackCrossing> crossings_;
+  TrackBuildReport report_;
   TrackDirection direction_ = TrackDirection::kCounterClockwise;
 };
 

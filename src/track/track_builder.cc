@@ -264,7 +264,7 @@ std::vector<Vec2> CorridorCenter(
 
 // Normals must not cross within the widths (a width beyond the local radius of curvature folds
 // the boundary), and the two boundaries must neither cross themselves nor each other.
-void CheckBoundaries(const std::string& name, const Track& track) {
+std::string CheckBoundaries(const Track& track) {
   const TrackProfile& profile = track.profile();
   for (std::size_t k = 0; k < track.NumKnots(); ++k) {
     const double s = track.KnotS(k);
@@ -272,18 +272,19 @@ void CheckBoundaries(const std::string& name, const Track& track) {
     // a width <= 0 puts the car's reference line off the racing surface.
     if (!(profile.width_left[k] > 0.0 && profile.width_right[k] > 0.0)) {
       const Vec2 p = track.ToMap(s, 0.0);
-      Fail(name, fmt::format("at s = {:.1f} m ({:.2f}, {:.2f}) the smoothed centerline is off the "
-                             "track: left width {:.2f} m, right {:.2f} m",
-                             s, p.x, p.y, profile.width_left[k], profile.width_right[k]));
+      return fmt::format(
+          "at s = {:.1f} m ({:.2f}, {:.2f}) the smoothed centerline is off the "
+          "track: left width {:.2f} m, right {:.2f} m",
+          s, p.x, p.y, profile.width_left[k], profile.width_right[k]);
     }
     const double kappa = track.Curvature(s);
     const double width = kappa > 0.0 ? profile.width_left[k] : profile.width_right[k];
     if (std::abs(kappa) * width >= 1.0) {
-      Fail(name,
-           fmt::format("normals cross at s = {:.1f} m ({:.2f}, {:.2f}): the {} width {:.2f} m "
-                       "exceeds the radius of curvature {:.2f} m",
-                       s, track.ToMap(s, 0.0).x, track.ToMap(s, 0.0).y,
-                       kappa > 0.0 ? "left" : "right", width, 1.0 / std::abs(kappa)));
+      return fmt::format(
+          "normals cross at s = {:.1f} m ({:.2f}, {:.2f}): the {} width {:.2f} m exceeds the "
+          "radius of curvature {:.2f} m",
+          s, track.ToMap(s, 0.0).x, track.ToMap(s, 0.0).y, kappa > 0.0 ? "left" : "right", width,
+          1.0 / std::abs(kappa));
     }
   }
   const std::vector<Vec2> left = track.LeftBoundary();
@@ -293,22 +294,27 @@ void CheckBoundaries(const std::string& name, const Track& track) {
   const auto at_bridge = [&](const SegmentCrossing& c) {
     return !track.SamePass(track.KnotS(c.first), track.KnotS(c.second));
   };
-  const auto check = [&](const std::vector<SegmentCrossing>& crossings, const char* what) {
+  const auto check = [&](const std::vector<SegmentCrossing>& crossings,
+                         const char* what) -> std::string {
     for (const SegmentCrossing& c : crossings) {
       if (at_bridge(c)) continue;
       const FrenetPoint f = track.ToFrenet(c.point, track.KnotS(c.first));
-      Fail(name,
-           fmt::format("{} near ({:.2f}, {:.2f}), s = {:.1f} m", what, c.point.x, c.point.y, f.s));
+      return fmt::format("{} near ({:.2f}, {:.2f}), s = {:.1f} m", what, c.point.x, c.point.y, f.s);
     }
+    return {};
   };
-  check(FindSelfIntersections(left), "left boundary crosses itself");
-  check(FindSelfIntersections(right), "right boundary crosses itself");
-  check(FindIntersections(left, right), "left and right boundaries cross");
+  for (std::string error :
+       {check(FindSelfIntersections(left), "left boundary crosses itself"),
+        check(FindSelfIntersections(right), "right boundary crosses itself"),
+        check(FindIntersections(left, right), "left and right boundaries cross")}) {
+    if (!error.empty()) return error;
+  }
+  return {};
 }
 
 FrenetFrame MakeFrame(const std::vector<Vec2>& points, double max_width,
-                      const TrackBuildOptions& options) {
-  const std::vector<Vec2> smoothed = SmoothClosedPolyline(points, options.centerline_tolerance);
+                      const TrackBuildOptions& options, double centerline_tolerance) {
+  const std::vector<Vec2> smoothed = SmoothClosedPolyline(points, centerline_tolerance);
   ClosedCurve curve = ClosedCurve::FromPoints(smoothed, {.knot_spacing = options.knot_spacing});
   return FrenetFrame(std::move(curve), {.tube_radius = max_width + 1.0});
 }
@@ -325,6 +331,11 @@ void CheckOptions(const std::string& name, const TrackBuildOptions& options) {
       !std::isfinite(options.surface_smoothing_length)) {
     Fail(name, fmt::format("surface_smoothing_length must be >= 0, got {}",
                            options.surface_smoothing_length));
+  }
+  if (!(options.max_centerline_tolerance >= 0.0) ||
+      !std::isfinite(options.max_centerline_tolerance)) {
+    Fail(name, fmt::format("max_centerline_tolerance must be >= 0, got {}",
+                           options.max_centerline_tolerance));
   }
   if (!(options.min_crossing_separation >= 0.0) ||
       !std::isfinite(options.min_crossing_separation)) {
@@ -391,7 +402,7 @@ std::pair<FrenetFrame, TrackProfile> MeasureBounds(const std::string& name,
                                                    const std::vector<Vec2>& center,
                                                    const TrackBuildOptions& options) {
   // A generous tube first; the measured widths set the real one below.
-  FrenetFrame shape = MakeFrame(center, 1e3, options);
+  FrenetFrame shape = MakeFrame(center, 1e3, options, options.centerline_tolerance);
   const std::size_t n = shape.curve().NumKnots();
   TrackProfile profile;
   profile.width_left.resize(n);
@@ -468,30 +479,56 @@ Track BuildTrack(const CenterlineSource& source, const TrackBuildOptions& option
   const double max_width =
       std::max(*std::max_element(source.width_left.begin(), source.width_left.end()),
                *std::max_element(source.width_right.begin(), source.width_right.end()));
-  FrenetFrame frame = MakeFrame(points, max_width, options);
-  // Keep the boundaries where the data put them although the smoothed centerline moved by d.
-  const std::vector<FrenetPoint> frenet = FrenetOfPoints(frame, points);
-  std::vector<double> point_s(used), width_left(used), width_right(used);
-  for (std::size_t i = 0; i < used; ++i) {
-    point_s[i] = frenet[i].s;
-    width_left[i] = source.width_left[i] + frenet[i].d;
-    width_right[i] = source.width_right[i] - frenet[i].d;
-  }
-
-  TrackProfile profile;
-  profile.width_left = ResampleAtKnots(frame, point_s, width_left);
-  profile.width_right = ResampleAtKnots(frame, point_s, width_right);
-  profile.banking = source.banking.empty() ? std::vector<double>(frame.curve().NumKnots(), 0.0)
-                                           : ResampleAtKnots(frame, point_s, take(source.banking));
-  profile.elevation = source.elevation.empty()
+  // One build at a smoothing tolerance: the track, or why its geometry is invalid.
+  const auto build = [&](double tolerance) -> std::pair<std::optional<Track>, std::string> {
+    FrenetFrame frame = MakeFrame(points, max_width, options, tolerance);
+    // Keep the boundaries where the data put them although the smoothed centerline moved by d.
+    const std::vector<FrenetPoint> frenet = FrenetOfPoints(frame, points);
+    std::vector<double> point_s(used), width_left(used), width_right(used);
+    for (std::size_t i = 0; i < used; ++i) {
+      point_s[i] = frenet[i].s;
+      width_left[i] = source.width_left[i] + frenet[i].d;
+      width_right[i] = source.width_right[i] - frenet[i].d;
+    }
+    TrackProfile profile;
+    profile.width_left = ResampleAtKnots(frame, point_s, width_left);
+    profile.width_right = ResampleAtKnots(frame, point_s, width_right);
+    profile.banking = source.banking.empty()
                           ? std::vector<double>(frame.curve().NumKnots(), 0.0)
-                          : ResampleAtKnots(frame, point_s, take(source.elevation));
-  // TUM widths describe the racing surface itself: no apron to cut out.
-  FillLaneCorridor(profile, 0.0);
-  std::vector<TrackCrossing> crossings = FindTrackCrossings(name, frame, profile, options);
-  Track track(name, std::move(frame), std::move(profile), std::move(crossings));
-  CheckBoundaries(name, track);
-  return track;
+                          : ResampleAtKnots(frame, point_s, take(source.banking));
+    profile.elevation = source.elevation.empty()
+                            ? std::vector<double>(frame.curve().NumKnots(), 0.0)
+                            : ResampleAtKnots(frame, point_s, take(source.elevation));
+    // TUM widths describe the racing surface itself: no apron to cut out.
+    FillLaneCorridor(profile, 0.0);
+    TrackBuildReport report;
+    report.crossings = FindTrackCrossings(name, frame, profile, options);
+    report.centerline_tolerance = tolerance;
+    Track track(name, std::move(frame), std::move(profile), std::move(report));
+    std::string error = CheckBoundaries(track);
+    if (!error.empty()) return {std::nullopt, std::move(error)};
+    return {std::move(track), {}};
+  };
+  // TrackBuildOptions::max_centerline_tolerance: smooth more until the geometry is valid.
+  double tolerance = options.centerline_tolerance;
+  auto [track, error] = build(tolerance);
+  while (!track && tolerance < options.max_centerline_tolerance) {
+    const std::string because = fmt::format("with {:.2f} m: {}", tolerance, error);
+    tolerance = std::min(std::max(2.5 * tolerance, 0.1), options.max_centerline_tolerance);
+    std::tie(track, error) = build(tolerance);
+    if (track) {
+      TrackBuildReport report = track->build_report();
+      report.smoothing_raised_because = because;
+      track = Track(track->name(), track->frame(), track->profile(), std::move(report));
+    }
+  }
+  if (!track) {
+    if (tolerance > options.centerline_tolerance) {
+      error += fmt::format(" (with the centerline smoothed up to {:.2f} m)", tolerance);
+    }
+    Fail(name, error);
+  }
+  return std::move(*track);
 }
 
 Track BuildTrack(const BoundsSource& source, const TrackBuildOptions& options) {
@@ -526,8 +563,11 @@ Track BuildTrack(const BoundsSource& source, const TrackBuildOptions& options) {
                *std::max_element(profile.width_right.begin(), profile.width_right.end()));
   FrenetFrame frame(shape.curve(), {.tube_radius = max_width + 1.0});
   std::vector<TrackCrossing> crossings = FindTrackCrossings(name, frame, profile, options);
-  Track track(name, std::move(frame), std::move(profile), std::move(crossings));
-  CheckBoundaries(name, track);
+  TrackBuildReport report;
+  report.crossings = std::move(crossings);
+  report.centerline_tolerance = options.centerline_tolerance;
+  Track track(name, std::move(frame), std::move(profile), std::move(report));
+  if (std::string error = CheckBoundaries(track); !error.empty()) Fail(name, error);
   return track;
 }
 

@@ -26,6 +26,13 @@ struct TrackBuildOptions {
   /// point's lateral shift (centerline input) or measured on the new normals (bounds input). 0 =
   /// interpolate the points exactly.
   double centerline_tolerance = 0.2;
+  /// TUM centerlines only: when the track fails its geometric checks with centerline_tolerance —
+  /// normals that cross, a smoothed centerline off the track, boundaries that cross — the builder
+  /// smooths more, 2.5× the tolerance each time, up to this many metres, and keeps the first that
+  /// passes (Track::build_report() says which and why; TUM's prep_track smooths its reference line
+  /// with a spline for the same reason). A raw OpenStreetMap line with 0.5 m of noise needs about
+  /// 1 m. <= centerline_tolerance: no retries, the first failure is the error.
+  double max_centerline_tolerance = 2.0;
   /// Maps only: the elevation and banking measured from the boundaries' node heights are smoothed
   /// along s by a periodic smoothing spline whose equivalent kernel has this half-width, m
   /// (Silverman 1984: alpha = length⁴ / knot_spacing). A map's `ele` tags are survey points, not a

@@ -153,13 +153,66 @@ TEST(TrackBuilder, ALoopThatFoldsBackIsRejected) {
             std::string::npos);
 }
 
+// An oval's centerline as a GPS trace gives it: every point off by up to `noise` metres (a fixed
+// pseudo-random pattern).
+CenterlineSource NoisyOval(double noise) {
+  CenterlineSource source;
+  source.name = "noisy.csv";
+  const double half_straight = 200.0, radius = 40.0;
+  std::vector<Vec2> clean;
+  for (double x = -half_straight; x < half_straight; x += 5.0) clean.push_back({x, -radius});
+  for (int k = 0; k < 25; ++k)
+    clean.push_back(
+        {half_straight + radius * std::sin(kPi * k / 25), -radius * std::cos(kPi * k / 25)});
+  for (double x = half_straight; x > -half_straight; x -= 5.0) clean.push_back({x, radius});
+  for (int k = 0; k < 25; ++k)
+    clean.push_back(
+        {-half_straight - radius * std::sin(kPi * k / 25), radius * std::cos(kPi * k / 25)});
+  for (std::size_t i = 0; i < clean.size(); ++i) {
+    const double k = static_cast<double>(i + 1);
+    source.points.push_back({clean[i].x + noise * std::sin(k * 2.39996),
+                             clean[i].y + noise * std::sin(k * 1.31 + 0.7)});
+    source.width_left.push_back(6.0);
+    source.width_right.push_back(6.0);
+  }
+  return source;
+}
+
+TEST(TrackBuilder, ANoisyCenterlineIsSmoothedUntilItsNormalsNoLongerCross) {
+  const CenterlineSource noisy = NoisyOval(0.8);
+  // Without retries the noise folds the inside edge.
+  EXPECT_NE(
+      ErrorOf(noisy, {.max_centerline_tolerance = 0.0}).find("noisy.csv: normals cross at s ="),
+      std::string::npos)
+      << ErrorOf(noisy, {.max_centerline_tolerance = 0.0});
+  const Track track = BuildTrack(noisy);
+  const TrackBuildReport& report = track.build_report();
+  EXPECT_GT(report.centerline_tolerance, TrackBuildOptions{}.centerline_tolerance);
+  EXPECT_LE(report.centerline_tolerance, TrackBuildOptions{}.max_centerline_tolerance);
+  EXPECT_EQ(report.smoothing_raised_because.rfind("with ", 0), 0u)
+      << report.smoothing_raised_because;
+  EXPECT_NE(report.smoothing_raised_because.find("normals cross at s ="), std::string::npos);
+  // Still the oval (the smoothed line keeps a little of the noise's wiggle: within 1.5 %).
+  EXPECT_NEAR(track.Length(), 2 * 400.0 + kTwoPi * 40.0, 0.015 * track.Length());
+  // A clean track keeps the tolerance it asked for.
+  EXPECT_TRUE(BuildTrack(NoisyOval(0.0)).build_report().smoothing_raised_because.empty());
+  EXPECT_DOUBLE_EQ(BuildTrack(NoisyOval(0.0)).build_report().centerline_tolerance, 0.2);
+}
+
 TEST(TrackBuilder, NormalsCrossWhenWidthExceedsTheRadius) {
   const CenterlineSource source = Circle(60, 50.0, 55.0);
+  const TrackBuildOptions exact{.centerline_tolerance = 0.0, .max_centerline_tolerance = 0.0};
   EXPECT_NE(
-      ErrorOf(source, {.centerline_tolerance = 0.0})
+      ErrorOf(source, exact)
           .find("circle.csv: normals cross at s = 0.0 m (50.00, 0.00): the left width 55.00 m "
                 "exceeds the radius of curvature 49.9"),
       std::string::npos)
+      << ErrorOf(source, exact);
+  // No smoothing can fix a width beyond the radius: the error stays, and says how far it smoothed.
+  EXPECT_NE(ErrorOf(source, {.centerline_tolerance = 0.0})
+                .find("exceeds the radius of curvature 47.96 m (with the centerline smoothed up "
+                      "to 2.00 m)"),
+            std::string::npos)
       << ErrorOf(source, {.centerline_tolerance = 0.0});
 }
 

@@ -67,17 +67,22 @@ TEST(TumCsv, BankingColumnIsRead) {
 
 TEST(TumCsv, MidpointIMSCenterlineFoldsAtTheApronUnlessSmoothedMore) {
   // shared/data/ims/ims_centerline_tum_format.csv is the plain midline of the race map, which
-  // jogs sideways where the lanelet spreads over the apron: rejected with the default 0.2 m
-  // tolerance, loadable with more smoothing.
+  // jogs sideways where the lanelet spreads over the apron: rejected at 0.2 m of smoothing, and
+  // loaded with the defaults, which smooth it to 0.5 m and say why.
   const std::string path = kShared + "/ims/ims_centerline_tum_format.csv";
   try {
-    LoadTumTrack(path);
+    LoadTumTrack(path, {.max_centerline_tolerance = 0.0});
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("normals cross at s = "), std::string::npos) << e.what();
   }
-  const Track track = LoadTumTrack(path, {.centerline_tolerance = 0.5});
+  const Track track = LoadTumTrack(path);
   EXPECT_NEAR(track.Length(), 4077.0, 5.0);
+  EXPECT_DOUBLE_EQ(track.build_report().centerline_tolerance, 0.5);
+  EXPECT_EQ(
+      track.build_report().smoothing_raised_because.rfind("with 0.20 m: normals cross at s = ", 0),
+      0u)
+      << track.build_report().smoothing_raised_because;
 }
 
 TEST(TumCsv, ExportReadsBack) {
