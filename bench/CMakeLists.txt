@@ -6,4 +6,5 @@ slipstream_library(bench
 target_include_directories(slipstream_bench PUBLIC ${PROJECT_SOURCE_DIR})
 # The six TUM tracks the raceline benchmark solves, unless $SLIPSTREAM_TRACKS_DIR says otherwise.
 target_compile_definitions(slipstream_bench PRIVATE
-    SLIPSTREAM_DEFAULT_TRACKS_DIR="${PROJECT_SOURCE_DIR}/../shared/data/tracks")
+    SLIPSTREAM_DEFAULT_TRACKS_DIR="${PROJECT_SOURCE_DIR}/../shared/data/tracks"
+    SLIPSTREAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

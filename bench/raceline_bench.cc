@@ -1,8 +1,9 @@
 // Raceline optimization per track: the minimum-curvature solve as `slipstream raceline --objective
 // min-curvature` runs it (sequential QP, coarse-grid start), against the same solve started from
 // the centerline (the straightforward way, same optimum) in the same run; and the full lap-time
-// search the default `raceline` command runs. Tracks: the built-in IMS race map and the six TUM
-// racetrack-database tracks in ../shared/data/tracks (or $SLIPSTREAM_TRACKS_DIR).
+// search the default `raceline` command runs. Tracks: the built-in IMS race map, the six TUM
+// racetrack-database tracks in ../shared/data/tracks (or $SLIPSTREAM_TRACKS_DIR) and Suzuka, the
+// database's circuit that crosses itself (tests/data/tum unless the tracks directory has it).
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -34,7 +35,10 @@ const Track* LoadTrack(const std::string& name) {
     if (name == "ims-race-map") {
       slot = std::make_unique<Track>(LoadBuiltinImsTrack());
     } else {
-      const std::string path = TracksDir() + "/tracks/" + name + ".csv";
+      std::string path = TracksDir() + "/tracks/" + name + ".csv";
+      if (name == "Suzuka" && !std::filesystem::exists(path)) {
+        path = std::string(SLIPSTREAM_SOURCE_DIR) + "/tests/data/tum/Suzuka.csv";
+      }
       if (!std::filesystem::exists(path)) return nullptr;
       slot = std::make_unique<Track>(LoadTumTrack(path));
     }
@@ -64,8 +68,12 @@ void Solve(benchmark::State& state, const std::string& name, int coarsening) {
   state.counters["qp_iterations"] = result.qp_iterations;
 }
 
-void LapTimeSearch(benchmark::State& state) {
-  const Track* track = LoadTrack("ims-race-map");
+void LapTimeSearch(benchmark::State& state, const std::string& name) {
+  const Track* track = LoadTrack(name);
+  if (!track) {
+    state.SkipWithError(("no track file for " + name + " under " + TracksDir()).c_str());
+    return;
+  }
   const SpeedProfileParams profile = SpeedProfileParamsOf(VehicleParams{});
   LapTimeSearchResult result;
   for (auto _ : state) {
@@ -83,6 +91,7 @@ void LapTimeSearch(benchmark::State& state) {
 void RegisterRacelineBenchmarks(std::vector<BenchmarkCase>& cases) {
   std::vector<std::string> names = {"ims-race-map"};
   for (const char* t : kSharedTracks) names.emplace_back(t);
+  names.emplace_back("Suzuka");
   for (const std::string& name : names) {
     cases.push_back({"raceline/min-curvature/" + name, "raceline/min-curvature-cold/" + name,
                      "minimum-curvature line of " + name + " (3 m step, coarse-grid start)",
@@ -91,9 +100,12 @@ void RegisterRacelineBenchmarks(std::vector<BenchmarkCase>& cases) {
                      "the same solve started from the centerline",
                      [name](benchmark::State& s) { Solve(s, name, 1); }});
   }
-  cases.push_back({"raceline/lap-time/ims-race-map", "",
-                   "the default `raceline` objective: lap-time search over length weights",
-                   LapTimeSearch});
+  for (const std::string name : {"ims-race-map", "Suzuka"}) {
+    cases.push_back(
+        {"raceline/lap-time/" + name, "",
+         "the default `raceline` objective on " + name + ": lap-time search over length weights",
+         [name](benchmark::State& s) { LapTimeSearch(s, name); }});
+  }
 }
 
 }  // namespace slipstream::bench

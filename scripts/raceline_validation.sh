@@ -1,35 +1,52 @@
 #!/usr/bin/env bash
-# The raceline tables of docs/results.md: our line against TUM's own minimum-curvature racelines on the six
-# TUM racetrack-database tracks (both through `slipstream laptime`, same car), and the lines of the
-# IMS race map. Usage: scripts/raceline_validation.sh [PATH/TO/slipstream] [TRACKS_DIR]
+# The raceline tables of docs/results.md: our line against TUM's own minimum-curvature racelines on
+# every track of a TUM racetrack-database directory that has both tracks/NAME.csv and
+# racelines/NAME.csv (the six in ../shared/data/tracks, or all 25 in a clone of the database), plus
+# Suzuka (tests/data/tum, the database's one circuit that crosses itself), both lines through
+# `slipstream laptime` with the same car; then the lines of the IMS race map.
+# Usage: scripts/raceline_validation.sh [PATH/TO/slipstream] [TRACKS_DIR]
 set -euo pipefail
 bin=${1:-build/slipstream}
 tracks=${2:-../shared/data/tracks}
+here=$(dirname "$0")/..
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-field() { awk -F': ' -v key="\"$2\"" '$1 ~ "^  " key "$" { gsub(",", "", $2); print $2 }' "$1"; }
+field() { awk -F': ' -v key="\"$2\"" '$1 ~ "^  " key "$" { gsub(/[",]/, "", $2); print $2 }' "$1"; }
 
-echo "| track | TUM line: lap time | TUM's closest edge | ours: lap time (same corridor) | ours − TUM | solve (lap-time search) |"
-echo "|---|---|---|---|---|---|"
-for t in Budapest Catalunya IMS Monza Silverstone Spa; do
+# NAME TRACK_CSV RACELINE_CSV, one per line.
+{
+  for track in "$tracks"/tracks/*.csv; do
+    name=$(basename "$track" .csv)
+    [ -f "$tracks/racelines/$name.csv" ] && echo "$name $track $tracks/racelines/$name.csv"
+  done
+  [ -f "$tracks/tracks/Suzuka.csv" ] ||
+    echo "Suzuka $here/tests/data/tum/Suzuka.csv $here/tests/data/tum/Suzuka_raceline.csv"
+} >"$tmp/list"
+
+echo "| track | TUM line: lap time | TUM's closest edge | ours: lap time (same corridor) | ours − TUM | solve (lap-time search) | blends skipped | smoothing | crossings |"
+echo "|---|---|---|---|---|---|---|---|---|"
+while read -r t track line; do
+  "$bin" track info --track "$track" --json 2>/dev/null >"$tmp/info.json"
+  smoothing=$(field "$tmp/info.json" centerlineTolerance)
+  crossings=$(grep -c '"sFirst"' "$tmp/info.json" || true)
   # TUM's Catalunya line crosses its right limit by a few centimetres, so allow 0.1 m for it.
-  "$bin" laptime --track "$tracks/tracks/$t.csv" --line "$tracks/racelines/$t.csv" --edge-tolerance 0.1 \
-    --json >"$tmp/tum.json"
+  "$bin" laptime --track "$track" --line "$line" --edge-tolerance 0.1 --json 2>/dev/null >"$tmp/tum.json"
   tum=$(field "$tmp/tum.json" lapTime)
   edge=$(field "$tmp/tum.json" minEdgeDistance)
   # The same corridor: our line's centre keeps at least TUM's closest approach from the edges
   # (never less than 1 cm).
   width=$(awk -v e="$edge" 'BEGIN { if (e < 0.01) e = 0.01; printf "%.2f", 2 * (int(e * 100 + 0.999) / 100) }')
-  "$bin" raceline --track "$tracks/tracks/$t.csv" --vehicle-width "$width" --margin 0 ${STEP:+--step $STEP} \
-    --out "$tmp/ours.csv" --json >"$tmp/ours_rl.json"
-  "$bin" laptime --track "$tracks/tracks/$t.csv" --line "$tmp/ours.csv" --json >"$tmp/ours.json"
+  "$bin" raceline --track "$track" --vehicle-width "$width" --margin 0 ${STEP:+--step $STEP} \
+    --out "$tmp/ours.csv" --json 2>/dev/null >"$tmp/ours_rl.json"
+  "$bin" laptime --track "$track" --line "$tmp/ours.csv" --json 2>/dev/null >"$tmp/ours.json"
   ours=$(field "$tmp/ours.json" lapTime)
   solve=$(field "$tmp/ours_rl.json" solveTime)
+  skipped=$(grep -c '"reason"' "$tmp/ours_rl.json" || true)
   awk -v t="$t" -v tum="$tum" -v e="$edge" -v ours="$ours" -v s="$solve" -v w="$width" \
-    'BEGIN { printf "| %s | %.3f s | %.2f m | %.3f s (keep-out %.2f m) | %+.3f s | %.0f ms |\n", t, tum, e, ours, w / 2, ours - tum, s * 1000 }'
-done
-
+    -v k="$skipped" -v m="$smoothing" -v c="$crossings" \
+    'BEGIN { printf "| %s | %.3f s | %.2f m | %.3f s (keep-out %.2f m) | %+.3f s | %.0f ms | %d | %.2f m | %d |\n", t, tum, e, ours, w / 2, ours - tum, s * 1000, k, m, c }'
+done <"$tmp/list"
 echo
 echo "| IMS race map (AV-21, banking) | lap time | length | min speed | max curvature |"
 echo "|---|---|---|---|---|"
