@@ -46,6 +46,24 @@ inline void RequireGoodTrack(const Track& track) {
     Require(std::isfinite(knot.x) && std::isfinite(knot.y),
             "a built track has a non-finite centerline point at knot " + std::to_string(k));
   }
+  // Crossings are bridges: two passes far apart along s, at a real angle, with a finite overlap.
+  const TrackBuildOptions defaults;
+  for (const TrackCrossing& c : track.crossings()) {
+    Require(c.s_first >= 0.0 && c.s_first < c.s_second && c.s_second <= length,
+            "a crossing's passes are not 0 <= s_first < s_second <= the lap");
+    Require(std::min(c.s_second - c.s_first, length - (c.s_second - c.s_first)) >=
+                defaults.min_crossing_separation,
+            "a crossing's passes are closer along s than min_crossing_separation");
+    Require(std::isfinite(c.radius) && c.radius > 0.0 && c.angle >= 0.0 && c.angle <= 1.5708,
+            "a crossing has a non-finite radius or an angle outside [0, pi/2]");
+    Require(!track.SamePass(c.s_first, c.s_second),
+            "SamePass does not tell a crossing's passes apart");
+  }
+  const double tolerance = track.build_report().centerline_tolerance;
+  Require(
+      std::isfinite(tolerance) && tolerance >= 0.0 &&
+          tolerance <= std::max(defaults.centerline_tolerance, defaults.max_centerline_tolerance),
+      "a built track's centerline smoothing is outside the tolerances it may use");
 }
 
 }  // namespace slipstream::fuzz

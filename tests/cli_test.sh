@@ -137,6 +137,10 @@ if "$bin" track info --track "$tmp/noisy_monza.csv" 2>"$tmp/note.txt" | grep -q 
    grep -q "^slipstream: note: .*noisy_monza.csv: centerline smoothed to 1.25 m" "$tmp/note.txt"; then ok
 else bad "a noisy centerline is smoothed until it loads: $(cat "$tmp/note.txt")"; fi
 
+# A point given twice in a row loads (it crashed the smoother: a zero-length chord; found by fuzzing).
+printf '# x_m,y_m,w_tr_right_m,w_tr_left_m\n0,0,2,2\n100,0,2,2\n100,0,2,2\n100,100,2,2\n0,100,2,2\n' >"$tmp/dup.csv"
+if "$bin" track info --track "$tmp/dup.csv" | grep -q "^points       437 knots"; then ok; else bad "a repeated point"; fi
+
 # Raceline: optimize, write TUM's trajectory CSV, evaluate it and TUM's own line on equal terms.
 # TUM's Monza line comes within 0.44 m of an edge: give ours the same corridor (--vehicle-width
 # 0.88 --margin 0) for the comparison.

@@ -74,6 +74,28 @@ std::vector<double> SmoothPeriodic(std::span<const double> knots, std::span<cons
 }
 
 std::vector<Vec2> SmoothClosedPolyline(std::span<const Vec2> points, double tolerance) {
+  // A point repeated (consecutively, or the last equal to the first) would give the chord-length
+  // parameter an interval of zero length and the smoother a singular system: smooth the distinct
+  // points, and give each repeat its original's smoothed position.
+  std::vector<Vec2> distinct;
+  std::vector<std::size_t> index_of(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (distinct.empty() || Distance(points[i], distinct.back()) > 1e-9)
+      distinct.push_back(points[i]);
+    index_of[i] = distinct.size() - 1;
+  }
+  while (distinct.size() > 1 && Distance(distinct.back(), distinct.front()) <= 1e-9) {
+    distinct.pop_back();
+    for (std::size_t& j : index_of) {
+      if (j >= distinct.size()) j = 0;
+    }
+  }
+  if (distinct.size() != points.size()) {
+    const std::vector<Vec2> smoothed = SmoothClosedPolyline(distinct, tolerance);
+    std::vector<Vec2> out(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) out[i] = smoothed[index_of[i]];
+    return out;
+  }
   const std::size_t n = points.size();
   if (tolerance <= 0.0 || n < 4) return {points.begin(), points.end()};
   const ChordParametrisation p = ParametriseByChordLength(points);

@@ -58,5 +58,29 @@ TEST(SmoothingSpline, ClosedPolylineStaysWithinTolerance) {
   EXPECT_GT(max_dev, 0.1);  // it did smooth, up to the tolerance
 }
 
+// A point given twice in a row, or the loop closed by repeating the first point, smooths like the
+// points without the repeats (the repeat gets its original's position), and stays finite.
+TEST(SmoothingSpline, RepeatedPointsSmoothLikeTheDistinctOnes) {
+  std::vector<Vec2> circle;
+  for (int i = 0; i < 60; ++i) {
+    const double a = 0.1047197551196598 * i;
+    circle.push_back({50.0 * std::cos(a) + 0.3 * std::sin(7.0 * i), 50.0 * std::sin(a)});
+  }
+  const auto clean = SmoothClosedPolyline(circle, 0.2);
+  std::vector<Vec2> repeated = circle;
+  repeated.insert(repeated.begin() + 10, circle[10]);
+  repeated.push_back(circle.front());
+  const auto smooth = SmoothClosedPolyline(repeated, 0.2);
+  ASSERT_EQ(smooth.size(), repeated.size());
+  for (std::size_t k = 0; k < smooth.size(); ++k) {
+    ASSERT_TRUE(IsFinite(smooth[k])) << k;
+  }
+  EXPECT_NEAR(Distance(smooth[0], clean[0]), 0.0, 1e-9);
+  EXPECT_NEAR(Distance(smooth[10], clean[10]), 0.0, 1e-9);
+  EXPECT_NEAR(Distance(smooth[11], clean[10]), 0.0, 1e-9);  // the repeat
+  EXPECT_NEAR(Distance(smooth[30], clean[29]), 0.0, 1e-9);
+  EXPECT_NEAR(Distance(smooth.back(), clean[0]), 0.0, 1e-9);  // the closing repeat
+}
+
 }  // namespace
 }  // namespace slipstream
