@@ -174,6 +174,15 @@ else bad "laptime on a traj_race_cl.csv as TUM writes it: $(cat "$tmp/cl.json")"
 if "$bin" raceline --track "$shared/tracks/tracks/Catalunya.csv" --vehicle-width 0.02 --margin 0 --step 5 \
      --out "$tmp/cat.csv" --json >"$tmp/cat.json" && grep -q '"reason": "the line leaves the track' "$tmp/cat.json"; then ok
 else bad "raceline skips a blend that leaves the track: $(cat "$tmp/cat.json")"; fi
+# A lap from rest at the race's grid (track s = 186.3 m on the race map) is slower than the flying
+# lap, starts at 0 m/s and says so.
+if "$bin" laptime --line lane:center --standing-start --start-s 186.3 --json >"$tmp/standing.json" &&
+   "$bin" laptime --line lane:center --json >"$tmp/flying.json" &&
+   grep -q '"start": "standing"' "$tmp/standing.json" && grep -q '"minSpeed": 0.0' "$tmp/standing.json" &&
+   awk -v s="$(lap "$tmp/standing.json")" -v f="$(lap "$tmp/flying.json")" 'BEGIN { exit !(s > f + 3) }'; then ok
+else bad "laptime --standing-start: $(cat "$tmp/standing.json")"; fi
+expect_error "--start-s needs --standing-start" laptime --line centerline --start-s 10
+expect_error "--start-s 5000 is not within the lap of track" laptime --line centerline --standing-start --start-s 5000
 for line in centerline lane:inner lane:center lane:outer; do
   if "$bin" laptime --line "$line" | grep -q "^lap time"; then ok; else bad "laptime --line $line"; fi
 done

@@ -2,7 +2,9 @@
 // lines compare on equal terms.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -13,6 +15,7 @@
 #include "cli/track_source.h"
 #include "common/input_error.h"
 #include "common/text_file.h"
+#include "geometry/angles.h"
 #include "io/vehicle_yaml.h"
 #include "raceline/trajectory_csv.h"
 #include "track/lane.h"
@@ -26,8 +29,27 @@ struct LaptimeState {
   std::string line;
   std::string out;
   double edge_tolerance = 0.02;
+  bool standing_start = false;
+  double start_s = -1.0;  ///< m of track s to start from; < 0: the line's first point
   bool json = false;
 };
+
+// The line turned so that it begins at its point nearest (along the track) to track s = start_s.
+std::vector<Vec2> StartingAt(const Track& track, std::vector<Vec2> points, double start_s) {
+  std::size_t best = 0;
+  double best_gap = INFINITY;
+  double hint = track.ToFrenet(points.front()).s;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    hint = track.ToFrenet(points[i], hint).s;
+    const double gap = std::abs(PeriodicDifference(hint, start_s, track.Length()));
+    if (gap < best_gap) {
+      best_gap = gap;
+      best = i;
+    }
+  }
+  std::rotate(points.begin(), points.begin() + static_cast<std::ptrdiff_t>(best), points.end());
+  return points;
+}
 
 // A built-in line of the track (`centerline`, `lane:inner|center|outer` at the winning entry's
 // offsets), or nothing when `name` is a file.
@@ -79,10 +101,21 @@ int RunLaptime(const LaptimeState& state) {
       }
     }
   }
+  if (state.start_s >= 0.0) {
+    if (!state.standing_start) throw InputError("--start-s needs --standing-start");
+    if (!(state.start_s < track.Length())) {
+      throw InputError(
+          fmt::format("--start-s {} is not within the lap of track '{}' (0 to {:.1f} m)",
+                      state.start_s, track.name(), track.Length()));
+    }
+    points = StartingAt(track, std::move(points), state.start_s);
+  }
   const auto t0 = std::chrono::steady_clock::now();
   const LineEvaluation line =
       EvaluateLine(track, points, ProfileParams(state.profile, vehicle),
-                   {.spacing = state.profile.spacing, .edge_tolerance = state.edge_tolerance});
+                   {.spacing = state.profile.spacing,
+                    .edge_tolerance = state.edge_tolerance,
+                    .start = state.standing_start ? LapStart::kStanding : LapStart::kFlying});
   const double eval_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (line.status != LineEvaluationStatus::kOk) {
@@ -123,6 +156,14 @@ Command AddLaptimeCommand(CLI::App& app) {
   cmd->add_option("--out", state->out,
                   "also write the evaluated line as a trajectory CSV (the format `raceline` "
                   "writes)");
+  cmd->add_flag("--standing-start", state->standing_start,
+                "the lap from rest at the line's first point (or --start-s) to the same point, as "
+                "a race's first lap is driven, instead of a flying lap");
+  cmd->add_option(
+         "--start-s", state->start_s,
+         "with --standing-start: start from rest beside this track s, m (default: the line's "
+         "first point)")
+      ->check(NonNegativeNumber());
   cmd->add_flag("--json", state->json, "print the result as JSON");
   return {cmd, [state] { return RunLaptime(*state); }};
 }

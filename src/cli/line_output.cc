@@ -51,6 +51,8 @@ nlohmann::ordered_json LineJson(const LineEvaluation& line, double solve_time, i
   j["minSpeed"] = low;
   j["minEdgeDistance"] = line.min_edge_distance;
   j["points"] = line.s.size();
+  j["start"] = line.start == LapStart::kStanding ? "standing" : "flying";
+  j["finishSpeed"] = line.finish_speed;
   return j;
 }
 
@@ -65,6 +67,10 @@ void PrintLine(const std::string& title, const LineEvaluation& line, double solv
   fmt::print("max |kappa|    {:.5f} 1/m (min radius {:.1f} m)\n", line.max_abs_curvature,
              1.0 / line.max_abs_curvature);
   fmt::print("edge distance  {:.2f} m at the closest point\n", line.min_edge_distance);
+  if (line.start == LapStart::kStanding) {
+    fmt::print("start          from rest at the line's first point, over the line at {:.2f} m/s\n",
+               line.finish_speed);
+  }
   if (iterations > 0) {
     fmt::print("solve          {:.1f} ms, {} linearizations\n", solve_time * 1e3, iterations);
   }

@@ -95,7 +95,7 @@ LineEvaluation EvaluateLine(const Track& track, std::span<const Vec2> points,
     line[i].banking = track.Banking(out.track_s[i]);
     line[i].grade = (height[(i + 1) % n] - height[i]) / ds;
   }
-  SpeedProfile profile = ComputeSpeedProfile(line, params);
+  SpeedProfile profile = ComputeSpeedProfile(line, params, options.start);
   if (profile.status != SpeedProfileStatus::kOk) {
     out.status = profile.status == SpeedProfileStatus::kInfeasible
                      ? LineEvaluationStatus::kInfeasible
@@ -106,6 +106,8 @@ LineEvaluation EvaluateLine(const Track& track, std::span<const Vec2> points,
   out.speed = std::move(profile.speed);
   out.acceleration = std::move(profile.acceleration);
   out.lap_time = profile.lap_time;
+  out.finish_speed = profile.finish_speed;
+  out.start = options.start;
   out.status = LineEvaluationStatus::kOk;
   return out;
 }

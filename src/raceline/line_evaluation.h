@@ -18,6 +18,8 @@ struct LineEvaluationOptions {
   /// are linear between the track's knots, and a line drawn on the boundary (TUM's racelines touch
   /// it) lands a few millimetres either side.
   double edge_tolerance = 0.02;
+  /// A flying lap, or one from rest at the line's first point (ComputeSpeedProfile).
+  LapStart start = LapStart::kFlying;
 };
 
 enum class LineEvaluationStatus { kOk, kInvalidLine, kLeavesTrack, kInfeasible };
@@ -36,6 +38,8 @@ struct LineEvaluation {
   std::vector<double> track_s;       ///< m, the centerline arc length beside each point
   std::vector<double> track_d;       ///< m, lateral offset from the centerline (left > 0)
   double lap_time = 0.0;
+  double finish_speed = 0.0;  ///< m/s over the line at the end of the lap
+  LapStart start = LapStart::kFlying;
   double length = 0.0;
   double max_abs_curvature = 0.0;
   /// Least distance from a point of the line to a track limit, m (< 0 once outside).

@@ -115,7 +115,8 @@ double LateralSpeedLimit(const LinePoint& point, const SpeedProfileParams& p) {
   return std::sqrt(upper);
 }
 
-SpeedProfile ComputeSpeedProfile(std::span<const LinePoint> line, const SpeedProfileParams& p) {
+SpeedProfile ComputeSpeedProfile(std::span<const LinePoint> line, const SpeedProfileParams& p,
+                                 LapStart lap_start) {
   SpeedProfile profile;
   if (std::string error = Validate(p); !error.empty()) {
     profile.message = error;
@@ -150,22 +151,47 @@ SpeedProfile ComputeSpeedProfile(std::span<const LinePoint> line, const SpeedPro
     }
     u[i] = profile.lateral_limit[i] * profile.lateral_limit[i];
   }
-  const std::size_t start = static_cast<std::size_t>(
-      std::min_element(profile.lateral_limit.begin(), profile.lateral_limit.end()) -
-      profile.lateral_limit.begin());
+  const double top = p.max_speed * p.max_speed;
   // Each step of a pass takes the known speed at one end of the segment and the road at the other
   // (the end it moves toward): the limit then changes exactly at a point where the curvature
   // steps, instead of one segment late.
-  const double top = p.max_speed * p.max_speed;
-  for (std::size_t k = 0; k < 2 * n; ++k) {
-    const std::size_t i = (start + k) % n, j = (i + 1) % n;
-    const double reachable = u[i] + 2.0 * AccelerationLimit(line[j], u[i], p) * line[i].ds;
-    u[j] = std::min({u[j], std::max(reachable, 0.0), top});
-  }
-  for (std::size_t k = 0; k < 2 * n; ++k) {
-    const std::size_t j = (start + n - k % n) % n, i = (j + n - 1) % n;
-    const double reachable = u[j] + 2.0 * DecelerationLimit(line[i], u[j], p) * line[i].ds;
-    u[i] = std::min(u[i], reachable);
+  // u_end: v² at the end of the lap, point 0 again: the same node for a flying lap, the finish line
+  // for a standing one.
+  double u_end = u[0];
+  if (lap_start == LapStart::kStanding) {
+    u[0] = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t j = (i + 1) % n;
+      const double reachable = u[i] + 2.0 * AccelerationLimit(line[j], u[i], p) * line[i].ds;
+      const double limit = j == 0 ? u_end : u[j];
+      const double next = std::min({limit, std::max(reachable, 0.0), top});
+      if (j == 0) {
+        u_end = next;
+      } else {
+        u[j] = next;
+      }
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t i = n - 1 - k, j = i + 1;
+      const double u_j = j == n ? u_end : u[j];
+      const double reachable = u_j + 2.0 * DecelerationLimit(line[i], u_j, p) * line[i].ds;
+      if (i > 0) u[i] = std::min(u[i], reachable);
+    }
+  } else {
+    const std::size_t start = static_cast<std::size_t>(
+        std::min_element(profile.lateral_limit.begin(), profile.lateral_limit.end()) -
+        profile.lateral_limit.begin());
+    for (std::size_t k = 0; k < 2 * n; ++k) {
+      const std::size_t i = (start + k) % n, j = (i + 1) % n;
+      const double reachable = u[i] + 2.0 * AccelerationLimit(line[j], u[i], p) * line[i].ds;
+      u[j] = std::min({u[j], std::max(reachable, 0.0), top});
+    }
+    for (std::size_t k = 0; k < 2 * n; ++k) {
+      const std::size_t j = (start + n - k % n) % n, i = (j + n - 1) % n;
+      const double reachable = u[j] + 2.0 * DecelerationLimit(line[i], u[j], p) * line[i].ds;
+      u[i] = std::min(u[i], reachable);
+    }
+    u_end = u[0];
   }
 
   profile.speed.resize(n);
@@ -174,8 +200,9 @@ SpeedProfile ComputeSpeedProfile(std::span<const LinePoint> line, const SpeedPro
   double lap_time = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t j = (i + 1) % n;
-    profile.acceleration[i] = (u[j] - u[i]) / (2.0 * line[i].ds);
-    const double mean_speed = 0.5 * (profile.speed[i] + profile.speed[j]);
+    const double u_j = j == 0 ? u_end : u[j];
+    profile.acceleration[i] = (u_j - u[i]) / (2.0 * line[i].ds);
+    const double mean_speed = 0.5 * (profile.speed[i] + std::sqrt(u_j));
     if (mean_speed <= 0.0) {
       profile.status = SpeedProfileStatus::kInfeasible;
       profile.message = fmt::format("point {}: the car cannot move (speed 0 at both ends)", i);
@@ -184,6 +211,7 @@ SpeedProfile ComputeSpeedProfile(std::span<const LinePoint> line, const SpeedPro
     lap_time += line[i].ds / mean_speed;
   }
   profile.lap_time = lap_time;
+  profile.finish_speed = std::sqrt(u_end);
   profile.status = SpeedProfileStatus::kOk;
   return profile;
 }

@@ -61,6 +61,8 @@ struct SpeedProfile {
   std::vector<double> acceleration;   ///< m/s², (v_{i+1}² − v_i²) / 2 ds_i
   std::vector<double> lateral_limit;  ///< m/s, the steady-cornering speed limit at each point
   double lap_time = 0.0;              ///< s, Σ 2 ds_i / (v_i + v_{i+1})
+  /// m/s at the end of the lap: speed[0] for a flying lap, the speed over the line from rest.
+  double finish_speed = 0.0;
 };
 
 /// The most the car can speed up (AccelerationLimit) or slow down (DecelerationLimit, > 0) at a
@@ -78,11 +80,18 @@ double DecelerationLimit(const LinePoint& point, double speed_squared,
 /// cannot be driven at any speed (a bank steeper than the friction holds).
 double LateralSpeedLimit(const LinePoint& point, const SpeedProfileParams& params);
 
+/// How the lap begins: flying (the lap after a lap, speeds that close on themselves) or from rest
+/// at the first point (a race's first lap: the finish is the first point again, crossed at speed).
+enum class LapStart { kFlying, kStanding };
+
 /// Forward (acceleration) and backward (braking) passes of a closed lap under the friction ellipse,
 /// started at the point of the lowest lateral limit and run twice round so that the lap closes on
 /// itself (the method of TUM's trajectory_planning_helpers calc_vel_profile, with banking,
 /// downforce and a driven axle added). Explicit in v²: a segment's acceleration limit is taken at
-/// the speed already known at one end, accurate to O(ds) at 1 m spacing.
-SpeedProfile ComputeSpeedProfile(std::span<const LinePoint> line, const SpeedProfileParams& params);
+/// the speed already known at one end, accurate to O(ds) at 1 m spacing. With LapStart::kStanding
+/// the passes run once, the forward one from v = 0 at the first point and the backward one from the
+/// finish (no braking past the line); speed[0] = 0 and the last acceleration reaches the finish.
+SpeedProfile ComputeSpeedProfile(std::span<const LinePoint> line, const SpeedProfileParams& params,
+                                 LapStart start = LapStart::kFlying);
 
 }  // namespace slipstream

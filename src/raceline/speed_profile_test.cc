@@ -40,6 +40,42 @@ TEST(SpeedProfileTest, FlatCircleRunsAtTheFrictionLimit) {
   EXPECT_NEAR(profile.lap_time, 2.0 * std::numbers::pi * 100.0 / v, 1e-9);
 }
 
+// From rest on a straight 1 km "lap" (a line of zero curvature) with a drive force that gives
+// a = 2 m/s² below the friction limit: uniform acceleration, t = √(2 L / a), exactly (the step
+// time 2 ds / (v_i + v_{i+1}) is exact for uniform acceleration); with a 30 m/s governor, 15 s to
+// reach it over 225 m, then 775 m at 30 m/s.
+TEST(SpeedProfileTest, AStandingStartIsUniformAccelerationFromRest) {
+  SpeedProfileParams p = FrictionOnly(1.0);
+  p.max_drive_force = 2.0 * p.mass;
+  const std::vector<LinePoint> straight(1000, LinePoint{1.0, 0.0, 0.0, 0.0});
+  const SpeedProfile standing = ComputeSpeedProfile(straight, p, LapStart::kStanding);
+  ASSERT_EQ(standing.status, SpeedProfileStatus::kOk) << standing.message;
+  EXPECT_EQ(standing.speed[0], 0.0);
+  EXPECT_NEAR(standing.lap_time, std::sqrt(2.0 * 1000.0 / 2.0), 1e-9);
+  EXPECT_NEAR(standing.finish_speed, std::sqrt(2.0 * 2.0 * 1000.0), 1e-9);
+  EXPECT_NEAR(standing.speed[500], std::sqrt(2.0 * 2.0 * 500.0), 1e-9);
+  p.max_speed = 30.0;
+  const SpeedProfile governed = ComputeSpeedProfile(straight, p, LapStart::kStanding);
+  EXPECT_NEAR(governed.lap_time, 15.0 + 775.0 / 30.0, 1e-9);
+  EXPECT_NEAR(governed.finish_speed, 30.0, 1e-12);
+  // The flying lap of the same line: at the governor all the way round.
+  const SpeedProfile flying = ComputeSpeedProfile(straight, p);
+  EXPECT_NEAR(flying.lap_time, 1000.0 / 30.0, 1e-9);
+  EXPECT_EQ(flying.finish_speed, flying.speed[0]);
+}
+
+// A standing lap brakes for the corners as a flying one does, but not for the line: on a circle
+// it is the flying lap plus the time lost getting up to speed.
+TEST(SpeedProfileTest, AStandingLapIsTheFlyingLapPlusTheLaunch) {
+  const SpeedProfileParams p = FrictionOnly(1.0);
+  const SpeedProfile flying = ComputeSpeedProfile(Circle(100.0, 0.0), p);
+  const SpeedProfile standing = ComputeSpeedProfile(Circle(100.0, 0.0), p, LapStart::kStanding);
+  ASSERT_EQ(standing.status, SpeedProfileStatus::kOk) << standing.message;
+  EXPECT_GT(standing.lap_time, flying.lap_time);
+  EXPECT_NEAR(standing.finish_speed, flying.speed[0], 1e-9);  // back at the cornering limit
+  EXPECT_NEAR(standing.speed[180], flying.speed[180], 1e-9);  // up to speed by half a lap
+}
+
 TEST(SpeedProfileTest, BankedCircleMatchesTheTextbookFormula) {
   // A left turn banked into the turn by θ (TUM sign: banking = −θ): v² = g R (sin θ + μ cos θ) /
   // (cos θ − μ sin θ).
