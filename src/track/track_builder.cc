@@ -116,9 +116,8 @@ std::vector<TrackCrossing> FindTrackCrossings(const std::string& name, const Fre
                        c.point.x, c.point.y, crossing.s_first, crossing.s_second, apart,
                        options.min_crossing_separation));
     }
-    const double sin_angle =
-        std::abs(Cross(curve.Evaluate(crossing.s_first).d1, curve.Evaluate(crossing.s_second).d1)) /
-        (Norm(curve.Evaluate(crossing.s_first).d1) * Norm(curve.Evaluate(crossing.s_second).d1));
+    const Vec2 t1 = curve.Evaluate(crossing.s_first).d1, t2 = curve.Evaluate(crossing.s_second).d1;
+    const double sin_angle = std::abs(Cross(t1, t2)) / (Norm(t1) * Norm(t2));
     crossing.angle = std::asin(std::clamp(sin_angle, 0.0, 1.0));
     const auto width = [&](std::size_t k) {
       return profile.width_left[k] + profile.width_right[k];
@@ -480,7 +479,9 @@ Track BuildTrack(const CenterlineSource& source, const TrackBuildOptions& option
       std::max(*std::max_element(source.width_left.begin(), source.width_left.end()),
                *std::max_element(source.width_right.begin(), source.width_right.end()));
   // One build at a smoothing tolerance: the track, or why its geometry is invalid.
-  const auto build = [&](double tolerance) -> std::pair<std::optional<Track>, std::string> {
+  const auto build =
+      [&](double tolerance,
+          std::string raised_because) -> std::pair<std::optional<Track>, std::string> {
     FrenetFrame frame = MakeFrame(points, max_width, options, tolerance);
     // Keep the boundaries where the data put them although the smoothed centerline moved by d.
     const std::vector<FrenetPoint> frenet = FrenetOfPoints(frame, points);
@@ -504,6 +505,7 @@ Track BuildTrack(const CenterlineSource& source, const TrackBuildOptions& option
     TrackBuildReport report;
     report.crossings = FindTrackCrossings(name, frame, profile, options);
     report.centerline_tolerance = tolerance;
+    report.smoothing_raised_because = std::move(raised_because);
     Track track(name, std::move(frame), std::move(profile), std::move(report));
     std::string error = CheckBoundaries(track);
     if (!error.empty()) return {std::nullopt, std::move(error)};
@@ -511,16 +513,11 @@ Track BuildTrack(const CenterlineSource& source, const TrackBuildOptions& option
   };
   // TrackBuildOptions::max_centerline_tolerance: smooth more until the geometry is valid.
   double tolerance = options.centerline_tolerance;
-  auto [track, error] = build(tolerance);
+  auto [track, error] = build(tolerance, "");
   while (!track && tolerance < options.max_centerline_tolerance) {
-    const std::string because = fmt::format("with {:.2f} m: {}", tolerance, error);
+    std::string because = fmt::format("with {:.2f} m: {}", tolerance, error);
     tolerance = std::min(std::max(2.5 * tolerance, 0.1), options.max_centerline_tolerance);
-    std::tie(track, error) = build(tolerance);
-    if (track) {
-      TrackBuildReport report = track->build_report();
-      report.smoothing_raised_because = because;
-      track = Track(track->name(), track->frame(), track->profile(), std::move(report));
-    }
+    std::tie(track, error) = build(tolerance, std::move(because));
   }
   if (!track) {
     if (tolerance > options.centerline_tolerance) {
@@ -562,9 +559,8 @@ Track BuildTrack(const BoundsSource& source, const TrackBuildOptions& options) {
       std::max(*std::max_element(profile.width_left.begin(), profile.width_left.end()),
                *std::max_element(profile.width_right.begin(), profile.width_right.end()));
   FrenetFrame frame(shape.curve(), {.tube_radius = max_width + 1.0});
-  std::vector<TrackCrossing> crossings = FindTrackCrossings(name, frame, profile, options);
   TrackBuildReport report;
-  report.crossings = std::move(crossings);
+  report.crossings = FindTrackCrossings(name, frame, profile, options);
   report.centerline_tolerance = options.centerline_tolerance;
   Track track(name, std::move(frame), std::move(profile), std::move(report));
   if (std::string error = CheckBoundaries(track); !error.empty()) Fail(name, error);
