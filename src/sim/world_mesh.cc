@@ -8,8 +8,8 @@
 namespace slipstream {
 namespace {
 
-// Per knot: whether the boundary point at `d` lies on the other pass's road at a crossing — where
-// the road of one pass runs under (or over) the other, which has no wall across it.
+// Per knot: whether its left (or right) limit point lies on the other pass's road at a
+// crossing, where the road of one pass runs under (or over) the other and has no wall across it.
 std::vector<bool> OnOtherPass(const Track& track, bool left) {
   std::vector<bool> open(track.NumKnots(), false);
   for (const TrackCrossing& c : track.crossings()) {
