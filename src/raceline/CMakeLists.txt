@@ -1,5 +1,5 @@
 slipstream_library(raceline
-  SOURCES speed_profile.cc min_curvature.cc line_evaluation.cc trajectory_csv.cc lap_time_search.cc
+  SOURCES speed_profile.cc shifted_line.cc min_curvature.cc line_evaluation.cc trajectory_csv.cc lap_time_search.cc
   DEPS slipstream_track slipstream_optim slipstream_geometry slipstream_common fmt::fmt)
 
 slipstream_test(speed_profile_test SOURCES speed_profile_test.cc DEPS slipstream_raceline)

@@ -5,49 +5,21 @@
 #include <chrono>
 #include <cmath>
 
-#include "geometry/closed_curve.h"
+#include "raceline/shifted_line.h"
 
 namespace slipstream {
 namespace {
 
-struct Reference {
-  std::vector<Vec2> position;
-  std::vector<Vec2> normal;  // left unit normal
-};
+using Reference = ShiftReference;
 
-// Curvature of the shifted points at index i by central differences, and its derivatives by the
-// shifts of points i-1, i, i+1.
-struct LocalCurvature {
-  double value = 0.0;
-  double d_prev = 0.0, d_this = 0.0, d_next = 0.0;
-};
-
-LocalCurvature CurvatureAt(const Reference& ref, const Eigen::VectorXd& alpha, std::size_t i) {
-  const std::size_t n = ref.position.size();
-  const std::size_t ip = (i + n - 1) % n, in = (i + 1) % n;
-  const Vec2 a = ref.position[ip] + alpha[ip] * ref.normal[ip];
-  const Vec2 b = ref.position[i] + alpha[i] * ref.normal[i];
-  const Vec2 c = ref.position[in] + alpha[in] * ref.normal[in];
-  const Vec2 d1 = 0.5 * (c - a);
-  const Vec2 d2 = c - 2.0 * b + a;
-  const double speed = Norm(d1);
-  const double speed3 = speed * speed * speed;
-  LocalCurvature k;
-  k.value = Cross(d1, d2) / speed3;
-  // dκ = (d(d1 × d2) − 3 κ |d1| (d1 · d d1)) / |d1|³ for each shift's d d1, d d2.
-  const auto derivative = [&](const Vec2& dd1, const Vec2& dd2) {
-    return (Cross(dd1, d2) + Cross(d1, dd2) - 3.0 * k.value * speed * Dot(d1, dd1)) / speed3;
-  };
-  k.d_prev = derivative(-0.5 * ref.normal[ip], ref.normal[ip]);
-  k.d_this = derivative(Vec2{0.0, 0.0}, -2.0 * ref.normal[i]);
-  k.d_next = derivative(0.5 * ref.normal[in], ref.normal[in]);
-  return k;
+std::span<const double> Span(const Eigen::VectorXd& v) {
+  return {v.data(), static_cast<std::size_t>(v.size())};
 }
 
 double SumSquaredCurvature(const Reference& ref, const Eigen::VectorXd& alpha) {
   double sum = 0.0;
   for (std::size_t i = 0; i < ref.position.size(); ++i) {
-    const double k = CurvatureAt(ref, alpha, i).value;
+    const double k = CurvatureAt(ref, Span(alpha), i).value;
     sum += k * k;
   }
   return sum;
@@ -115,17 +87,12 @@ std::string MakeGrid(const Track& track, std::size_t n, const MinCurvatureOption
                      Grid& grid) {
   const double length = track.Length();
   const double keep_out = 0.5 * options.vehicle_width + options.safety_margin;
-  grid.ref.position.resize(n);
-  grid.ref.normal.resize(n);
   grid.s.resize(n);
   grid.lower.resize(n);
   grid.upper.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double s = length * static_cast<double>(i) / static_cast<double>(n);
     grid.s[i] = s;
-    grid.ref.position[i] = track.ToMap(s, 0.0);
-    const Vec2 t = track.Tangent(s);
-    grid.ref.normal[i] = {-t.y, t.x};
     grid.lower[i] = -(track.LaneWidthRight(s) - keep_out);
     grid.upper[i] = track.LaneWidthLeft(s) - keep_out;
     if (grid.lower[i] > grid.upper[i]) {
@@ -136,6 +103,7 @@ std::string MakeGrid(const Track& track, std::size_t n, const MinCurvatureOption
           options.safety_margin);
     }
   }
+  grid.ref = MakeShiftReference(track, grid.s);
   return {};
 }
 
@@ -173,7 +141,7 @@ GaussNewtonSummary GaussNewton(const Grid& grid, const MinCurvatureOptions& opti
   while (out.iterations < options.max_iterations) {
     triplets.clear();
     for (std::size_t i = 0; i < n; ++i) {
-      const LocalCurvature k = CurvatureAt(ref, alpha, i);
+      const ShiftedCurvature k = CurvatureAt(ref, Span(alpha), i);
       curvature[i] = k.value;
       const auto row = static_cast<int>(i);
       triplets.emplace_back(row, static_cast<int>((i + n - 1) % n), k.d_prev);
@@ -223,7 +191,7 @@ GaussNewtonSummary GaussNewton(const Grid& grid, const MinCurvatureOptions& opti
     const Eigen::VectorXd predicted = curvature + jacobian * (next - alpha);
     double error = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-      error = std::max(error, std::abs(predicted[i] - CurvatureAt(ref, next, i).value));
+      error = std::max(error, std::abs(predicted[i] - CurvatureAt(ref, Span(next), i).value));
     }
     out.curvature_error = error;
     alpha = next;
@@ -300,34 +268,12 @@ MinCurvatureResult OptimizeMinimumCurvature(const Track& track, const MinCurvatu
   result.curvature_error = gn.curvature_error;
 
   // The bounds hold at the reference points; the spline through them can bulge past a bound in
-  // between, in tight corners. Check the line as it will be driven (splined at a quarter step),
-  // tighten the bound of the reference point nearest to each excess by that excess, re-solve.
+  // between, in tight corners: tighten them there (TightenBoundsToSpline) and re-solve.
   const double keep_out = 0.5 * options.vehicle_width + options.safety_margin;
   for (int pass = 0; pass < options.bound_refinements && !gn.qp_failed; ++pass) {
-    std::vector<Vec2> points(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      points[i] = fine.ref.position[i] + alpha[i] * fine.ref.normal[i];
-    }
-    const ClosedCurve line =
-        ClosedCurve::FromPoints(points, {.knot_spacing = std::max(0.25, 0.25 * options.step)});
-    bool tightened = false;
-    double hint = 0.0;
-    for (std::size_t k = 0; k < line.NumKnots(); ++k) {
-      const FrenetPoint f = k == 0 ? track.ToFrenet(line.Position(0.0))
-                                   : track.ToFrenet(line.Position(line.KnotS(k)), hint);
-      hint = f.s;
-      const double excess_left = keep_out - (track.LaneWidthLeft(f.s) - f.d);
-      const double excess_right = keep_out - (track.LaneWidthRight(f.s) + f.d);
-      if (excess_left <= 1e-3 && excess_right <= 1e-3) continue;
-      const auto i =
-          static_cast<std::size_t>(std::lround(f.s / length * static_cast<double>(n))) % n;
-      if (excess_left > 1e-3) {
-        fine.upper[i] = std::max(fine.lower[i], fine.upper[i] - excess_left - 1e-3);
-      } else {
-        fine.lower[i] = std::min(fine.upper[i], fine.lower[i] + excess_right + 1e-3);
-      }
-      tightened = true;
-    }
+    const bool tightened =
+        TightenBoundsToSpline(track, fine.ref, Span(alpha), keep_out, options.step,
+                              {fine.lower.data(), n}, {fine.upper.data(), n});
     if (!tightened) break;
     alpha = alpha.cwiseMax(fine.lower).cwiseMin(fine.upper);
     gn = GaussNewton(fine, options, 1, alpha);

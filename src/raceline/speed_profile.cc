@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace slipstream {
@@ -115,105 +116,332 @@ double LateralSpeedLimit(const LinePoint& point, const SpeedProfileParams& p) {
   return std::sqrt(upper);
 }
 
-SpeedProfile ComputeSpeedProfile(std::span<const LinePoint> line, const SpeedProfileParams& p,
-                                 LapStart lap_start) {
-  SpeedProfile profile;
-  if (std::string error = Validate(p); !error.empty()) {
-    profile.message = error;
-    return profile;
-  }
+namespace {
+
+// One assignment of the passes: u[target] became min(u[target], the speed reachable from
+// u[source] over the segment of length line[segment].ds on the road of line[target]). With hard
+// mins only the assignments that moved a speed are recorded (keep = 0, reach = 1, or reach = 0
+// when the governor or standstill set it); with a soft min every one, keep and reach being the
+// soft min's weights of its two arguments.
+struct PassStep {
+  std::uint32_t target = 0, source = 0, segment = 0;
+  double source_value = 0.0;  // u[source] when the step was taken
+  double limit = 0.0;         // the acceleration (forward) or deceleration limit it used
+  double keep = 0.0, reach = 1.0;
+  double d_ds = 0.0;  // smoothed: ∂u[target]/∂ds through the soft min's τ = smoothing × ds
+  bool forward = true;
+};
+
+// v² per slot, slot n being the end of the lap (the finish line of a standing lap; for a flying
+// lap, point 0 again, whose value is copied there after the passes).
+struct Passes {
+  std::vector<double> u;
+  std::vector<PassStep> tape;
+};
+
+// min(a, b) softened over τ: −τ log(e^{−a/τ} + e^{−b/τ}), and the weight of a in its derivative
+// (b's is 1 − that).
+double SoftMin(double a, double b, double tau, double& weight_a) {
+  const double m = std::min(a, b);
+  const double ea = std::exp(-(a - m) / tau), eb = std::exp(-(b - m) / tau);
+  weight_a = ea / (ea + eb);
+  return m - tau * std::log(ea + eb);
+}
+
+// ∂SoftMin/∂τ at its value `soft` = SoftMin(a, b, τ) with a's weight w: (soft − w a − (1 − w) b)/τ.
+double SoftMinByTau(double soft, double a, double b, double weight_a, double tau) {
+  return (soft - weight_a * a - (1.0 - weight_a) * b) / tau;
+}
+
+// The forward and backward passes of ComputeSpeedProfile on validated input, from the starting
+// v² `initial` (the lateral limits squared) and the lateral limits (whose lowest point a flying
+// lap starts from); records its tape when asked. `smoothing` τ > 0 replaces each min of a speed
+// with the reachable one by SoftMin (m²/s²); 0 is the exact profile.
+void RunPasses(std::span<const LinePoint> line, const SpeedProfileParams& p, LapStart lap_start,
+               const std::vector<double>& initial, const std::vector<double>& lateral_limit,
+               double smoothing, bool record, Passes& out) {
   const std::size_t n = line.size();
-  if (n < 3) {
-    profile.message = fmt::format("a closed line needs at least 3 points, got {}", n);
-    return profile;
+  std::vector<double>& u = out.u;
+  u.assign(n + 1, 0.0);
+  for (std::size_t i = 0; i < n; ++i) u[i] = initial[i];
+  u[n] = u[0];
+  const double top = p.max_speed * p.max_speed;
+  // u[target] = min(u[target], candidate), the candidate first clamped to [0, top] when `clamp`
+  // (the forward passes: no backward step can exceed the lateral limit or go below zero).
+  const auto assign = [&](std::size_t target, std::size_t source, std::size_t segment, bool forward,
+                          double limit, bool clamp) {
+    const double candidate = u[source] + 2.0 * limit * line[segment].ds;
+    PassStep step{static_cast<std::uint32_t>(target),
+                  static_cast<std::uint32_t>(source),
+                  static_cast<std::uint32_t>(segment),
+                  u[source],
+                  limit,
+                  0.0,
+                  1.0,
+                  0.0,
+                  forward};
+    double value = candidate;
+    if (clamp) {
+      value = std::max(candidate, 0.0);
+      if (candidate <= 0.0) step.reach = 0.0;
+      // Smoothed, the governor acts through the starting values alone (soft-capped there): a hard
+      // cap here would be a kink wherever the car reaches its top speed.
+      if (top < value && smoothing == 0.0) {
+        value = top;
+        step.reach = 0.0;
+      }
+    }
+    if (smoothing > 0.0) {
+      // τ per metre of the segment: the soft min's bias accumulates along a chain of near ties
+      // (a corner driven at the limit) by the chain's length, not by its number of points.
+      double keep = 0.0;
+      const double tau = smoothing * line[segment].ds;
+      const double kept = u[target];
+      u[target] = SoftMin(kept, value, tau, keep);
+      step.d_ds = smoothing * SoftMinByTau(u[target], kept, value, keep, tau);
+      step.reach *= 1.0 - keep;
+      step.keep = keep;
+      if (u[target] < 0.0) {  // below standstill: a constant
+        u[target] = 0.0;
+        step.keep = step.reach = step.d_ds = 0.0;
+      }
+      if (record) out.tape.push_back(step);
+    } else if (value < u[target]) {
+      u[target] = value;
+      if (record) out.tape.push_back(step);
+    }
+  };
+  // Each step of a pass takes the known speed at one end of the segment and the road at the other
+  // (the end it moves toward): the limit then changes exactly at a point where the curvature
+  // steps, instead of one segment late.
+  if (lap_start == LapStart::kStanding) {
+    u[0] = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t j = i + 1;  // slot n is the finish
+      assign(j, i, i, true, AccelerationLimit(line[j % n], u[i], p), true);
+    }
+    for (std::size_t i = n - 1; i > 0; --i) {
+      assign(i, i + 1, i, false, DecelerationLimit(line[i], u[i + 1], p), false);
+    }
+    return;
   }
+  // Twice round from the point of the lowest lateral limit, where the speed is known; smoothed,
+  // from point 0 always: the soft min's bias depends on where the passes start, and a start that
+  // jumps between corners of nearly equal limits would make the surrogate jump with it.
+  const std::size_t start =
+      smoothing > 0.0
+          ? 0
+          : static_cast<std::size_t>(std::min_element(lateral_limit.begin(), lateral_limit.end()) -
+                                     lateral_limit.begin());
+  for (std::size_t k = 0; k < 2 * n; ++k) {
+    const std::size_t i = (start + k) % n, j = (i + 1) % n;
+    assign(j, i, i, true, AccelerationLimit(line[j], u[i], p), true);
+  }
+  for (std::size_t k = 0; k < 2 * n; ++k) {
+    const std::size_t j = (start + n - k % n) % n, i = (j + n - 1) % n;
+    assign(i, j, i, false, DecelerationLimit(line[i], u[j], p), false);
+  }
+  u[n] = u[0];
+}
+
+// Checks the input and computes the lateral limits; an empty message means it may run.
+std::string Prepare(std::span<const LinePoint> line, const SpeedProfileParams& p,
+                    SpeedProfile& profile) {
+  if (std::string error = Validate(p); !error.empty()) return error;
+  const std::size_t n = line.size();
+  if (n < 3) return fmt::format("a closed line needs at least 3 points, got {}", n);
   for (std::size_t i = 0; i < n; ++i) {
     const LinePoint& q = line[i];
     if (!std::isfinite(q.ds) || q.ds <= 0.0 || !std::isfinite(q.curvature) ||
         !std::isfinite(q.banking) || std::abs(q.banking) >= 1.5 || !std::isfinite(q.grade)) {
-      profile.message =
-          fmt::format("point {}: needs ds > 0, finite curvature and grade, |banking| < 1.5 rad", i);
-      return profile;
+      return fmt::format("point {}: needs ds > 0, finite curvature and grade, |banking| < 1.5 rad",
+                         i);
     }
   }
-
-  std::vector<double> u(n);
   profile.lateral_limit.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     profile.lateral_limit[i] = LateralSpeedLimit(line[i], p);
     if (profile.lateral_limit[i] < 0.0) {
       profile.status = SpeedProfileStatus::kInfeasible;
-      profile.message = fmt::format(
+      return fmt::format(
           "point {}: the tires cannot hold the car at any speed (curvature {:.4g} 1/m, banking "
           "{:.4g} rad)",
           i, line[i].curvature, line[i].banking);
-      return profile;
     }
-    u[i] = profile.lateral_limit[i] * profile.lateral_limit[i];
   }
-  const double top = p.max_speed * p.max_speed;
-  // Each step of a pass takes the known speed at one end of the segment and the road at the other
-  // (the end it moves toward): the limit then changes exactly at a point where the curvature
-  // steps, instead of one segment late.
-  // u_end: v² at the end of the lap, point 0 again: the same node for a flying lap, the finish line
-  // for a standing one.
-  double u_end = u[0];
-  if (lap_start == LapStart::kStanding) {
-    u[0] = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t j = (i + 1) % n;
-      const double reachable = u[i] + 2.0 * AccelerationLimit(line[j], u[i], p) * line[i].ds;
-      const double limit = j == 0 ? u_end : u[j];
-      const double next = std::min({limit, std::max(reachable, 0.0), top});
-      if (j == 0) {
-        u_end = next;
-      } else {
-        u[j] = next;
-      }
-    }
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t i = n - 1 - k, j = i + 1;
-      const double u_j = j == n ? u_end : u[j];
-      const double reachable = u_j + 2.0 * DecelerationLimit(line[i], u_j, p) * line[i].ds;
-      if (i > 0) u[i] = std::min(u[i], reachable);
-    }
-  } else {
-    const std::size_t start = static_cast<std::size_t>(
-        std::min_element(profile.lateral_limit.begin(), profile.lateral_limit.end()) -
-        profile.lateral_limit.begin());
-    for (std::size_t k = 0; k < 2 * n; ++k) {
-      const std::size_t i = (start + k) % n, j = (i + 1) % n;
-      const double reachable = u[i] + 2.0 * AccelerationLimit(line[j], u[i], p) * line[i].ds;
-      u[j] = std::min({u[j], std::max(reachable, 0.0), top});
-    }
-    for (std::size_t k = 0; k < 2 * n; ++k) {
-      const std::size_t j = (start + n - k % n) % n, i = (j + n - 1) % n;
-      const double reachable = u[j] + 2.0 * DecelerationLimit(line[i], u[j], p) * line[i].ds;
-      u[i] = std::min(u[i], reachable);
-    }
-    u_end = u[0];
-  }
+  return {};
+}
 
+// The profile's speeds, accelerations and lap time from the passes' v².
+void Finish(std::span<const LinePoint> line, const std::vector<double>& u, SpeedProfile& profile) {
+  const std::size_t n = line.size();
   profile.speed.resize(n);
   profile.acceleration.resize(n);
   for (std::size_t i = 0; i < n; ++i) profile.speed[i] = std::sqrt(u[i]);
   double lap_time = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t j = (i + 1) % n;
-    const double u_j = j == 0 ? u_end : u[j];
-    profile.acceleration[i] = (u_j - u[i]) / (2.0 * line[i].ds);
-    const double mean_speed = 0.5 * (profile.speed[i] + std::sqrt(u_j));
+    profile.acceleration[i] = (u[i + 1] - u[i]) / (2.0 * line[i].ds);
+    const double mean_speed = 0.5 * (profile.speed[i] + std::sqrt(u[i + 1]));
     if (mean_speed <= 0.0) {
       profile.status = SpeedProfileStatus::kInfeasible;
       profile.message = fmt::format("point {}: the car cannot move (speed 0 at both ends)", i);
-      return profile;
+      return;
     }
     lap_time += line[i].ds / mean_speed;
   }
   profile.lap_time = lap_time;
-  profile.finish_speed = std::sqrt(u_end);
+  profile.finish_speed = std::sqrt(u[n]);
   profile.status = SpeedProfileStatus::kOk;
+}
+
+// Step of the central differences of the limits by curvature, 1/m (the limits change by
+// v² h ≈ 2e-4 m/s² at 45 m/s).
+constexpr double kCurvatureStep = 1e-7;
+
+// Central difference of a scalar function at x with step h.
+template <typename F>
+double Derivative(F&& f, double x, double h) {
+  return (f(x + h) - f(x - h)) / (2.0 * h);
+}
+
+}  // namespace
+
+SpeedProfile ComputeSpeedProfile(std::span<const LinePoint> line, const SpeedProfileParams& p,
+                                 LapStart lap_start) {
+  SpeedProfile profile;
+  profile.message = Prepare(line, p, profile);
+  if (!profile.message.empty()) return profile;
+  std::vector<double> initial(line.size());
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    initial[i] = profile.lateral_limit[i] * profile.lateral_limit[i];
+  }
+  Passes passes;
+  RunPasses(line, p, lap_start, initial, profile.lateral_limit, 0.0, false, passes);
+  Finish(line, passes.u, profile);
   return profile;
+}
+
+struct LapTimeGradientWorkspace::Buffers {
+  Passes passes;
+};
+LapTimeGradientWorkspace::LapTimeGradientWorkspace() : buffers_(std::make_unique<Buffers>()) {}
+LapTimeGradientWorkspace::~LapTimeGradientWorkspace() = default;
+LapTimeGradientWorkspace::LapTimeGradientWorkspace(LapTimeGradientWorkspace&&) noexcept = default;
+LapTimeGradientWorkspace& LapTimeGradientWorkspace::operator=(LapTimeGradientWorkspace&&) noexcept =
+    default;
+
+LapTimeGradient ComputeLapTimeGradient(std::span<const LinePoint> line, const SpeedProfileParams& p,
+                                       LapStart lap_start, double smoothing,
+                                       LapTimeGradientWorkspace* workspace) {
+  LapTimeGradient out;
+  SpeedProfile& profile = out.profile;
+  if (!std::isfinite(smoothing) || smoothing < 0.0) {
+    profile.message = "smoothing: must be >= 0 m²/s²";
+    return out;
+  }
+  profile.message = Prepare(line, p, profile);
+  if (!profile.message.empty()) return out;
+  // The starting v²: the lateral limit squared; smoothed, the governor's cap on it softened too
+  // (the grip limit without the governor, soft-min'd with the top speed squared).
+  const double top = p.max_speed * p.max_speed;
+  SpeedProfileParams ungoverned = p;
+  ungoverned.max_speed = 1e6;
+  std::vector<double> initial(line.size()), initial_weight(line.size(), 1.0);
+  std::vector<double> initial_d_ds(line.size(), 0.0);
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const double v = profile.lateral_limit[i];
+    initial[i] = v * v;
+    if (smoothing > 0.0) {
+      const double grip = LateralSpeedLimit(line[i], ungoverned);
+      const double tau = smoothing * line[i].ds;
+      initial[i] = SoftMin(grip * grip, top, tau, initial_weight[i]);
+      initial_d_ds[i] =
+          smoothing * SoftMinByTau(initial[i], grip * grip, top, initial_weight[i], tau);
+    }
+  }
+  Passes local;
+  Passes& passes = workspace != nullptr ? workspace->buffers_->passes : local;
+  passes.tape.clear();
+  RunPasses(line, p, lap_start, initial, profile.lateral_limit, smoothing, true, passes);
+  Finish(line, passes.u, profile);
+  if (profile.status != SpeedProfileStatus::kOk) return out;
+
+  const std::size_t n = line.size();
+  const std::vector<double>& u = passes.u;
+  out.d_ds.assign(n, 0.0);
+  out.d_curvature.assign(n, 0.0);
+  out.d_grade.assign(n, 0.0);
+  // Adjoint of each slot's v²: T = Σ ds_i / (½ (√u_i + √u_{i+1})).
+  std::vector<double> adjoint(n + 1, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = std::sqrt(u[i]), b = std::sqrt(u[i + 1]);
+    const double mean = 0.5 * (a + b);
+    out.d_ds[i] += 1.0 / mean;
+    const double d_mean = -line[i].ds / (mean * mean);
+    if (a > 0.0) adjoint[i] += d_mean * 0.25 / a;
+    if (b > 0.0) adjoint[i + 1] += d_mean * 0.25 / b;
+  }
+  const bool flying = lap_start == LapStart::kFlying;
+  if (flying) {  // slot n is a copy of point 0 after the passes
+    adjoint[0] += adjoint[n];
+    adjoint[n] = 0.0;
+  }
+  // Back through the passes: each recorded step overwrote its target, so the target's adjoint
+  // moves to what the value was computed from, the limit's inputs included.
+  const auto slot_point = [n](std::size_t slot) { return slot % n; };
+  for (auto step = passes.tape.rbegin(); step != passes.tape.rend(); ++step) {
+    const double a = adjoint[step->target];
+    adjoint[step->target] = a * step->keep;
+    out.d_ds[step->segment] += a * step->d_ds;
+    // A soft min far from a tie gives the reachable speed a weight of e^{-30} or less: skip it.
+    if (step->reach < 1e-13 || a == 0.0) continue;
+    // Flying: slot n is filled after the passes and never a target; standing: it is the finish,
+    // whose road is point 0's.
+    const std::size_t road_index = slot_point(step->target);
+    const LinePoint& road = line[road_index];
+    const double ds = line[step->segment].ds;
+    const double us = step->source_value;
+    const auto limit = [&](const LinePoint& q, double speed_squared) {
+      return step->forward ? AccelerationLimit(q, speed_squared, p)
+                           : DecelerationLimit(q, speed_squared, p);
+    };
+    const double h_u = 1e-6 * std::max(us, 1.0);
+    const double d_u = Derivative([&](double x) { return limit(road, x); }, std::max(us, h_u), h_u);
+    const double d_curvature = Derivative(
+        [&](double k) {
+          LinePoint q = road;
+          q.curvature = k;
+          return limit(q, us);
+        },
+        road.curvature, kCurvatureStep);
+    // The grade enters both limits only through gravity along the road, ∓g sin(atan grade).
+    const double secant_squared = 1.0 + road.grade * road.grade;
+    const double d_sin_grade = 1.0 / (secant_squared * std::sqrt(secant_squared));
+    const double d_grade = (step->forward ? -p.gravity : p.gravity) * d_sin_grade;
+    const double r = a * step->reach;
+    adjoint[step->source] += r * (1.0 + 2.0 * ds * d_u);
+    out.d_ds[step->segment] += r * 2.0 * step->limit;
+    out.d_curvature[road_index] += r * 2.0 * ds * d_curvature;
+    out.d_grade[road_index] += r * 2.0 * ds * d_grade;
+  }
+  // What is left sits on the starting values, the lateral limits squared (a standing lap's point 0
+  // starts from rest; its lateral limit is the finish slot's start).
+  const SpeedProfileParams& start_params = smoothing > 0.0 ? ungoverned : p;
+  for (std::size_t slot = flying ? 0 : 1; slot < (flying ? n : n + 1); ++slot) {
+    if (adjoint[slot] == 0.0) continue;
+    const std::size_t i = slot_point(slot);
+    const double d_start = Derivative(
+        [&](double k) {
+          LinePoint q = line[i];
+          q.curvature = k;
+          const double v = LateralSpeedLimit(q, start_params);
+          return v * v;
+        },
+        line[i].curvature, kCurvatureStep);
+    out.d_curvature[i] += adjoint[slot] * initial_weight[i] * d_start;
+    out.d_ds[i] += adjoint[slot] * initial_d_ds[i];
+  }
+  return out;
 }
 
 }  // namespace slipstream

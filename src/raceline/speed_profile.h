@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -93,5 +94,53 @@ enum class LapStart { kFlying, kStanding };
 /// finish (no braking past the line); speed[0] = 0 and the last acceleration reaches the finish.
 SpeedProfile ComputeSpeedProfile(std::span<const LinePoint> line, const SpeedProfileParams& params,
                                  LapStart start = LapStart::kFlying);
+
+/// The lap time of ComputeSpeedProfile and its derivatives by every point's inputs, for optimizing
+/// a line for lap time (raceline/min_time.h). Reverse mode (the adjoint) through the passes: each
+/// speed the passes lowered came from one neighbour's speed and one point's limit, so the lap
+/// time's sensitivity flows back along that chain, ending at the lateral limits it started from;
+/// the limits' own derivatives are central differences of AccelerationLimit, DecelerationLimit and
+/// LateralSpeedLimit. The lap time is piecewise smooth in these inputs (each min of the passes can
+/// switch): this is its gradient where it is smooth and the gradient of the branch taken where a
+/// min is tied. O(n), about the cost of a few profiles.
+///
+/// `smoothing` > 0 (m²/s² per metre) computes instead a smooth surrogate and its exact gradient:
+/// every min of the passes (and the governor's cap on the lateral limit) becomes the soft min
+/// −τ log(e^{−a/τ} + e^{−b/τ}) with τ = smoothing × the segment's length, which lies at most
+/// τ log 2 below the min (and is kept ≥ 0). The exact lap time is
+/// piecewise smooth with switches a few micrometres of line apart (which point limits which
+/// speed), so a descent on it stalls in steps of that size; the surrogate's gradient is
+/// informative over a trust region of metres (Nesterov 2005, "Smooth minimization of non-smooth
+/// functions", Math. Programming 103, for the log-sum-exp smoothing of a max).
+struct LapTimeGradient {
+  SpeedProfile profile;
+  std::vector<double> d_ds;         ///< ∂T/∂ds_i, s/m
+  std::vector<double> d_curvature;  ///< ∂T/∂κ_i, s·m
+  std::vector<double> d_grade;      ///< ∂T/∂grade_i, s
+};
+
+class LapTimeGradientWorkspace;
+
+/// `workspace`, when given, keeps the passes' tape (tens of bytes per point and pass) between
+/// calls, so that an optimizer's iterations do not allocate and fault in megabytes each.
+LapTimeGradient ComputeLapTimeGradient(std::span<const LinePoint> line,
+                                       const SpeedProfileParams& params,
+                                       LapStart start = LapStart::kFlying, double smoothing = 0.0,
+                                       LapTimeGradientWorkspace* workspace = nullptr);
+
+class LapTimeGradientWorkspace {
+ public:
+  LapTimeGradientWorkspace();
+  ~LapTimeGradientWorkspace();
+  LapTimeGradientWorkspace(LapTimeGradientWorkspace&&) noexcept;
+  LapTimeGradientWorkspace& operator=(LapTimeGradientWorkspace&&) noexcept;
+
+ private:
+  friend LapTimeGradient ComputeLapTimeGradient(std::span<const LinePoint>,
+                                                const SpeedProfileParams&, LapStart, double,
+                                                LapTimeGradientWorkspace*);
+  struct Buffers;
+  std::unique_ptr<Buffers> buffers_;
+};
 
 }  // namespace slipstream

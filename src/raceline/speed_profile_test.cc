@@ -186,6 +186,64 @@ TEST(SpeedProfileTest, ReportsAPointThatNoSpeedCanHold) {
   EXPECT_NE(profile.message.find("point 4"), std::string::npos) << profile.message;
 }
 
+// A lap with two corners of different radii joined by straights, a banked one, a crest and a dip:
+// every limit is active somewhere (the governor excepted).
+std::vector<LinePoint> TwoCornerLap() {
+  std::vector<LinePoint> line(400);
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const double x = static_cast<double>(i) / static_cast<double>(line.size());
+    line[i].ds = 5.0 + 0.5 * std::sin(7.0 * x);
+    line[i].curvature = 0.012 * std::exp(-std::pow((x - 0.25) / 0.04, 2)) +
+                        0.004 * std::exp(-std::pow((x - 0.7) / 0.08, 2));
+    line[i].banking = -0.15 * std::exp(-std::pow((x - 0.7) / 0.1, 2));
+    line[i].grade = 0.03 * std::sin(2.0 * std::numbers::pi * 3.0 * x);
+  }
+  return line;
+}
+
+// The adjoint through the passes against central differences of the lap time itself, for every
+// input of a sample of points, flying and from rest, exact and smoothed (whose lap time the
+// gradient function returns).
+TEST(SpeedProfileTest, LapTimeGradientMatchesFiniteDifferences) {
+  const SpeedProfileParams p;  // the AV-21: power, drag, downforce, a driven axle
+  for (const double smoothing : {0.0, 1.0}) {
+    for (const LapStart start : {LapStart::kFlying, LapStart::kStanding}) {
+      std::vector<LinePoint> line = TwoCornerLap();
+      const LapTimeGradient g = ComputeLapTimeGradient(line, p, start, smoothing);
+      ASSERT_EQ(g.profile.status, SpeedProfileStatus::kOk) << g.profile.message;
+      const auto lap_time = [&] {
+        return ComputeLapTimeGradient(line, p, start, smoothing).profile.lap_time;
+      };
+      if (smoothing == 0.0) {
+        EXPECT_EQ(g.profile.lap_time, ComputeSpeedProfile(line, p, start).lap_time);
+      } else {  // the soft min lies below the min: lower speeds, a slower surrogate
+        EXPECT_GT(g.profile.lap_time, ComputeSpeedProfile(line, p, start).lap_time);
+      }
+      const auto central = [&](double& x, double h) {
+        const double x0 = x;
+        x = x0 + h;
+        const double up = lap_time();
+        x = x0 - h;
+        const double down = lap_time();
+        x = x0;
+        return (up - down) / (2.0 * h);
+      };
+      int nonzero = 0;
+      for (std::size_t i = 0; i < line.size(); i += 7) {
+        const double d_ds = central(line[i].ds, 1e-6);
+        const double d_curvature = central(line[i].curvature, 1e-8);
+        const double d_grade = central(line[i].grade, 1e-7);
+        EXPECT_NEAR(g.d_ds[i], d_ds, 1e-5 + 1e-4 * std::abs(d_ds)) << "ds, point " << i;
+        EXPECT_NEAR(g.d_curvature[i], d_curvature, 1e-3 + 1e-3 * std::abs(d_curvature))
+            << "curvature, point " << i;
+        EXPECT_NEAR(g.d_grade[i], d_grade, 1e-5 + 1e-4 * std::abs(d_grade)) << "grade, point " << i;
+        nonzero += std::abs(d_curvature) > 1e-2;
+      }
+      EXPECT_GT(nonzero, 5);  // the corners' points do move the lap time
+    }
+  }
+}
+
 TEST(SpeedProfileTest, RejectsBadPointsAndParametersByName) {
   std::vector<LinePoint> line(10, LinePoint{1.0, 0.0, 0.0, 0.0});
   line[3].ds = 0.0;
