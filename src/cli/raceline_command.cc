@@ -1,5 +1,6 @@
 // `slipstream raceline`: optimize a minimum-curvature line (blended with the shortest path for
-// the lowest lap time) and its speed profile; write TUM's trajectory CSV.
+// the lowest lap time), or from that blend the minimum-time line, and its speed profile; write
+// TUM's trajectory CSV.
 #include <fmt/format.h>
 
 #include <chrono>
@@ -16,6 +17,7 @@
 #include "io/vehicle_yaml.h"
 #include "raceline/lap_time_search.h"
 #include "raceline/min_curvature.h"
+#include "raceline/min_time.h"
 #include "raceline/trajectory_csv.h"
 
 namespace slipstream::cli {
@@ -31,6 +33,7 @@ struct RacelineState {
   double vehicle_width = 0.0;
   double length_weight = 0.0;
   std::string objective = "lap-time";
+  int min_time_steps = 40;
 };
 
 int RunRaceline(const RacelineState& state) {
@@ -51,7 +54,8 @@ int RunRaceline(const RacelineState& state) {
   int iterations = 0;
   nlohmann::ordered_json search = nlohmann::ordered_json::array();
   std::vector<SkippedBlend> skipped;
-  if (state.objective == "lap-time") {
+  nlohmann::ordered_json min_time;
+  if (state.objective == "lap-time" || state.objective == "min-time") {
     LapTimeSearchResult found = SearchLapTimeBlend(track, options, profile, {}, evaluation);
     if (!found.ok) {
       throw InputError(fmt::format("track '{}': {}", track.name(), found.message));
@@ -65,6 +69,45 @@ int RunRaceline(const RacelineState& state) {
     solve_time = found.solve_time;
     iterations = found.iterations;
     length_weight = found.length_weight;
+    if (state.objective == "min-time") {
+      // From the fastest blend, within its corridor (bounds already tightened where its spline
+      // bulged); kept only if the splined line is on the track and faster under the same
+      // evaluation as every other line.
+      MinTimeOptions min_time_options;
+      min_time_options.max_steps_per_stage = state.min_time_steps;
+      min_time_options.max_iterations = state.min_time_steps * min_time_options.smoothing_stages;
+      const MinTimeResult optimized =
+          OptimizeMinimumTime(track, options, result, profile, min_time_options);
+      if (optimized.status == MinTimeStatus::kInvalidInput ||
+          optimized.status == MinTimeStatus::kSolverFailed) {
+        throw std::runtime_error("min-time optimization failed: " + optimized.message);
+      }
+      LineEvaluation evaluated = EvaluateLine(track, optimized.points, profile, evaluation);
+      std::string kept = "min-time";
+      if (evaluated.status != LineEvaluationStatus::kOk) {
+        kept = "blend (the min-time line: " + evaluated.message + ")";
+      } else if (evaluated.lap_time > line.lap_time) {
+        kept = fmt::format("blend (the min-time line is slower: {:.3f} s)", evaluated.lap_time);
+      }
+      min_time = {
+          {"status", optimized.status == MinTimeStatus::kConverged ? "converged" : "step-limit"},
+          {"steps", optimized.iterations},
+          {"accepted", optimized.accepted},
+          {"qpIterations", optimized.qp_iterations},
+          {"solveTime", optimized.solve_time},
+          {"modelLapTime",
+           {{"start", optimized.initial_grid_lap_time}, {"end", optimized.grid_lap_time}}},
+          {"blendLapTime", line.lap_time},
+          {"kept", kept}};
+      solve_time += optimized.solve_time;
+      if (kept == "min-time") {
+        result.offset = optimized.offset;
+        result.points = optimized.points;
+        result.lower = optimized.lower;
+        result.upper = optimized.upper;
+        line = std::move(evaluated);
+      }
+    }
   } else {
     result = OptimizeMinimumCurvature(track, options);
     solve_time = result.solve_time;
@@ -80,7 +123,7 @@ int RunRaceline(const RacelineState& state) {
   if (result.status == MinCurvatureStatus::kMaxIterations) {
     fmt::print(stderr, "slipstream: warning: {}\n", result.message);
   }
-  if (state.objective != "lap-time") {
+  if (state.objective == "min-curvature") {
     line = EvaluateLine(track, result.points, profile, evaluation);
     if (line.status != LineEvaluationStatus::kOk) {
       throw InputError(
@@ -98,7 +141,8 @@ int RunRaceline(const RacelineState& state) {
     j["curvatureError"] = result.curvature_error;
     j["qpIterations"] = result.qp_iterations;
     if (!search.empty()) j["search"] = search;
-    if (state.objective == "lap-time") {
+    if (!min_time.empty()) j["minTime"] = min_time;
+    if (state.objective != "min-curvature") {
       nlohmann::ordered_json left_out = nlohmann::ordered_json::array();
       for (const SkippedBlend& b : skipped) {
         left_out.push_back({{"lengthWeight", b.length_weight}, {"reason", b.message}});
@@ -110,11 +154,21 @@ int RunRaceline(const RacelineState& state) {
   } else {
     PrintLine(fmt::format("{} line of {} -> {}", state.objective, track.name(), state.out), line,
               solve_time, iterations);
-    if (state.objective == "lap-time") {
+    if (state.objective != "min-curvature") {
       fmt::print("length weight  {:.3f} (best of {} tried)\n", length_weight, search.size());
       for (const SkippedBlend& b : skipped) {
         fmt::print("skipped        length weight {}: {}\n", b.length_weight, b.message);
       }
+    }
+    if (!min_time.empty()) {
+      fmt::print(
+          "min-time       {} steps ({} accepted, {}), {:.0f} ms; model lap {:.3f} -> {:.3f} s; "
+          "blend {:.3f} s; kept: {}\n",
+          min_time["steps"].get<int>(), min_time["accepted"].get<int>(),
+          min_time["status"].get<std::string>(), 1e3 * min_time["solveTime"].get<double>(),
+          min_time["modelLapTime"]["start"].get<double>(),
+          min_time["modelLapTime"]["end"].get<double>(), min_time["blendLapTime"].get<double>(),
+          min_time["kept"].get<std::string>());
     }
   }
   return 0;
@@ -127,7 +181,8 @@ Command AddRacelineCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "raceline",
       "Optimize a raceline: minimum curvature (sequential QP over lateral shifts, Heilmeier et "
-      "al. 2019) blended with the shortest path for the lowest lap time, and its speed profile "
+      "al. 2019) blended with the shortest path for the lowest lap time, or the minimum-time line "
+      "(lap time minimized over the shifts by trust-region SQP), and its speed profile "
       "(friction ellipse, downforce, banking, drag, "
       "power); write TUM's trajectory CSV: s_m; x_m; y_m; psi_rad (0 = north); kappa_radpm; "
       "vx_mps; ax_mps2");
@@ -146,13 +201,18 @@ Command AddRacelineCommand(CLI::App& app) {
       ->check(PositiveNumber());
   cmd->add_option("--objective", state->objective,
                   "lap-time (default): the fastest blend of minimum curvature and shortest path "
-                  "under the speed profile; min-curvature: minimum curvature alone (with "
-                  "--length-weight, one fixed blend)")
-      ->check(CLI::IsMember({"lap-time", "min-curvature"}));
+                  "under the speed profile; min-time: from that blend, the lap time of the speed "
+                  "profile minimized directly over the line (kept only if faster); "
+                  "min-curvature: minimum curvature alone (with --length-weight, one fixed blend)")
+      ->check(CLI::IsMember({"lap-time", "min-time", "min-curvature"}));
   cmd->add_option("--length-weight", state->length_weight,
                   "with --objective min-curvature: weight of the path-length term (0 = pure "
                   "minimum curvature, 1 = as much as the curvature on the centerline)")
       ->check(NonNegativeNumber());
+  cmd->add_option("--min-time-steps", state->min_time_steps,
+                  "with --objective min-time: trust-region steps per smoothing stage, 4 stages "
+                  "(default 40; more is slower and a little faster a lap)")
+      ->check(CLI::Range(1, 100000));
   cmd->add_flag("--json", state->json, "print the result as JSON");
   return {cmd, [state] { return RunRaceline(*state); }};
 }
