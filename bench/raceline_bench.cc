@@ -1,7 +1,7 @@
 // Raceline optimization per track: the minimum-curvature solve as `slipstream raceline --objective
 // min-curvature` runs it (sequential QP, coarse-grid start), against the same solve started from
-// the centerline (the straightforward way, same optimum) in the same run; and the full lap-time
-// search the default `raceline` command runs. Tracks: the built-in IMS race map, the six TUM
+// the centerline (the straightforward way, same optimum) in the same run; the full lap-time
+// search the default `raceline` command runs; and the minimum-time optimization from it. Tracks: the built-in IMS race map, the six TUM
 // racetrack-database tracks in ../shared/data/tracks (or $SLIPSTREAM_TRACKS_DIR) and Suzuka, the
 // database's circuit that crosses itself (tests/data/tum unless the tracks directory has it).
 #include <cstdlib>
@@ -13,6 +13,7 @@
 #include "race/vehicle_limits.h"
 #include "raceline/lap_time_search.h"
 #include "raceline/min_curvature.h"
+#include "raceline/min_time.h"
 #include "track/builtin_tracks.h"
 #include "track/tum_csv.h"
 
@@ -86,6 +87,37 @@ void LapTimeSearch(benchmark::State& state, const std::string& name) {
   state.counters["lap_time_s"] = result.evaluation.lap_time;
 }
 
+// `raceline --objective min-time` less its start: the minimum-time optimization from the
+// lap-time blend (computed once, outside the timing), then EvaluateLine as the command does.
+void MinTime(benchmark::State& state, const std::string& name) {
+  const Track* track = LoadTrack(name);
+  if (!track) {
+    state.SkipWithError(("no track file for " + name + " under " + TracksDir()).c_str());
+    return;
+  }
+  const SpeedProfileParams profile = SpeedProfileParamsOf(VehicleParams{});
+  const LapTimeSearchResult blend = SearchLapTimeBlend(*track, MinCurvatureOptions{}, profile);
+  if (!blend.ok) {
+    state.SkipWithError(blend.message.c_str());
+    return;
+  }
+  MinTimeResult result;
+  LineEvaluation line;
+  for (auto _ : state) {
+    result = OptimizeMinimumTime(*track, MinCurvatureOptions{}, blend.line, profile);
+    line = EvaluateLine(*track, result.points, profile);
+    benchmark::DoNotOptimize(result.offset.data());
+  }
+  if (line.status != LineEvaluationStatus::kOk) {
+    state.SkipWithError(line.message.c_str());
+    return;
+  }
+  state.counters["km"] = track->Length() / 1000.0;
+  state.counters["steps"] = result.iterations;
+  state.counters["lap_time_s"] = line.lap_time;
+  state.counters["blend_lap_time_s"] = blend.evaluation.lap_time;
+}
+
 }  // namespace
 
 void RegisterRacelineBenchmarks(std::vector<BenchmarkCase>& cases) {
@@ -100,11 +132,16 @@ void RegisterRacelineBenchmarks(std::vector<BenchmarkCase>& cases) {
                      "the same solve started from the centerline",
                      [name](benchmark::State& s) { Solve(s, name, 1); }});
   }
-  for (const std::string name : {"ims-race-map", "Suzuka"}) {
+  for (const std::string name : {"ims-race-map", "Monza", "Suzuka"}) {
     cases.push_back(
         {"raceline/lap-time/" + name, "",
          "the default `raceline` objective on " + name + ": lap-time search over length weights",
          [name](benchmark::State& s) { LapTimeSearch(s, name); }});
+    cases.push_back({"raceline/min-time/" + name, "raceline/lap-time/" + name,
+                     "`raceline --objective min-time` on " + name +
+                         " after the blend it starts from: the minimum-time optimization and the "
+                         "evaluation of its line",
+                     [name](benchmark::State& s) { MinTime(s, name); }});
   }
 }
 

@@ -187,6 +187,16 @@ for line in centerline lane:inner lane:center lane:outer; do
   if "$bin" laptime --line "$line" | grep -q "^lap time"; then ok; else bad "laptime --line $line"; fi
 done
 if "$bin" raceline --objective min-curvature --out "$tmp/mc.csv" | grep -q "^lap time"; then ok; else bad "raceline min-curvature on IMS"; fi
+# The minimum-time line of the race map: faster than the lap-time blend it starts from, which it
+# reports, and `laptime` finds the same lap time in the file it wrote.
+if "$bin" raceline --objective min-time --out "$tmp/mt.csv" --json >"$tmp/mt.json" &&
+   grep -q '"kept": "min-time"' "$tmp/mt.json" && grep -q '"objective": "min-time"' "$tmp/mt.json" &&
+   "$bin" laptime --line "$tmp/mt.csv" --json >"$tmp/mt_lt.json" &&
+   awk -v mt="$(lap "$tmp/mt.json")" -v again="$(lap "$tmp/mt_lt.json")" \
+       -v blend="$(awk -F': ' '/"blendLapTime"/ { gsub(",", "", $2); print $2 }' "$tmp/mt.json")" \
+       'BEGIN { d = mt - again; if (d < 0) d = -d; exit !(mt > 0 && mt < blend - 0.05 && d < 1e-3 * mt) }'
+then ok; else bad "raceline --objective min-time: $(cat "$tmp/mt.json")"; fi
+expect_error "--min-time-steps: Value 0 not in range 1 to 100000" raceline --out "$tmp/x.csv" --objective min-time --min-time-steps 0
 for cmd in "raceline" "laptime"; do
   if "$bin" $cmd --help | grep -q "Options:"; then ok; else bad "--help for '$cmd'"; fi
 done

@@ -97,6 +97,7 @@ int RunRaceline(const RacelineState& state) {
           {"solveTime", optimized.solve_time},
           {"modelLapTime",
            {{"start", optimized.initial_grid_lap_time}, {"end", optimized.grid_lap_time}}},
+          {"corridorExcess", optimized.max_corridor_excess},
           {"blendLapTime", line.lap_time},
           {"kept", kept}};
       solve_time += optimized.solve_time;

@@ -17,7 +17,7 @@ struct MinTimeOptions {
   /// Trust-region steps over all stages, accepted or not (each one box QP).
   int max_iterations = 200;
   /// Steps of one smoothing stage at most. The lap time keeps falling past this on road courses
-  /// (Monza: 177.97 s at 40 per stage, 177.60 s at 80, from the blend's 178.90 s): the budget
+  /// (Monza: 177.733 s at 40 per stage, 177.500 s at 80, from the blend's 178.900 s): the budget
   /// trades solve time for the last tenths.
   int max_steps_per_stage = 40;
   /// A stage ends once the step's model predicts less than this gain, s.
