@@ -1,9 +1,10 @@
 // Raceline optimization per track: the minimum-curvature solve as `slipstream raceline --objective
 // min-curvature` runs it (sequential QP, coarse-grid start), against the same solve started from
 // the centerline (the straightforward way, same optimum) in the same run; the full lap-time
-// search the default `raceline` command runs; and the minimum-time optimization from it. Tracks: the built-in IMS race map, the six TUM
-// racetrack-database tracks in ../shared/data/tracks (or $SLIPSTREAM_TRACKS_DIR) and Suzuka, the
-// database's circuit that crosses itself (tests/data/tum unless the tracks directory has it).
+// search the default `raceline` command runs; and the minimum-time optimization from it. Tracks:
+// the built-in IMS race map, the six TUM racetrack-database tracks in ../shared/data/tracks (or
+// $SLIPSTREAM_TRACKS_DIR) and Suzuka, the database's circuit that crosses itself (tests/data/tum
+// unless the tracks directory has it).
 #include <cstdlib>
 #include <filesystem>
 #include <map>
