@@ -218,9 +218,10 @@ echo
 echo "\`bash scripts/raceline_validation.sh BIN\`: TUM's own minimum-curvature line and ours through"
 echo "\`slipstream laptime\` with the AV-21 on every TUM racetrack-database track at hand (the six in"
 echo "../shared/data/tracks and Suzuka, which crosses itself, from tests/data/tum; pass a clone of the"
-echo "database as the second argument for all 25), ours given TUM's corridor, with the blends the"
-echo "search skipped, the centerline smoothing the track needed and its crossings; then the lines of"
-echo "the IMS race map."
+echo "database as the second argument for all 25), ours given TUM's corridor, as the lap-time blend"
+echo "(the default objective) and as the minimum-time line (\`--objective min-time\`, which starts"
+echo "from the blend; its solve time excludes the blend's), with the blends the search skipped, the"
+echo "centerline smoothing the track needed and its crossings; then the lines of the IMS race map."
 stamp
 echo
 bash scripts/raceline_validation.sh "$bin"
