@@ -188,8 +188,9 @@ for line in centerline lane:inner lane:center lane:outer; do
 done
 if "$bin" raceline --objective min-curvature --out "$tmp/mc.csv" | grep -q "^lap time"; then ok; else bad "raceline min-curvature on IMS"; fi
 # The minimum-time line of the race map: faster than the lap-time blend it starts from, which it
-# reports, and `laptime` finds the same lap time in the file it wrote.
-if "$bin" raceline --objective min-time --out "$tmp/mt.csv" --json >"$tmp/mt.json" &&
+# reports, and `laptime` finds the same lap time in the file it wrote (20 steps a stage, to keep the
+# sanitizer build quick: 84.748 s against the blend's 84.812 s).
+if "$bin" raceline --objective min-time --min-time-steps 20 --out "$tmp/mt.csv" --json >"$tmp/mt.json" &&
    grep -q '"kept": "min-time"' "$tmp/mt.json" && grep -q '"objective": "min-time"' "$tmp/mt.json" &&
    "$bin" laptime --line "$tmp/mt.csv" --json >"$tmp/mt_lt.json" &&
    awk -v mt="$(lap "$tmp/mt.json")" -v again="$(lap "$tmp/mt_lt.json")" \

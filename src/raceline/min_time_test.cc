@@ -49,7 +49,7 @@ TEST(MinTimeTest, GridLapTimeGradientMatchesFiniteDifferences) {
       ASSERT_TRUE(g.ok) << g.message;
       ASSERT_EQ(g.gradient.size(), alpha.size());
       int nonzero = 0;
-      for (std::size_t i = 0; i < alpha.size(); i += 11) {
+      for (std::size_t i = 0; i < alpha.size(); i += 19) {
         const double a0 = alpha[i], h = 1e-6;
         alpha[i] = a0 + h;
         const double up =

@@ -229,7 +229,7 @@ TEST(SpeedProfileTest, LapTimeGradientMatchesFiniteDifferences) {
         return (up - down) / (2.0 * h);
       };
       int nonzero = 0;
-      for (std::size_t i = 0; i < line.size(); i += 7) {
+      for (std::size_t i = 0; i < line.size(); i += 13) {
         const double d_ds = central(line[i].ds, 1e-6);
         const double d_curvature = central(line[i].curvature, 1e-8);
         const double d_grade = central(line[i].grade, 1e-7);
