@@ -14,8 +14,9 @@ std::string Validate(const MinTimeOptions& o) {
   if (!std::isfinite(o.tolerance) || o.tolerance <= 0.0) {
     return "tolerance: must be a positive number of seconds";
   }
-  if (!std::isfinite(o.length_metric) || o.length_metric < 0.0)
+  if (!std::isfinite(o.length_metric) || o.length_metric < 0.0) {
     return "length_metric: must be >= 0";
+  }
   if (!std::isfinite(o.ridge) || o.ridge <= 0.0) return "ridge: must be a positive number";
   if (o.max_steps_per_stage < 1) return "max_steps_per_stage: must be at least 1";
   if (!std::isfinite(o.corridor_penalty) || o.corridor_penalty < 0.0) {
@@ -37,8 +38,8 @@ std::span<const double> Span(const Eigen::VectorXd& v) {
   return {v.data(), static_cast<std::size_t>(v.size())};
 }
 
-// The objective: the lap time of the speed profile on the shifted points themselves, with the
-// road's banking and height under each.
+// One evaluation of the objective: the lap time of the speed profile on the line splined from the
+// shifts (GridLapModel), with the corridor penalty, and when asked for their gradient.
 struct GridLap {
   bool ok = false;
   std::string message;
@@ -47,7 +48,7 @@ struct GridLap {
   double max_excess = 0.0;   // m, the fine line's largest excursion past its corridor
   Eigen::VectorXd gradient;  // ∂objective/∂α, s/m, when asked for
   // Per reference point, the lap time's sensitivity to curvature there, |∂T/∂κ| summed over the
-  // fine points from it to the next, s·m: where the step metric makes curvature changes costly.
+  // fine points within half a step of it, s·m: where the step metric makes curvature costly.
   std::vector<double> curvature_sensitivity;
 };
 
