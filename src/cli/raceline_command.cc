@@ -76,18 +76,12 @@ int RunRaceline(const RacelineState& state) {
       MinTimeOptions min_time_options;
       min_time_options.max_steps_per_stage = state.min_time_steps;
       min_time_options.max_iterations = state.min_time_steps * min_time_options.smoothing_stages;
-      const MinTimeResult optimized =
-          OptimizeMinimumTime(track, options, result, profile, min_time_options);
+      MinTimeChoice choice = OptimizeMinimumTimeFromBlend(track, options, result, line, profile,
+                                                          min_time_options, evaluation);
+      const MinTimeResult& optimized = choice.optimized;
       if (optimized.status == MinTimeStatus::kInvalidInput ||
           optimized.status == MinTimeStatus::kSolverFailed) {
         throw std::runtime_error("min-time optimization failed: " + optimized.message);
-      }
-      LineEvaluation evaluated = EvaluateLine(track, optimized.points, profile, evaluation);
-      std::string kept = "min-time";
-      if (evaluated.status != LineEvaluationStatus::kOk) {
-        kept = "blend (the min-time line: " + evaluated.message + ")";
-      } else if (evaluated.lap_time > line.lap_time) {
-        kept = fmt::format("blend (the min-time line is slower: {:.3f} s)", evaluated.lap_time);
       }
       min_time = {
           {"status", optimized.status == MinTimeStatus::kConverged ? "converged" : "step-limit"},
@@ -99,14 +93,14 @@ int RunRaceline(const RacelineState& state) {
            {{"start", optimized.initial_grid_lap_time}, {"end", optimized.grid_lap_time}}},
           {"corridorExcess", optimized.max_corridor_excess},
           {"blendLapTime", line.lap_time},
-          {"kept", kept}};
+          {"kept", choice.kept_reason}};
       solve_time += optimized.solve_time;
-      if (kept == "min-time") {
+      if (choice.kept) {
         result.offset = optimized.offset;
         result.points = optimized.points;
         result.lower = optimized.lower;
         result.upper = optimized.upper;
-        line = std::move(evaluated);
+        line = std::move(choice.evaluation);
       }
     }
   } else {

@@ -74,6 +74,19 @@ class PlannerTest : public ::testing::Test {
 Track* PlannerTest::track_ = nullptr;
 RaceLines* PlannerTest::lines_ = nullptr;
 
+// planning.lines.raceline_objective = min-time: the optimized line is the minimum-time one, faster
+// under its own (grip-scaled) profile than the lap-time blend's; the lanes are the same.
+TEST_F(PlannerTest, TheMinTimeObjectiveGivesAFasterOptimizedLine) {
+  RaceLinesParams params;
+  params.raceline_objective = RacelineObjective::kMinTime;
+  const RaceLines min_time = BuildRaceLines(*track_, SpeedProfileParams{}, 1.93, params);
+  EXPECT_LT(min_time.paths[3].lap_time, lines_->paths[3].lap_time);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(min_time.paths[i].lap_time, lines_->paths[i].lap_time) << i;
+  }
+  EXPECT_GT(min_time.raceline_solve_time, 0.0);
+}
+
 TEST_F(PlannerTest, StartsInTheOuterLaneAndKeepsItWhileItIsFree) {
   Planner planner(*track_, *lines_, {});
   const msgs::Odometry car = Car(1.0, 50.0, Lane(LaneId::kOuter), 30.0);

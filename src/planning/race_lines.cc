@@ -2,6 +2,7 @@
 
 #include "common/input_error.h"
 #include "raceline/lap_time_search.h"
+#include "raceline/min_time.h"
 #include "track/lane.h"
 
 namespace slipstream {
@@ -33,7 +34,16 @@ RaceLines BuildRaceLines(const Track& track, const SpeedProfileParams& limits, d
   const LapTimeSearchResult raceline = SearchLapTimeBlend(track, line, limits);
   if (!raceline.ok) throw InputError("optimized line: " + raceline.message);
   out.raceline_solve_time = raceline.solve_time;
-  out.paths[3] = MakeLanePath(track, "optimized", raceline.line.points, limits, profile);
+  std::vector<Vec2> points = raceline.line.points;
+  if (params.raceline_objective == RacelineObjective::kMinTime) {
+    // Optimized for the car's full limits, as `raceline` does; the line's speed profile below is
+    // then scaled by grip_scale like every other line's.
+    MinTimeChoice choice =
+        OptimizeMinimumTimeFromBlend(track, line, raceline.line, raceline.evaluation, limits);
+    out.raceline_solve_time += choice.optimized.solve_time;
+    if (choice.kept) points = std::move(choice.optimized.points);
+  }
+  out.paths[3] = MakeLanePath(track, "optimized", points, limits, profile);
   return out;
 }
 

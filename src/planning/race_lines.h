@@ -3,12 +3,21 @@
 #include <array>
 #include <string>
 
+#include "common/enum_names.h"
 #include "perception/lane_classifier.h"
 #include "planning/lane_path.h"
 #include "raceline/speed_profile.h"
 #include "track/track.h"
 
 namespace slipstream {
+
+/// How the optimized line is made (`slipstream raceline --objective`).
+enum class RacelineObjective {
+  kLapTime,  ///< the fastest minimum-curvature / shortest-path blend
+  kMinTime,  ///< from that blend, the lap time minimized over the line (kept only if faster)
+};
+inline constexpr EnumNames<RacelineObjective, 2> kRacelineObjectiveNames{
+    {{RacelineObjective::kLapTime, "lap-time"}, {RacelineObjective::kMinTime, "min-time"}}};
 
 /// How the planner's four lines are made from the track and the car.
 struct RaceLinesParams {
@@ -20,12 +29,14 @@ struct RaceLinesParams {
   double speed_scale = 1.0;
   /// m the optimized line keeps from the lane corridor's edges, beyond half the car's width.
   double raceline_margin = 1.0;
+  RacelineObjective raceline_objective = RacelineObjective::kLapTime;
 
   template <typename Archive>
   void Serialize(Archive& a) {
     a.Visit("grip_scale", grip_scale);
     a.Visit("speed_scale", speed_scale);
     a.Visit("raceline_margin", raceline_margin);
+    a.Visit("raceline_objective", raceline_objective, kRacelineObjectiveNames);
   }
 };
 

@@ -423,4 +423,31 @@ MinTimeResult OptimizeMinimumTime(const Track& track, const MinCurvatureOptions&
   return result;
 }
 
+MinTimeChoice OptimizeMinimumTimeFromBlend(const Track& track, const MinCurvatureOptions& corridor,
+                                           const MinCurvatureResult& blend,
+                                           const LineEvaluation& blend_evaluation,
+                                           const SpeedProfileParams& params,
+                                           const MinTimeOptions& options,
+                                           const LineEvaluationOptions& evaluation) {
+  MinTimeChoice choice;
+  choice.optimized = OptimizeMinimumTime(track, corridor, blend, params, options);
+  if (choice.optimized.status == MinTimeStatus::kInvalidInput ||
+      choice.optimized.status == MinTimeStatus::kSolverFailed) {
+    choice.kept_reason =
+        "blend (the min-time optimization failed: " + choice.optimized.message + ")";
+    return choice;
+  }
+  choice.evaluation = EvaluateLine(track, choice.optimized.points, params, evaluation);
+  if (choice.evaluation.status != LineEvaluationStatus::kOk) {
+    choice.kept_reason = "blend (the min-time line: " + choice.evaluation.message + ")";
+  } else if (choice.evaluation.lap_time > blend_evaluation.lap_time) {
+    choice.kept_reason =
+        fmt::format("blend (the min-time line is slower: {:.3f} s)", choice.evaluation.lap_time);
+  } else {
+    choice.kept = true;
+    choice.kept_reason = "min-time";
+  }
+  return choice;
+}
+
 }  // namespace slipstream

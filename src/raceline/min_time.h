@@ -6,6 +6,7 @@
 
 #include "geometry/vec2.h"
 #include "optim/box_qp.h"
+#include "raceline/line_evaluation.h"
 #include "raceline/min_curvature.h"
 #include "raceline/shifted_line.h"
 #include "raceline/speed_profile.h"
@@ -114,5 +115,21 @@ GridLapTime ComputeGridLapTime(const Track& track, const ShiftReference& referen
 MinTimeResult OptimizeMinimumTime(const Track& track, const MinCurvatureOptions& corridor,
                                   const MinCurvatureResult& start, const SpeedProfileParams& params,
                                   const MinTimeOptions& options = {});
+
+/// OptimizeMinimumTime from a lap-time blend, then the check every caller makes: its line is kept
+/// only when EvaluateLine finds it on the track and no slower than the blend's evaluation.
+struct MinTimeChoice {
+  MinTimeResult optimized;
+  LineEvaluation evaluation;  ///< of the optimized line (status says whether it left the track)
+  bool kept = false;
+  /// "min-time", or "blend (...)" with the reason the optimized line was not kept.
+  std::string kept_reason;
+};
+MinTimeChoice OptimizeMinimumTimeFromBlend(const Track& track, const MinCurvatureOptions& corridor,
+                                           const MinCurvatureResult& blend,
+                                           const LineEvaluation& blend_evaluation,
+                                           const SpeedProfileParams& params,
+                                           const MinTimeOptions& options = {},
+                                           const LineEvaluationOptions& evaluation = {});
 
 }  // namespace slipstream
