@@ -99,10 +99,11 @@ SpeedProfile ComputeSpeedProfile(std::span<const LinePoint> line, const SpeedPro
 /// a line for lap time (raceline/min_time.h). Reverse mode (the adjoint) through the passes: each
 /// speed the passes lowered came from one neighbour's speed and one point's limit, so the lap
 /// time's sensitivity flows back along that chain, ending at the lateral limits it started from;
-/// the limits' own derivatives are central differences of AccelerationLimit, DecelerationLimit and
-/// LateralSpeedLimit. The lap time is piecewise smooth in these inputs (each min of the passes can
-/// switch): this is its gradient where it is smooth and the gradient of the branch taken where a
-/// min is tied. O(n), about the cost of a few profiles.
+/// the limits' own derivatives by speed and curvature are central differences of
+/// AccelerationLimit, DecelerationLimit and LateralSpeedLimit (by grade, closed form: only gravity
+/// along the road depends on it). The lap time is piecewise smooth in these inputs (each min of the
+/// passes can switch): this is its gradient where it is smooth and the gradient of the branch taken
+/// where a min is tied. O(n), about the cost of a few profiles.
 ///
 /// `smoothing` > 0 (m²/s² per metre) computes instead a smooth surrogate and its exact gradient:
 /// every min of the passes (and the governor's cap on the lateral limit) becomes the soft min
