@@ -48,12 +48,18 @@ const Track* LoadTrack(const std::string& name) {
   return slot.get();
 }
 
-void Solve(benchmark::State& state, const std::string& name, int coarsening) {
+// The track, or null with the benchmark marked skipped (its file is not there).
+const Track* TrackOrSkip(benchmark::State& state, const std::string& name) {
   const Track* track = LoadTrack(name);
   if (!track) {
     state.SkipWithError(("no track file for " + name + " under " + TracksDir()).c_str());
-    return;
   }
+  return track;
+}
+
+void Solve(benchmark::State& state, const std::string& name, int coarsening) {
+  const Track* track = TrackOrSkip(state, name);
+  if (!track) return;
   MinCurvatureOptions options;
   options.coarsening = coarsening;
   MinCurvatureResult result;
@@ -71,11 +77,8 @@ void Solve(benchmark::State& state, const std::string& name, int coarsening) {
 }
 
 void LapTimeSearch(benchmark::State& state, const std::string& name) {
-  const Track* track = LoadTrack(name);
-  if (!track) {
-    state.SkipWithError(("no track file for " + name + " under " + TracksDir()).c_str());
-    return;
-  }
+  const Track* track = TrackOrSkip(state, name);
+  if (!track) return;
   const SpeedProfileParams profile = SpeedProfileParamsOf(VehicleParams{});
   LapTimeSearchResult result;
   for (auto _ : state) {
@@ -91,11 +94,8 @@ void LapTimeSearch(benchmark::State& state, const std::string& name) {
 // `raceline --objective min-time` less its start: the minimum-time optimization from the
 // lap-time blend (computed once, outside the timing), then EvaluateLine as the command does.
 void MinTime(benchmark::State& state, const std::string& name) {
-  const Track* track = LoadTrack(name);
-  if (!track) {
-    state.SkipWithError(("no track file for " + name + " under " + TracksDir()).c_str());
-    return;
-  }
+  const Track* track = TrackOrSkip(state, name);
+  if (!track) return;
   const SpeedProfileParams profile = SpeedProfileParamsOf(VehicleParams{});
   const LapTimeSearchResult blend = SearchLapTimeBlend(*track, MinCurvatureOptions{}, profile);
   if (!blend.ok) {
