@@ -302,7 +302,7 @@ Track BuildScenarioTrack(const ScenarioSpec& spec, const ScenarioLocation& locat
     return BuildTrack(
         ParseTumTrack(ReadReferenced(location, spec.track, file), RefName(location, spec.track)));
   }
-  if (spec.map == "builtin:ims" && !spec.map_origin) return LoadBuiltinImsTrack();
+  if (spec.map == "builtin:ims" && !spec.map_origin) return BuiltinImsTrack();
   Lanelet2Options options;
   if (spec.map_origin) options.origin = GeoOrigin{spec.map_origin->first, spec.map_origin->second};
   if (spec.map_origin_offset) {

@@ -31,7 +31,7 @@ RaceEnv::RaceEnv(const RaceEnvOptions& options)
   if (options_.seed_stride == 0) throw InputError("seed_stride: must be >= 1");
   generated_ = options_.scenario_yaml.empty() && options_.scenario == kGenerated;
   if (generated_) {
-    track_ = LoadBuiltinImsTrack();
+    track_ = BuiltinImsTrack();
     scenario_ = Generated(0);
   } else {
     LoadedScenario loaded = options_.scenario_yaml.empty()

@@ -13,4 +13,10 @@ Track LoadBuiltinImsTrack(const TrackBuildOptions& build) {
                     build);
 }
 
+const Track& BuiltinImsTrack() {
+  // ~0.1 s of a race's start (the boundary search and the smoothing of the map's loop), paid once.
+  static const Track track = LoadBuiltinImsTrack();
+  return track;
+}
+
 }  // namespace slipstream

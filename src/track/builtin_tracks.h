@@ -12,4 +12,8 @@ inline constexpr const char* kImsMapDataPath = "maps/aichallenge2021/Indianapoli
 /// the competition's NPC paths (AiChallenge2021MapOptions).
 Track LoadBuiltinImsTrack(const TrackBuildOptions& build = {});
 
+/// The same track with the default build options, built once per process (the embedded map never
+/// changes): the races of a sweep worker, or of one Python process, share it. Thread-safe.
+const Track& BuiltinImsTrack();
+
 }  // namespace slipstream
