@@ -142,19 +142,23 @@ progress "sweep throughput"
 echo "## Sweep throughput"
 echo
 echo "\`slipstream sweep --generate 20 --jobs 2 --db DB\` into a new database (its cache empty: the first"
-echo "races run the free lap and the lines), against the same with \`--no-cache\` (every race runs its"
-echo "free lap and solves its lines); alternated, twice each. The rate is the sweep's own line."
+echo "races run the free lap and the lines), its races in workers that stay up between races (the"
+echo "default); against the same with \`--races-per-worker 0\` (a \`slipstream race\` process per race) and"
+echo "with \`--no-cache\` (every race runs its free lap and solves its lines); alternated, twice each. The"
+echo "rate is the sweep's own line."
 stamp
 echo
-echo "| run | cache | races per minute |"
-echo "|---|---|---|"
+echo "| run | races | cache | races per minute |"
+echo "|---|---|---|---|"
 for i in 1 2; do
-  for mode in cache no-cache; do
+  for mode in workers processes no-cache; do
     rm -rf "$tmp/tp.sqlite"*
-    flag=""; [ $mode = no-cache ] && flag=--no-cache
+    flag=""; races="workers"; cache="cache"
+    [ $mode = processes ] && { flag="--races-per-worker 0"; races="a process each"; }
+    [ $mode = no-cache ] && { flag=--no-cache; cache="no-cache"; }
     # shellcheck disable=SC2086
     rate=$("$bin" sweep --generate 20 --jobs 2 $flag --db "$tmp/tp.sqlite" 2>/dev/null | sed -n 's/.*, \([0-9.]*\) races per minute/\1/p')
-    echo "| $i | $mode | $rate |"
+    echo "| $i | $races | $cache | $rate |"
   done
 done
 echo

@@ -34,6 +34,11 @@ else bad "cache: $(ls "$tmp/a.sqlite.cache")"; fi
 if [ ! -e "$tmp/nc.sqlite.cache" ] && diff <(sqlite3 "$tmp/a.sqlite" "SELECT key, time, free_lap_time FROM races ORDER BY key") \
      <(sqlite3 "$tmp/nc.sqlite" "SELECT key, time, free_lap_time FROM races ORDER BY key") >/dev/null; then ok
 else bad "--no-cache gave other rows"; fi
+# The races ran in workers that stay up between races; a process per race gives the same rows.
+"$bin" sweep --generate 2 --seed 1 --strategy paper,lanes --jobs 2 --db "$tmp/pp.sqlite" --races-per-worker 0 >/dev/null 2>&1
+if diff <(sqlite3 "$tmp/a.sqlite" "SELECT key, time, contacts, overtakes, free_lap_time FROM races ORDER BY key") \
+     <(sqlite3 "$tmp/pp.sqlite" "SELECT key, time, contacts, overtakes, free_lap_time FROM races ORDER BY key") >/dev/null; then ok
+else bad "--races-per-worker 0 gave other rows"; fi
 # Rerun: nothing left to do.
 "$bin" sweep --generate 2 --seed 1 --strategy paper,lanes --jobs 2 --db "$tmp/a.sqlite" >"$tmp/a2.out" 2>&1
 if grep -q "4 already done, 0 claimed by another sweep, 0 run now" "$tmp/a2.out" && [ "$(rows "$tmp/a.sqlite")" = 4 ]; then ok; else bad "rerun: $(cat "$tmp/a2.out")"; fi
@@ -130,6 +135,12 @@ if grep -q "2 already done, 0 claimed by another sweep, 4 run now: 4 stored, 0 f
   [ "$(rows "$tmp/f.sqlite")" = 6 ] && [ "$(errors "$tmp/f.sqlite")" = 0 ]; then ok
 else bad "--retry-errors: $(cat "$tmp/f3.out")"; fi
 
+# A race past the timeout in a worker: killed, an error row, and the worker replaced for the next.
+"$bin" sweep --scenarios "$tmp/short" --jobs 1 --db "$tmp/t.sqlite" --race-timeout 0.05 --races-per-worker 3 >"$tmp/t.out" 2>&1
+if [ "$(errors "$tmp/t.sqlite")" = 6 ] && [ "$(sqlite3 "$tmp/t.sqlite" "SELECT COUNT(*) FROM errors WHERE timed_out = 1 AND signal = 9")" = 6 ] &&
+  [ "$(sqlite3 "$tmp/t.sqlite" "SELECT COUNT(*) FROM claims")" = 0 ]; then ok
+else bad "timeouts in workers: $(cat "$tmp/t.out")"; fi
+
 # 7. Bad input: one line naming the option, exit 2, no race run.
 expect_error "--set 'speed=3': unknown key 'speed' (allowed here: name, lidar, latency" sweep --generate 1 --set speed=3 --db "$tmp/x.sqlite"
 expect_error "--set 'grip_scale': 'grip_scale' is not PATH=VALUE" sweep --generate 1 --set grip_scale --db "$tmp/x.sqlite"
@@ -145,6 +156,7 @@ expect_error "--db $tmp/missing.sqlite: no such file" sweep report --db "$tmp/mi
 head -c 200 /dev/urandom >"$tmp/junk.sqlite"
 expect_error "$tmp/junk.sqlite: not a slipstream results database" sweep report --db "$tmp/junk.sqlite"
 expect_error "--race-timeout: must be >= 0 s (0: no limit), got -1" sweep --generate 1 --race-timeout -1 --db "$tmp/x.sqlite"
+expect_error "--races-per-worker: must be 0..100000 (0: a process per race), got -1" sweep --generate 1 --races-per-worker -1 --db "$tmp/x.sqlite"
 expect_error "--race-exe $tmp/nothing: not an executable file" sweep --generate 1 --race-exe "$tmp/nothing" --db "$tmp/x.sqlite"
 if [ ! -e "$tmp/x.sqlite" ]; then ok; else bad "a rejected sweep created its database"; fi
 

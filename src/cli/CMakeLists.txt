@@ -1,4 +1,4 @@
-add_executable(slipstream main.cc track_source.cc track_command.cc bench_command.cc sim_command.cc
+add_executable(slipstream main.cc command_line.cc sweep_worker_command.cc track_source.cc track_command.cc bench_command.cc sim_command.cc
                           scenario_command.cc lidar_command.cc sweep_command.cc sweep_report_command.cc
                           perception_eval_command.cc line_output.cc raceline_command.cc laptime_command.cc
                           race_command.cc)

@@ -133,8 +133,13 @@ Command AddSweepCommand(CLI::App& app) {
                   "s a race may run before it is killed and stored as an error (0: no limit)")
       ->capture_default_str();
   cmd->add_option("--race-exe", options->race_exe,
-                  "the executable that runs each race as `EXE race ... --json` (default: this "
-                  "slipstream)");
+                  "the executable that runs each race as `EXE race ... --json`, a process per "
+                  "race (default: this slipstream, through its workers)");
+  cmd->add_option("--races-per-worker", options->races_per_worker,
+                  "races a worker process runs before a fresh one replaces it (workers stay up "
+                  "between races: no process start per race); 0: a `slipstream race` process "
+                  "per race, as with --race-exe. The rows are the same")
+      ->capture_default_str();
   cmd->add_flag("--no-cache", options->no_cache,
                 "run every race's free lap and lines (by default races sharing a track, start, "
                 "car and config share them, kept in DB.cache/)");

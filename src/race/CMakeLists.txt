@@ -19,6 +19,7 @@ target_include_directories(slipstream_version INTERFACE ${slipstream_generated})
 slipstream_library(race
   SOURCES vehicle_limits.cc race_config.cc config_loader.cc score_json.cc race_summary.cc
           race_cache.cc race_recorder.cc race_runner.cc config_shorthands.cc process_pool.cc
+          worker_pool.cc
           sweep_mpi.cc sweep.cc faults.cc race_env.cc vector_env.cc
   DEPS slipstream_stack slipstream_sim slipstream_io slipstream_control slipstream_raceline
        slipstream_data slipstream_version nlohmann_json::nlohmann_json MPI::MPI_CXX)
@@ -26,6 +27,7 @@ slipstream_library(race
 slipstream_test(vehicle_limits_test SOURCES vehicle_limits_test.cc DEPS slipstream_race)
 slipstream_test(config_loader_test SOURCES config_loader_test.cc DEPS slipstream_race)
 slipstream_test(process_pool_test SOURCES process_pool_test.cc DEPS slipstream_race)
+slipstream_test(worker_pool_test SOURCES worker_pool_test.cc DEPS slipstream_race)
 slipstream_test(faults_test SOURCES faults_test.cc DEPS slipstream_race)
 slipstream_test(race_faults_test SOURCES race_faults_test.cc DEPS slipstream_race)
 slipstream_test(race_env_test SOURCES race_env_test.cc DEPS slipstream_race)

@@ -26,6 +26,7 @@
 #include "race/process_pool.h"
 #include "race/race_summary.h"
 #include "race/sweep_mpi.h"
+#include "race/worker_pool.h"
 #include "sim/scenario_generator.h"
 #include "slipstream_version.h"
 #include "track/builtin_tracks.h"
@@ -109,7 +110,7 @@ ParameterSet ParseSet(const std::string& set) {
 std::vector<ScenarioJob> Scenarios(const SweepOptions& options, const std::string& temp_dir) {
   std::vector<ScenarioJob> out;
   if (options.generate > 0) {
-    const Track track = LoadBuiltinImsTrack();
+    const Track& track = BuiltinImsTrack();
     for (int i = 0; i < options.generate; ++i) {
       const auto seed = static_cast<std::int64_t>(options.seed) + i;
       const std::string yaml =
@@ -181,6 +182,16 @@ std::vector<Job> Jobs(const SweepOptions& options, const std::vector<ScenarioJob
         // Races that share a track, start, car and config share their free lap and lines: the
         // generated scenarios differ in their NPCs only.
         if (!options.no_cache) job.args.insert(job.args.end(), {"--cache", options.db + ".cache"});
+        if (options.race_exe.empty() && options.races_per_worker > 0) {
+          for (const std::string& a : job.args) {
+            if (a.find_first_of("\t\n") != std::string::npos) {
+              throw InputError(fmt::format(
+                  "sweep: path {} holds a tab or newline, which the workers' protocol cannot "
+                  "carry (rename it, or --races-per-worker 0)",
+                  QuotedInput(a, 200)));
+            }
+          }
+        }
         jobs.push_back(std::move(job));
       }
     }
@@ -268,6 +279,11 @@ SweepSummary RunSweep(const SweepOptions& options) {
   if (!(options.race_timeout >= 0.0) || !std::isfinite(options.race_timeout)) {
     throw InputError(
         fmt::format("--race-timeout: must be >= 0 s (0: no limit), got {}", options.race_timeout));
+  }
+  if (options.races_per_worker < 0 || options.races_per_worker > 100000) {
+    throw InputError(
+        fmt::format("--races-per-worker: must be 0..100000 (0: a process per race), got {}",
+                    options.races_per_worker));
   }
   if (!options.race_exe.empty() && access(options.race_exe.c_str(), X_OK) != 0) {
     throw InputError(fmt::format("--race-exe {}: not an executable file", options.race_exe));
@@ -385,8 +401,18 @@ SweepSummary RunSweep(const SweepOptions& options) {
   hooks.poll = [&] { mpi.Receive(store); };
   hooks.stop = options.stop_requested;
   hooks.on_running = [&](std::size_t n) { running_now = n; };
-  RunProcesses(exe, args, mpi.ShareOf(*pending),
-               {.parallel = parallel, .timeout = options.race_timeout}, hooks);
+  if (!options.race_exe.empty() || options.races_per_worker == 0) {
+    RunProcesses(exe, args, mpi.ShareOf(*pending),
+                 {.parallel = parallel, .timeout = options.race_timeout}, hooks);
+  } else {
+    // Workers that stay up between races: no process start per race (docs/sweep.md).
+    RunWorkers(exe, {"sweep-worker"}, args, mpi.ShareOf(*pending),
+               {.parallel = parallel,
+                .timeout = options.race_timeout,
+                .jobs_per_worker = options.races_per_worker,
+                .scratch_dir = temp.string()},
+               hooks);
+  }
   mpi.Finish(store);
   if (!mpi.coordinator()) {
     summary.coordinator = false;

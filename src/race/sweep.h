@@ -25,8 +25,13 @@ struct SweepOptions {
   bool retry_errors = false;
   /// s a race may take before it is killed and stored as an error; 0: no limit.
   double race_timeout = 600.0;
-  /// The executable that runs each race (`EXE race ... --json`); empty: this one.
+  /// The executable that runs each race (`EXE race ... --json`, a process per race); empty: this
+  /// one, through workers.
   std::string race_exe;
+  /// Races a worker process (`slipstream sweep-worker`, race/worker_pool.h) runs before a fresh
+  /// one replaces it; 0: a `slipstream race` process per race, as with race_exe. The rows are the
+  /// same either way (a race runs from its own command line in both).
+  int races_per_worker = 50;
   /// Progress: races done and pending, and running here (rank 0 only).
   std::function<void(std::size_t done, std::size_t total, std::size_t running)> on_progress;
   std::function<bool()> stop_requested;  ///< Ctrl-C: finish no more races
@@ -48,12 +53,12 @@ struct SweepSummary {
   std::string first_failure;  ///< "SCENARIO (STRATEGY): WHAT" of the first error stored now
 };
 
-/// Runs the sweep: each race a `slipstream race --config FILE --json` child process (its
-/// effective config written as a file), J at a time, into the database (a row per race, resumable
-/// and shareable: races finished or claimed by a live sweep are skipped), split across the ranks
-/// under mpirun. A race whose child crashes, exits non-zero, outlives the timeout or prints what is
-/// not a race's JSON becomes an error row and the sweep goes on. A bad set or strategy is an
-/// InputError before any race or database file.
+/// Runs the sweep: each race the command line `slipstream race --config FILE --json` (its
+/// effective config written as a file) in a worker process, J at a time, into the database (a row
+/// per race, resumable and shareable: races finished or claimed by a live sweep are skipped), split
+/// across the ranks under mpirun. A race whose child crashes, exits non-zero, outlives the timeout
+/// or prints what is not a race's JSON becomes an error row and the sweep goes on. A bad set or
+/// strategy is an InputError before any race or database file.
 SweepSummary RunSweep(const SweepOptions& options);
 
 }  // namespace slipstream
