@@ -4,6 +4,7 @@
 #include <deque>
 #include <iterator>
 #include <memory>
+#include <mutex>
 #include <optional>
 
 #include "io/config_yaml.h"
@@ -51,6 +52,44 @@ class StackDriver : public EgoDriver {
   Agent* agent_;
   FaultInjector* faults_;
   std::deque<std::pair<double, msgs::PointCloud>> late_;  // (arrival, scan)
+};
+
+// The LiDAR of the races on the built-in IMS track, kept for the next race of this process (a
+// sweep worker's): its world mesh and BVH cost ~0.05 s to build, the same every time. A race takes
+// it while no other race of the process holds it (else it builds its own); the simulator is reused
+// between runs already (a race and its free lap), each scan setting every car it draws.
+class BuiltinTrackLidar {
+ public:
+  struct Lease {
+    std::unique_ptr<LidarSimulator> lidar;
+    std::string key;  // empty: not to be kept
+  };
+  static Lease Take(const LoadedScenario& loaded, const std::string& lidar_name) {
+    const ScenarioSpec& spec = loaded.spec;
+    const bool builtin = spec.track.empty() && spec.map == "builtin:ims" && !spec.map_origin &&
+                         !spec.map_origin_offset;
+    Lease lease;
+    if (builtin) {
+      lease.key = lidar_name;
+      const std::lock_guard<std::mutex> lock(mutex_);
+      if (kept_ && key_ == lease.key) lease.lidar = std::move(kept_);
+    }
+    if (!lease.lidar) {
+      lease.lidar = std::make_unique<LidarSimulator>(loaded.track, LidarPreset(lidar_name));
+    }
+    return lease;
+  }
+  static void Return(Lease lease) {
+    if (lease.key.empty()) return;
+    const std::lock_guard<std::mutex> lock(mutex_);
+    kept_ = std::move(lease.lidar);
+    key_ = lease.key;
+  }
+
+ private:
+  static inline std::mutex mutex_;
+  static inline std::unique_ptr<LidarSimulator> kept_;
+  static inline std::string key_;
 };
 
 }  // namespace
@@ -138,7 +177,8 @@ RaceSummary RunRaceWithFreeLap(const LoadedScenario& loaded, const RaceConfig& c
     }
     return h;
   };
-  LidarSimulator lidar(loaded.track, LidarPreset(config.lidar));
+  BuiltinTrackLidar::Lease lease = BuiltinTrackLidar::Take(loaded, config.lidar);
+  LidarSimulator& lidar = *lease.lidar;
 
   const bool cache_free_lap = cache && !options.no_npcs && !config.latency.measured;
   const std::optional<FreeLapEntry> cached =
@@ -161,6 +201,7 @@ RaceSummary RunRaceWithFreeLap(const LoadedScenario& loaded, const RaceConfig& c
                             ? free_lap
                             : RunStack(loaded.track, loaded.scenario, lines, params, lidar,
                                        hooks(true), config.faults);
+  BuiltinTrackLidar::Return(std::move(lease));
 
   RaceSummary s;
   s.score = race.result.score;
