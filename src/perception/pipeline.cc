@@ -4,6 +4,7 @@ namespace slipstream {
 
 std::string Validate(const PerceptionParams& p) {
   if (std::string e = Validate(p.ground); !e.empty()) return "ground." + e;
+  if (std::string e = Validate(p.map_ground); !e.empty()) return "map_ground." + e;
   if (std::string e = Validate(p.lanes); !e.empty()) return "lanes." + e;
   if (std::string e = Validate(p.occupancy); !e.empty()) return "occupancy." + e;
   return "";
@@ -13,7 +14,11 @@ PerceptionPipeline::PerceptionPipeline(const Track& track, LaneLayout layout,
                                        const PerceptionParams& params)
     : params_(params),
       inside_sign_(track.InsideSign()),
+      track_(&track),
       ground_(params.ground),
+      road_(params.ground_method == GroundMethod::kMap
+                ? RoadSurfaceGrid(track, params.map_ground.cell, params.map_ground.margin)
+                : RoadSurfaceGrid()),
       lanes_(track, std::move(layout), params.lanes) {}
 
 PerceptionResult PerceptionPipeline::Process(const msgs::PointCloud& cloud, const Pose2& ego,
@@ -42,6 +47,13 @@ PerceptionResult PerceptionPipeline::Process(const msgs::PointCloud& cloud, cons
   } else {
     ground_.Classify(points_sensor_, is_ground_);
   }
+  int on_map = 0;
+  if (params_.ground_method == GroundMethod::kMap) {
+    const FrenetPoint ego_frenet = track_->ToFrenet({ego.x, ego.y}, ego_s_hint_);
+    ego_s_hint_ = ego_frenet.s;
+    on_map = static_cast<int>(ClassifyMapGround(points_base_, BaseOnRoad(*track_, ego, ego_frenet),
+                                                road_, params_.map_ground, is_ground_));
+  }
   const CropBox box = PaperCropBox(crop_lane, inside_sign_);
   cropped_indices_.clear();
   cropped_.clear();
@@ -60,6 +72,7 @@ PerceptionResult PerceptionPipeline::Process(const msgs::PointCloud& cloud, cons
   result.nearest_lane = lanes_.NearestLane(ego);
   result.points = static_cast<int>(n);
   result.nonground = nonground;
+  result.on_map = on_map;
   result.cropped = static_cast<int>(cropped_.size());
   return result;
 }

@@ -9,7 +9,9 @@
 #include "perception/crop_box.h"
 #include "perception/lane_classifier.h"
 #include "perception/lane_occupancy.h"
+#include "perception/map_ground.h"
 #include "perception/ray_ground_classifier.h"
+#include "perception/road_surface.h"
 #include "track/track.h"
 
 namespace slipstream {
@@ -27,14 +29,19 @@ struct SensorToBase {
 };
 
 struct PerceptionParams {
+  /// ray: the paper's ray-ground filter; map: the map's road surface, the ray filter off the map.
+  GroundMethod ground_method = GroundMethod::kRay;
   RayGroundParams ground;
+  MapGroundParams map_ground;
   LaneClassifierParams lanes;
   OccupancyParams occupancy;
   SensorToBase sensor;
 
   template <typename Archive>
   void Serialize(Archive& a) {
+    a.Visit("ground_method", ground_method, kGroundMethodNames);
     a.Visit("ground", ground);
+    a.Visit("map_ground", map_ground);
     a.Visit("lanes", lanes);
     a.Visit("occupancy", occupancy);
     a.Visit("sensor", sensor);
@@ -50,12 +57,14 @@ struct PerceptionResult {
   LaneId nearest_lane = LaneId::kCenter;  ///< the lane nearest the ego
   int points = 0;
   int nonground = 0;
+  int on_map = 0;   ///< points over the road grid (ground_method map), labelled from it
   int cropped = 0;  ///< non-ground points inside the crop box
 };
 
-/// The paper's perception, scan by scan: ray-ground filter → crop box for the ego's lane → lane
-/// classification → occupancy with hysteresis. Stateful only in what the method remembers (the last
-/// occupancy, search hints); buffers are reused, so a scan allocates nothing after the first.
+/// The paper's perception, scan by scan: ray-ground filter (or the map's road surface) → crop box
+/// for the ego's lane → lane classification → occupancy with hysteresis. Stateful only in what the
+/// method remembers (the last occupancy, search hints); buffers are reused, so a scan allocates
+/// nothing after the first.
 class PerceptionPipeline {
  public:
   PerceptionPipeline(const Track& track, LaneLayout layout, const PerceptionParams& params);
@@ -73,7 +82,9 @@ class PerceptionPipeline {
  private:
   PerceptionParams params_;
   double inside_sign_;
+  const Track* track_;
   RayGroundClassifier ground_;
+  RoadSurfaceGrid road_;  // built for ground_method map only
   LaneClassifier lanes_;
   LaneOccupancy occupancy_;
   std::vector<Vec3> points_sensor_;
@@ -83,6 +94,7 @@ class PerceptionPipeline {
   std::vector<std::uint32_t> cropped_indices_;
   std::vector<Vec3> cropped_;
   std::vector<std::uint8_t> lane_mask_;
+  double ego_s_hint_ = 0.0;
 };
 
 }  // namespace slipstream
