@@ -1,7 +1,8 @@
 // Perception per scan on consecutive scans recorded from the training race (the centerline test
 // driver in the outer lane, from t = 20 s: 50 competition or 10 os128 scans): the pipeline
 // (ray-ground filter + crop box + paper lane occupancy), against a straightforward reference of the
-// same method measured in the same run, and the euclidean clustering of the non-ground points.
+// same method measured in the same run; the same with the map's ground against it; and the
+// euclidean clustering of the non-ground points.
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -68,9 +69,12 @@ PerceptionParams Params() {
   return p;
 }
 
-void Pipeline(benchmark::State& state, const char* preset) {
+void Pipeline(benchmark::State& state, const char* preset,
+              GroundMethod ground = GroundMethod::kRay) {
   const Recording& rec = Record(preset);
-  PerceptionPipeline pipeline(rec.loaded->track, rec.layout, Params());
+  PerceptionParams params = Params();
+  params.ground_method = ground;
+  PerceptionPipeline pipeline(rec.loaded->track, rec.layout, params);
   std::size_t i = 0;
   for (auto _ : state) {
     const Recorded& r = rec.scans[i++ % rec.scans.size()];
@@ -209,6 +213,13 @@ void RegisterPerceptionBenchmarks(std::vector<BenchmarkCase>& cases) {
   cases.push_back({"perception/pipeline/os128", "perception/reference/os128",
                    "ground + crop + paper lane occupancy, os128 scans (target <= 3 ms)",
                    [](benchmark::State& s) { Pipeline(s, "os128"); }});
+  cases.push_back({"perception/pipeline-map-ground/competition", "perception/pipeline/competition",
+                   "the pipeline with the map's ground (the ray filter still runs, for the points "
+                   "off the map): its cost over the ray filter's alone",
+                   [](benchmark::State& s) { Pipeline(s, "competition", GroundMethod::kMap); }});
+  cases.push_back({"perception/pipeline-map-ground/os128", "perception/pipeline/os128",
+                   "the pipeline with the map's ground, os128 scans",
+                   [](benchmark::State& s) { Pipeline(s, "os128", GroundMethod::kMap); }});
   cases.push_back({"perception/clustering/competition", "",
                    "euclidean clustering of the non-ground points",
                    [](benchmark::State& s) { Clustering(s, "competition"); }});

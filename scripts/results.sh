@@ -167,17 +167,32 @@ echo
 progress "perception-eval"
 echo "## Lane occupancy against the simulator's truth"
 echo
-echo "\`slipstream perception-eval --lidar L --json\`: the training race with the centerline test driver"
-echo "in the outer lane, both lane methods at every scan; a lane is truly occupied when an NPC the sensor"
-echo "saw has its footprint within 1.4 m of the lane's line inside the crop box."
+echo "\`slipstream perception-eval --lidar L --ground G --json\`: the training race with the centerline test"
+echo "driver in the outer lane, both lane methods at every scan, after the ray-ground filter (ray, the"
+echo "paper's) or the map's road surface (map); a lane is truly occupied when an NPC the sensor saw has"
+echo "its footprint within 1.4 m of the lane's line inside the crop box."
 stamp
 echo
-echo "| sensor | method | scans | TP | FP | FN | TN | precision | recall | accuracy | FP points on road / car |"
-echo "|---|---|---|---|---|---|---|---|---|---|---|"
-for lidar in competition os128; do
-  "$bin" perception-eval --lidar $lidar --json >"$tmp/pe.json"
-  for method in paper frenet; do
-    json "$tmp/pe.json" "(m => \`| $lidar | $method | \${j.scans} | \${m.truePositive} | \${m.falsePositive} | \${m.falseNegative} | \${m.trueNegative} | \${m.precision.toFixed(3)} | \${m.recall.toFixed(3)} | \${m.accuracy.toFixed(3)} | \${m.falsePositivePoints.road} / \${m.falsePositivePoints.car} |\`)(j.methods.$method)"
+echo "| sensor | ground | method | scans | TP | FP | FN | TN | precision | recall | accuracy | FP points on road / car |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
+for lidar in competition vlp32 os128; do
+  for ground in ray map; do
+    "$bin" perception-eval --lidar $lidar --ground $ground --json >"$tmp/pe-$lidar-$ground.json"
+    for method in paper frenet; do
+      json "$tmp/pe-$lidar-$ground.json" "(m => \`| $lidar | $ground | $method | \${j.scans} | \${m.truePositive} | \${m.falsePositive} | \${m.falseNegative} | \${m.trueNegative} | \${m.precision.toFixed(3)} | \${m.recall.toFixed(3)} | \${m.accuracy.toFixed(3)} | \${m.falsePositivePoints.road} / \${m.falsePositivePoints.car} |\`)(j.methods.$method)"
+    done
+  done
+done
+echo
+echo "The ground labels themselves, over the points inside the crop box of the ego's lane (positive:"
+echo "the truth is road or ground surface; a false negative is road left as an obstacle for the lane"
+echo "counts, \"car as ground\" car points lost from them); from the same runs."
+echo
+echo "| sensor | ground | TP | FP | FN | TN | precision | recall | car as ground |"
+echo "|---|---|---|---|---|---|---|---|---|"
+for lidar in competition vlp32 os128; do
+  for ground in ray map; do
+    json "$tmp/pe-$lidar-ray.json" "(g => \`| $lidar | $ground | \${g.truePositive} | \${g.falsePositive} | \${g.falseNegative} | \${g.trueNegative} | \${g.precision.toFixed(4)} | \${g.recall.toFixed(4)} | \${g.carAsGround} |\`)(j.ground.$ground)"
   done
 done
 echo

@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 
 #include <iostream>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -32,6 +33,16 @@ nlohmann::ordered_json ConfusionJson(const Confusion& c) {
             {"car", c.false_positive_points[3]}}}};
 }
 
+nlohmann::ordered_json GroundJson(const GroundConfusion& c) {
+  return {{"truePositive", c.true_positive},
+          {"falsePositive", c.false_positive},
+          {"falseNegative", c.false_negative},
+          {"trueNegative", c.true_negative},
+          {"carAsGround", c.car_as_ground},
+          {"precision", c.Precision()},
+          {"recall", c.Recall()}};
+}
+
 int Run(EvalState& state) {
   // The ego's sensor height for the ground filter.
   state.options.params.ground.sensor_height_m = state.options.params.sensor.z;
@@ -43,20 +54,31 @@ int Run(EvalState& state) {
     j["lidar"] = r.lidar;
     j["scans"] = r.scans;
     j["meanPoints"] = r.mean_points;
+    j["groundMethod"] = NameOf(kGroundMethodNames, state.options.params.ground_method);
     j["methods"] = {{"paper", ConfusionJson(r.paper)}, {"frenet", ConfusionJson(r.frenet)}};
+    j["ground"] = {{"ray", GroundJson(r.ground_ray)}, {"map", GroundJson(r.ground_map)}};
     std::cout << j.dump(2) << "\n";
     return 0;
   }
   fmt::print(
-      "{} with {}: {} scans, {:.0f} points per scan; lane occupancy vs truth over scans x 3 "
-      "lanes\n",
-      r.scenario, r.lidar, r.scans, r.mean_points);
+      "{} with {}: {} scans, {:.0f} points per scan; lane occupancy ({} ground) vs truth over "
+      "scans x 3 lanes\n",
+      r.scenario, r.lidar, r.scans, r.mean_points,
+      NameOf(kGroundMethodNames, state.options.params.ground_method));
   fmt::print("{:8} {:>6} {:>6} {:>6} {:>6} {:>10} {:>8} {:>9}\n", "method", "TP", "FP", "FN", "TN",
              "precision", "recall", "accuracy");
   for (const auto& [name, c] : {std::pair{"paper", r.paper}, std::pair{"frenet", r.frenet}}) {
     fmt::print("{:8} {:>6} {:>6} {:>6} {:>6} {:>10.3f} {:>8.3f} {:>9.3f}\n", name, c.true_positive,
                c.false_positive, c.false_negative, c.true_negative, c.Precision(), c.Recall(),
                c.Accuracy());
+  }
+  fmt::print("ground labels vs truth, points in the crop box (positive: road or ground surface)\n");
+  fmt::print("{:8} {:>8} {:>8} {:>8} {:>8} {:>10} {:>8} {:>13}\n", "ground", "TP", "FP", "FN", "TN",
+             "precision", "recall", "car as ground");
+  for (const auto& [name, c] : {std::pair{"ray", r.ground_ray}, std::pair{"map", r.ground_map}}) {
+    fmt::print("{:8} {:>8} {:>8} {:>8} {:>8} {:>10.4f} {:>8.4f} {:>13}\n", name, c.true_positive,
+               c.false_positive, c.false_negative, c.true_negative, c.Precision(), c.Recall(),
+               c.car_as_ground);
   }
   return 0;
 }
@@ -79,10 +101,17 @@ Command AddPerceptionEvalCommand(CLI::App& app) {
   cmd->add_option(
       "--ego-offset", state->options.ego_offset,
       "line the test driver keeps, m from the centerline (> 0 left; default -4, the outer lane)");
+  cmd->add_option("--ground", state->options.params.ground_method,
+                  "ground removal before the lane counts: ray (the paper's ray-ground filter, "
+                  "the default) or map (the map's road surface; = perception.ground_method)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, GroundMethod>{
+          {"ray", GroundMethod::kRay}, {"map", GroundMethod::kMap}}));
   cmd->add_flag("--json", state->json,
-                "print JSON: scenario, lidar, scans, meanPoints, "
+                "print JSON: scenario, lidar, scans, meanPoints, groundMethod, "
                 "methods.{paper,frenet}.{truePositive, falsePositive, "
-                "falseNegative, trueNegative, precision, recall, accuracy}");
+                "falseNegative, trueNegative, precision, recall, accuracy}, "
+                "ground.{ray,map}.{truePositive, falsePositive, falseNegative, trueNegative, "
+                "carAsGround, precision, recall}");
   return {cmd, [state]() { return Run(*state); }};
 }
 

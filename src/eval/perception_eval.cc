@@ -24,6 +24,15 @@ double Confusion::Accuracy() const {
                  : 0.0;
 }
 
+double GroundConfusion::Precision() const {
+  const auto d = true_positive + false_positive;
+  return d > 0 ? static_cast<double>(true_positive) / static_cast<double>(d) : 0.0;
+}
+double GroundConfusion::Recall() const {
+  const auto d = true_positive + false_negative;
+  return d > 0 ? static_cast<double>(true_positive) / static_cast<double>(d) : 0.0;
+}
+
 PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
                                         const PerceptionEvalOptions& options) {
   const Track& track = loaded.track;
@@ -34,6 +43,12 @@ PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
   frenet_params.lanes.method = LaneMethod::kFrenet;
   PerceptionPipeline paper(track, layout, paper_params);
   PerceptionPipeline frenet(track, layout, frenet_params);
+  // The two ground methods, for their labels only.
+  PerceptionParams ray_params = paper_params, map_params = paper_params;
+  ray_params.ground_method = GroundMethod::kRay;
+  map_params.ground_method = GroundMethod::kMap;
+  PerceptionPipeline ray_probe(track, layout, ray_params);
+  PerceptionPipeline map_probe(track, layout, map_params);
 
   LidarSimulator lidar(track, LidarPreset(options.lidar));
   CenterlineDriverParams driver_params;
@@ -99,6 +114,23 @@ PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
     };
     score(paper, result.paper);
     score(frenet, result.frenet);
+    const auto ground = [&](PerceptionPipeline& pipeline, GroundConfusion& confusion) {
+      pipeline.Process(scan.cloud, ego, lane);
+      const std::vector<Vec3>& points = pipeline.points_base();
+      const std::vector<std::uint8_t>& is_ground = pipeline.is_ground();
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        if (!box.Contains(points[i])) continue;
+        const PointTruth::Kind kind = scan.truth[i].kind;
+        const bool truly = kind == PointTruth::Kind::kRoad || kind == PointTruth::Kind::kGround;
+        if (is_ground[i] && truly) ++confusion.true_positive;
+        if (is_ground[i] && !truly) ++confusion.false_positive;
+        if (is_ground[i] && kind == PointTruth::Kind::kCar) ++confusion.car_as_ground;
+        if (!is_ground[i] && truly) ++confusion.false_negative;
+        if (!is_ground[i] && !truly) ++confusion.true_negative;
+      }
+    };
+    ground(ray_probe, result.ground_ray);
+    ground(map_probe, result.ground_map);
     total_points += static_cast<double>(scan.cloud.points.size());
     ++result.scans;
   };

@@ -20,11 +20,25 @@ struct Confusion {
   double Accuracy() const;
 };
 
+/// A ground classifier's labels against the truth, over the points inside the crop box of the
+/// ego's lane (where the lane counts look): positive = ground (the truth: road or ground surface).
+struct GroundConfusion {
+  long long true_positive = 0;   ///< road/ground labelled ground
+  long long false_positive = 0;  ///< a car or wall labelled ground
+  long long false_negative = 0;  ///< road/ground left as an obstacle: what the lanes then count
+  long long true_negative = 0;
+  long long car_as_ground = 0;  ///< of the false positives: car points (lost from the counts)
+  double Precision() const;
+  double Recall() const;
+};
+
 struct PerceptionEvalOptions {
   std::string lidar = "competition";
   double ego_offset = -4.0;  ///< m, the test driver's line (the ego starts in the outer lane)
   double ego_speed = 45.0;
-  PerceptionParams params;       ///< for both methods (the method field is overridden)
+  /// For both lane methods (their method field is overridden), ground_method included; the ground
+  /// comparison runs both ground methods whatever it says.
+  PerceptionParams params;
   double lane_half_width = 1.4;  ///< m around a lane's line that an NPC's footprint must reach
 };
 
@@ -34,6 +48,7 @@ struct PerceptionEvalResult {
   int scans = 0;
   Confusion paper;
   Confusion frenet;
+  GroundConfusion ground_ray, ground_map;
   double mean_points = 0.0;
 };
 
@@ -42,6 +57,7 @@ struct PerceptionEvalResult {
 /// occupied when an NPC that the sensor saw (at least one point on it) has its footprint within
 /// `lane_half_width` of the lane's line, inside the crop box and the classifiers' window along the
 /// track (from `samples_behind` behind to `samples_ahead` ahead, times the lane sample spacing).
+/// Beside them, both ground methods' labels against each point's truth.
 PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
                                         const PerceptionEvalOptions& options);
 
