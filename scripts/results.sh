@@ -196,6 +196,18 @@ for lidar in competition vlp32 os128; do
   done
 done
 echo
+echo "The detector's car boxes (clusters of the non-ground points over the road, L-shape fits:"
+echo "perception/object_detector.h) against the NPCs with at least 3 LiDAR points on them, matched"
+echo "greedily within 2.5 m; single scans, no tracking; from the same runs."
+echo
+echo "| sensor | ground | TP | FP | FN | precision | recall | centre RMSE | heading RMSE |"
+echo "|---|---|---|---|---|---|---|---|---|"
+for lidar in competition vlp32 os128; do
+  for ground in ray map; do
+    json "$tmp/pe-$lidar-$ground.json" "(d => \`| $lidar | $ground | \${d.truePositive} | \${d.falsePositive} | \${d.falseNegative} | \${d.precision.toFixed(3)} | \${d.recall.toFixed(3)} | \${d.positionRmse.toFixed(3)} m | \${d.headingRmseDeg.toFixed(2)}° |\`)(j.detections)"
+  done
+done
+echo
 
 # --- Benchmarks ------------------------------------------------------------------------------------
 progress "benchmarks"

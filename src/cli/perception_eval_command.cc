@@ -57,6 +57,14 @@ int Run(EvalState& state) {
     j["groundMethod"] = NameOf(kGroundMethodNames, state.options.params.ground_method);
     j["methods"] = {{"paper", ConfusionJson(r.paper)}, {"frenet", ConfusionJson(r.frenet)}};
     j["ground"] = {{"ray", GroundJson(r.ground_ray)}, {"map", GroundJson(r.ground_map)}};
+    const DetectionScore& d = r.detections;
+    j["detections"] = {{"truePositive", d.true_positive},
+                       {"falsePositive", d.false_positive},
+                       {"falseNegative", d.false_negative},
+                       {"precision", d.Precision()},
+                       {"recall", d.Recall()},
+                       {"positionRmse", d.PositionRmse()},
+                       {"headingRmseDeg", d.HeadingRmseDeg()}};
     std::cout << j.dump(2) << "\n";
     return 0;
   }
@@ -80,6 +88,13 @@ int Run(EvalState& state) {
                c.false_positive, c.false_negative, c.true_negative, c.Precision(), c.Recall(),
                c.car_as_ground);
   }
+  const DetectionScore& d = r.detections;
+  fmt::print(
+      "detections ({} ground) vs the NPCs seen: TP {} FP {} FN {}, precision {:.3f}, recall "
+      "{:.3f}, centre RMSE {:.3f} m, heading RMSE {:.2f} deg\n",
+      NameOf(kGroundMethodNames, state.options.params.ground_method), d.true_positive,
+      d.false_positive, d.false_negative, d.Precision(), d.Recall(), d.PositionRmse(),
+      d.HeadingRmseDeg());
   return 0;
 }
 
@@ -89,10 +104,10 @@ Command AddPerceptionEvalCommand(CLI::App& app) {
   auto state = std::make_shared<EvalState>();
   CLI::App* cmd = app.add_subcommand(
       "perception-eval",
-      "Measure the lane-occupancy perception against the simulator's ground truth over a whole "
-      "race: the "
+      "Measure the perception against the simulator's ground truth over a whole race: the "
       "confusion table of each lane's occupied/empty decision, for the paper's and the Frenet lane "
-      "classification");
+      "classification; both ground methods' labels; the detector's car boxes against the NPCs "
+      "seen");
   cmd->add_option("--scenario", state->scenario,
                   "built-in scenario name or scenario YAML (default aichallenge2021-train)");
   cmd->add_option("--lidar", state->options.lidar,
@@ -111,7 +126,8 @@ Command AddPerceptionEvalCommand(CLI::App& app) {
                 "methods.{paper,frenet}.{truePositive, falsePositive, "
                 "falseNegative, trueNegative, precision, recall, accuracy}, "
                 "ground.{ray,map}.{truePositive, falsePositive, falseNegative, trueNegative, "
-                "carAsGround, precision, recall}");
+                "carAsGround, precision, recall}, detections.{truePositive, falsePositive, "
+                "falseNegative, precision, recall, positionRmse, headingRmseDeg}");
   return {cmd, [state]() { return Run(*state); }};
 }
 

@@ -1,5 +1,6 @@
 #include "eval/perception_eval.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -33,6 +34,24 @@ double GroundConfusion::Recall() const {
   return d > 0 ? static_cast<double>(true_positive) / static_cast<double>(d) : 0.0;
 }
 
+double DetectionScore::Precision() const {
+  const auto d = true_positive + false_positive;
+  return d > 0 ? static_cast<double>(true_positive) / static_cast<double>(d) : 0.0;
+}
+double DetectionScore::Recall() const {
+  const auto d = true_positive + false_negative;
+  return d > 0 ? static_cast<double>(true_positive) / static_cast<double>(d) : 0.0;
+}
+double DetectionScore::PositionRmse() const {
+  return true_positive > 0 ? std::sqrt(squared_position_error / static_cast<double>(true_positive))
+                           : 0.0;
+}
+double DetectionScore::HeadingRmseDeg() const {
+  return true_positive > 0
+             ? RadToDeg(std::sqrt(squared_heading_error / static_cast<double>(true_positive)))
+             : 0.0;
+}
+
 PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
                                         const PerceptionEvalOptions& options) {
   const Track& track = loaded.track;
@@ -49,6 +68,9 @@ PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
   map_params.ground_method = GroundMethod::kMap;
   PerceptionPipeline ray_probe(track, layout, ray_params);
   PerceptionPipeline map_probe(track, layout, map_params);
+  const RoadSurfaceGrid road(track, options.params.map_ground.cell,
+                             options.params.map_ground.margin);
+  ObjectDetector detector(track, road, options.detector);
 
   LidarSimulator lidar(track, LidarPreset(options.lidar));
   CenterlineDriverParams driver_params;
@@ -113,6 +135,45 @@ PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
       }
     };
     score(paper, result.paper);
+    // Detections from the paper pipeline's points and labels (the options' ground method).
+    {
+      const std::vector<Detection>& found = detector.Detect(paper.points_base(), paper.is_ground(),
+                                                            BaseOnRoad(track, ego, ego_f), ego_f.s);
+      std::vector<std::size_t> seen;
+      for (std::size_t n = 0; n < world.NumNpcs(); ++n) {
+        int on_it = 0;
+        for (const PointTruth& t : scan.truth)
+          on_it += t.kind == PointTruth::Kind::kCar && t.car_id == static_cast<int>(n) + 1;
+        if (on_it >= options.detector.cluster.min_points) seen.push_back(n);
+      }
+      // Greedy: the closest pair first.
+      struct Pair {
+        double distance;
+        std::size_t detection, npc;
+      };
+      std::vector<Pair> pairs;
+      for (std::size_t k = 0; k < found.size(); ++k) {
+        for (const std::size_t n : seen) {
+          const double distance = Norm(found[k].center - world.NpcBox(n).center);
+          if (distance <= options.match_distance) pairs.push_back({distance, k, n});
+        }
+      }
+      std::sort(pairs.begin(), pairs.end(),
+                [](const Pair& a, const Pair& b) { return a.distance < b.distance; });
+      std::vector<bool> used_detection(found.size(), false), used_npc(world.NumNpcs(), false);
+      DetectionScore& d = result.detections;
+      for (const Pair& p : pairs) {
+        if (used_detection[p.detection] || used_npc[p.npc]) continue;
+        used_detection[p.detection] = used_npc[p.npc] = true;
+        ++d.true_positive;
+        d.squared_position_error += p.distance * p.distance;
+        const double dh = WrapAngle(found[p.detection].heading - world.NpcBox(p.npc).yaw);
+        d.squared_heading_error += dh * dh;
+      }
+      d.false_positive +=
+          static_cast<long long>(std::count(used_detection.begin(), used_detection.end(), false));
+      for (const std::size_t n : seen) d.false_negative += used_npc[n] ? 0 : 1;
+    }
     score(frenet, result.frenet);
     const auto ground = [&](PerceptionPipeline& pipeline, GroundConfusion& confusion) {
       pipeline.Process(scan.cloud, ego, lane);

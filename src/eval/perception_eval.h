@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "io/scenario_yaml.h"
+#include "perception/object_detector.h"
 #include "perception/pipeline.h"
 
 namespace slipstream {
@@ -32,6 +33,18 @@ struct GroundConfusion {
   double Recall() const;
 };
 
+/// The detector's boxes against the NPCs the sensor saw (at least the clustering's min_points
+/// points on them), matched greedily by centre distance within `match_distance`.
+struct DetectionScore {
+  long long true_positive = 0, false_positive = 0, false_negative = 0;
+  double squared_position_error = 0.0;  ///< m², summed over the matches
+  double squared_heading_error = 0.0;   ///< rad², summed
+  double Precision() const;
+  double Recall() const;
+  double PositionRmse() const;    ///< m
+  double HeadingRmseDeg() const;  ///< deg
+};
+
 struct PerceptionEvalOptions {
   std::string lidar = "competition";
   double ego_offset = -4.0;  ///< m, the test driver's line (the ego starts in the outer lane)
@@ -40,6 +53,8 @@ struct PerceptionEvalOptions {
   /// comparison runs both ground methods whatever it says.
   PerceptionParams params;
   double lane_half_width = 1.4;  ///< m around a lane's line that an NPC's footprint must reach
+  DetectorParams detector;
+  double match_distance = 2.5;  ///< m between a detection's centre and an NPC's
 };
 
 struct PerceptionEvalResult {
@@ -49,6 +64,7 @@ struct PerceptionEvalResult {
   Confusion paper;
   Confusion frenet;
   GroundConfusion ground_ray, ground_map;
+  DetectionScore detections;  ///< after the options' ground method
   double mean_points = 0.0;
 };
 

@@ -1,0 +1,111 @@
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "geometry/vec2.h"
+#include "geometry/vec3.h"
+#include "perception/euclidean_cluster.h"
+#include "perception/map_ground.h"
+#include "perception/road_surface.h"
+#include "track/track.h"
+
+namespace slipstream {
+
+struct DetectorParams {
+  ClusterParams cluster;  ///< Euclidean clustering of the non-ground points on the road
+  /// m: a cluster whose highest point is lower over the road is debris or a road point the ground
+  /// labelling missed; higher than max_top, not a race car.
+  double min_top = 0.3, max_top = 2.5;
+  /// m: the largest box a car can be; longer or wider clusters are walls or merged cars.
+  double max_length = 6.5, max_width = 3.5;
+  /// m: the smallest extent a cluster's larger side may have: a car shows a face of 1.9 m or more
+  /// (a few columns of points even at 100 m); a wall's post or a column of points on a wall does
+  /// not.
+  double min_extent = 0.4;
+  /// m: the size a box takes along an axis the sensor sees only one face of (a car seen from
+  /// behind shows its width, not its length): the competition's cars (docs/simulator.md).
+  double prior_length = 4.9, prior_width = 1.9;
+  /// deg around the track's heading that the L-shape fit searches, at heading_step_deg: cars
+  /// drive along the track.
+  double heading_window_deg = 25.0, heading_step_deg = 1.0;
+
+  template <typename Archive>
+  void Serialize(Archive& a) {
+    a.Visit("cluster_tolerance", cluster.tolerance);
+    a.Visit("min_points", cluster.min_points);
+    a.Visit("min_top", min_top);
+    a.Visit("max_top", max_top);
+    a.Visit("max_length", max_length);
+    a.Visit("max_width", max_width);
+    a.Visit("min_extent", min_extent);
+    a.Visit("prior_length", prior_length);
+    a.Visit("prior_width", prior_width);
+    a.Visit("heading_window_deg", heading_window_deg);
+    a.Visit("heading_step_deg", heading_step_deg);
+  }
+};
+
+/// Empty when valid, else "FIELD: RULE".
+std::string Validate(const DetectorParams& params);
+
+/// An oriented box fitted to points in the plane.
+struct BoxFit {
+  Vec2 center;
+  double heading = 0.0;  ///< rad, the length axis (the one nearest the prior heading)
+  double length = 0.0, width = 0.0;
+  /// The points' own extent along each axis; where it is shorter than the prior the box is the
+  /// prior's size, grown away from the sensor (the face it saw is the near one).
+  double seen_length = 0.0, seen_width = 0.0;
+};
+
+/// L-shape fitting by the closeness criterion (Zhang, Xu, Dolan, Yue 2017, "Efficient L-shape
+/// fitting for vehicle detection using laser scanners", Algorithm 2 and eq. 5 with d0 = 0.01 m):
+/// over headings within the window around `heading_prior`, the rectangle whose edges the points
+/// lie closest to. `sensor` (same frame) decides which way a one-face box grows. `points` not
+/// empty.
+BoxFit FitLShape(std::span<const Vec2> points, double heading_prior, const Vec2& sensor,
+                 const DetectorParams& params);
+
+/// A car seen in one scan.
+struct Detection {
+  Vec2 center;  ///< map frame
+  double heading = 0.0;
+  double length = 0.0, width = 0.0;
+  double seen_length = 0.0, seen_width = 0.0;
+  double top = 0.0;  ///< m, its highest point over the road
+  int points = 0;
+  double s = 0.0, d = 0.0;  ///< Frenet of the centre
+};
+
+/// Cars in a scan: Euclidean clusters of the non-ground points that lie over the road (the map's
+/// grid: within the limits plus its margin), each fitted with an L-shape box in the map frame
+/// about the track's heading there; clusters too low, too high or too big for a car are dropped.
+/// Buffers are reused across scans.
+class ObjectDetector {
+ public:
+  ObjectDetector(const Track& track, const RoadSurfaceGrid& road, const DetectorParams& params);
+
+  /// `points_base` with their ground labels (the pipeline's), the frame that puts them in the map
+  /// and the ego's s (the hint for the Frenet projections).
+  const std::vector<Detection>& Detect(std::span<const Vec3> points_base,
+                                       std::span<const std::uint8_t> is_ground,
+                                       const RoadFrame& T_map_base, double ego_s);
+
+ private:
+  const Track* track_;
+  const RoadSurfaceGrid* road_;
+  DetectorParams params_;
+  EuclideanClusterer clusterer_;
+  std::vector<Vec3> candidates_base_;
+  std::vector<Vec2> candidates_map_;
+  std::vector<float> over_road_;
+  std::vector<std::int32_t> labels_;
+  std::vector<std::vector<std::uint32_t>> members_;
+  std::vector<Vec2> cluster_points_;
+  std::vector<Detection> detections_;
+};
+
+}  // namespace slipstream
