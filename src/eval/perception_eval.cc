@@ -11,37 +11,26 @@
 
 namespace slipstream {
 
-double Confusion::Precision() const {
-  const auto d = true_positive + false_positive;
-  return d > 0 ? static_cast<double>(true_positive) / static_cast<double>(d) : 0.0;
+namespace {
+
+// part / (part + rest), 0 when both are 0: precision (rest = false positives) and recall (rest =
+// false negatives) of every score here.
+double Share(long long part, long long rest) {
+  const long long all = part + rest;
+  return all > 0 ? static_cast<double>(part) / static_cast<double>(all) : 0.0;
 }
-double Confusion::Recall() const {
-  const auto d = true_positive + false_negative;
-  return d > 0 ? static_cast<double>(true_positive) / static_cast<double>(d) : 0.0;
-}
+
+}  // namespace
+
+double Confusion::Precision() const { return Share(true_positive, false_positive); }
+double Confusion::Recall() const { return Share(true_positive, false_negative); }
 double Confusion::Accuracy() const {
-  const auto all = true_positive + false_positive + false_negative + true_negative;
-  return all > 0 ? static_cast<double>(true_positive + true_negative) / static_cast<double>(all)
-                 : 0.0;
+  return Share(true_positive + true_negative, false_positive + false_negative);
 }
-
-double GroundConfusion::Precision() const {
-  const auto d = true_positive + false_positive;
-  return d > 0 ? static_cast<double>(true_positive) / static_cast<double>(d) : 0.0;
-}
-double GroundConfusion::Recall() const {
-  const auto d = true_positive + false_negative;
-  return d > 0 ? static_cast<double>(true_positive) / static_cast<double>(d) : 0.0;
-}
-
-double DetectionScore::Precision() const {
-  const auto d = true_positive + false_positive;
-  return d > 0 ? static_cast<double>(true_positive) / static_cast<double>(d) : 0.0;
-}
-double DetectionScore::Recall() const {
-  const auto d = true_positive + false_negative;
-  return d > 0 ? static_cast<double>(true_positive) / static_cast<double>(d) : 0.0;
-}
+double GroundConfusion::Precision() const { return Share(true_positive, false_positive); }
+double GroundConfusion::Recall() const { return Share(true_positive, false_negative); }
+double DetectionScore::Precision() const { return Share(true_positive, false_positive); }
+double DetectionScore::Recall() const { return Share(true_positive, false_negative); }
 double DetectionScore::PositionRmse() const {
   return true_positive > 0 ? std::sqrt(squared_position_error / static_cast<double>(true_positive))
                            : 0.0;
