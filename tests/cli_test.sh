@@ -69,7 +69,8 @@ if "$bin" sim --lidar competition --json | grep -q '"pointsPerScan"'; then ok; e
 
 # Perception against the simulator's truth.
 if "$bin" perception-eval --json >"$tmp/pe.json" && grep -q '"paper"' "$tmp/pe.json" && grep -q '"frenet"' "$tmp/pe.json" &&
-   grep -q '"truePositive"' "$tmp/pe.json" && grep -q '"scans": [1-9]' "$tmp/pe.json"; then ok; else bad "perception-eval --json: $(head -c 300 "$tmp/pe.json")"; fi
+   grep -q '"truePositive"' "$tmp/pe.json" && grep -q '"scans": [1-9]' "$tmp/pe.json" &&
+   grep -q '"carAsGround"' "$tmp/pe.json" && grep -q '"positionRmse"' "$tmp/pe.json"; then ok; else bad "perception-eval --json: $(head -c 300 "$tmp/pe.json")"; fi
 
 # Bad input.
 printf '# x_m,y_m,w_tr_right_m,w_tr_left_m\n0,0,1,1\n10,0,1\n' >"$tmp/ragged.csv"
@@ -111,6 +112,7 @@ expect_error "--seed is required" scenario generate
 expect_error "--lidar: kinect not in" sim --lidar kinect
 expect_error "--out is required" lidar --time 1
 expect_error "--lidar: kinect not in" perception-eval --lidar kinect
+expect_error "--ground: x not in {ray,map}" perception-eval --ground x
 expect_error "--time 400 is past the scenario's time limit 300" lidar --time 400 --out "$tmp/x.pcd"
 
 # Suzuka crosses itself at its crossover bridge: it loads, lists the crossing, and gets a raceline.

@@ -1,7 +1,6 @@
 #include <fmt/format.h>
 
 #include <iostream>
-#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -15,6 +14,7 @@ namespace {
 struct EvalState {
   std::string scenario = "aichallenge2021-train";
   PerceptionEvalOptions options;
+  std::string ground = "ray";
   bool json = false;
 };
 
@@ -44,6 +44,7 @@ nlohmann::ordered_json GroundJson(const GroundConfusion& c) {
 }
 
 int Run(EvalState& state) {
+  state.options.params.ground_method = *ValueOf(kGroundMethodNames, state.ground);
   // The ego's sensor height for the ground filter.
   state.options.params.ground.sensor_height_m = state.options.params.sensor.z;
   const LoadedScenario loaded = LoadScenario(state.scenario);
@@ -116,11 +117,11 @@ Command AddPerceptionEvalCommand(CLI::App& app) {
   cmd->add_option(
       "--ego-offset", state->options.ego_offset,
       "line the test driver keeps, m from the centerline (> 0 left; default -4, the outer lane)");
-  cmd->add_option("--ground", state->options.params.ground_method,
-                  "ground removal before the lane counts: ray (the paper's ray-ground filter, "
-                  "the default) or map (the map's road surface; = perception.ground_method)")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, GroundMethod>{
-          {"ray", GroundMethod::kRay}, {"map", GroundMethod::kMap}}));
+  cmd->add_option("--ground", state->ground,
+                  "ground removal before the lane counts and the detections: ray (the paper's "
+                  "ray-ground filter, the default) or map (the map's road surface; = "
+                  "perception.ground_method)")
+      ->check(CLI::IsMember({"ray", "map"}));
   cmd->add_flag("--json", state->json,
                 "print JSON: scenario, lidar, scans, meanPoints, groundMethod, "
                 "methods.{paper,frenet}.{truePositive, falsePositive, "
