@@ -17,10 +17,6 @@ extern char** environ;
 namespace slipstream {
 namespace {
 
-// Each stream of a child is kept up to this size and drained (discarded) beyond it, so that a child
-// printing without end neither blocks on a full pipe nor fills the sweep's memory.
-constexpr std::size_t kMaxKept = 16u << 20;
-
 using Clock = std::chrono::steady_clock;
 
 // A child with its stdout and stderr read through pipes.
@@ -112,8 +108,9 @@ void RunProcesses(const std::string& exe, const std::vector<std::vector<std::str
         const ssize_t n = read(fd, buf, sizeof(buf));
         if (n > 0) {
           std::string& kept = k == 0 ? c.result.out : c.result.err;
-          kept.append(buf, std::min(static_cast<std::size_t>(n),
-                                    kMaxKept - std::min(kMaxKept, kept.size())));
+          kept.append(buf,
+                      std::min(static_cast<std::size_t>(n),
+                               kProcessOutputKept - std::min(kProcessOutputKept, kept.size())));
         } else {
           close(fd);
           fd = -1;

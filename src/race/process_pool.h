@@ -7,8 +7,13 @@
 
 namespace slipstream {
 
+/// Bytes of each stream of a child (or a worker's job) that are kept: beyond them a child's output
+/// is drained and discarded, so that one printing without end neither blocks on a full pipe nor
+/// fills the sweep's memory.
+inline constexpr std::size_t kProcessOutputKept = 16u << 20;
+
 /// What a child process left: its exit status (128 + the signal that killed it) and what it
-/// printed (each stream's first 16 MiB; a race's JSON is a few KB).
+/// printed (each stream's first kProcessOutputKept bytes; a race's JSON is a few KB).
 struct ProcessResult {
   int status = -1;
   int signal = 0;          ///< the signal that ended it, 0 when it exited

@@ -24,9 +24,6 @@ extern char** environ;
 namespace slipstream {
 namespace {
 
-// As RunProcesses: each stream of a job is kept up to this size.
-constexpr std::size_t kMaxKept = 16u << 20;
-
 using Clock = std::chrono::steady_clock;
 
 struct Worker {
@@ -41,13 +38,15 @@ struct Worker {
   Clock::time_point start;
 };
 
-// A job's output file, its first kMaxKept bytes (sized from the file: a race's JSON is a few KB).
+// A job's output file, its first kProcessOutputKept bytes (sized from the file: a race's JSON is a
+// few KB).
 std::string ReadKept(const std::string& path) {
   std::error_code ec;
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (ec) return "";
   std::ifstream in(path, std::ios::binary);
-  std::string text(static_cast<std::size_t>(std::min<std::uintmax_t>(size, kMaxKept)), '\0');
+  std::string text(static_cast<std::size_t>(std::min<std::uintmax_t>(size, kProcessOutputKept)),
+                   '\0');
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   text.resize(static_cast<std::size_t>(in.gcount()));
   return text;
