@@ -143,7 +143,7 @@ PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
       std::vector<Pair> pairs;
       for (std::size_t k = 0; k < found.size(); ++k) {
         for (const std::size_t n : seen) {
-          const double distance = Norm(found[k].center - world.NpcBox(n).center);
+          const double distance = Norm(found[k].box.center - world.NpcBox(n).center);
           if (distance <= options.match_distance) pairs.push_back({distance, k, n});
         }
       }
@@ -156,7 +156,7 @@ PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
         used_detection[p.detection] = used_npc[p.npc] = true;
         ++d.true_positive;
         d.squared_position_error += p.distance * p.distance;
-        const double dh = WrapAngle(found[p.detection].heading - world.NpcBox(p.npc).yaw);
+        const double dh = WrapAngle(found[p.detection].box.heading - world.NpcBox(p.npc).yaw);
         d.squared_heading_error += dh * dh;
       }
       d.false_positive +=

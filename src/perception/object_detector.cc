@@ -152,19 +152,14 @@ const std::vector<Detection>& ObjectDetector::Detect(std::span<const Vec3> point
         std::max(fit.seen_length, fit.seen_width) < params_.min_extent) {
       continue;
     }
-    Detection d;
-    d.center = fit.center;
-    d.heading = fit.heading;
-    d.length = fit.length;
-    d.width = fit.width;
-    d.seen_length = fit.seen_length;
-    d.seen_width = fit.seen_width;
-    d.top = top;
-    d.points = static_cast<int>(cluster_points_.size());
     const FrenetPoint f = track_->ToFrenet(fit.center, at.s);
     // A box whose centre is off the track is a wall's face (grown away from the sensor, through
     // the wall), not a car: the cars race within the limits.
     if (!track_->Contains(f)) continue;
+    Detection d;
+    d.box = fit;
+    d.top = top;
+    d.points = static_cast<int>(cluster_points_.size());
     d.s = f.s;
     d.d = f.d;
     detections_.push_back(d);

@@ -71,10 +71,7 @@ BoxFit FitLShape(std::span<const Vec2> points, double heading_prior, const Vec2&
 
 /// A car seen in one scan.
 struct Detection {
-  Vec2 center;  ///< map frame
-  double heading = 0.0;
-  double length = 0.0, width = 0.0;
-  double seen_length = 0.0, seen_width = 0.0;
+  BoxFit box;        ///< in the map frame
   double top = 0.0;  ///< m, its highest point over the road
   int points = 0;
   double s = 0.0, d = 0.0;  ///< Frenet of the centre

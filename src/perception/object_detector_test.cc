@@ -109,14 +109,14 @@ TEST_F(ObjectDetectorTest, FindsTheCarAndDropsWallsDebrisAndRoad) {
   const std::vector<Detection>& found = detector.Detect(points, ground, frame, 0.0);
   ASSERT_EQ(found.size(), 1u);
   const Detection& d = found[0];
-  EXPECT_NEAR(d.center.x, car.x, 0.15);
-  EXPECT_NEAR(d.center.y, car.y, 0.15);
+  EXPECT_NEAR(d.box.center.x, car.x, 0.15);
+  EXPECT_NEAR(d.box.center.y, car.y, 0.15);
   EXPECT_NEAR(d.s, s_car, 0.15);
   EXPECT_NEAR(d.d, d_car, 0.15);
-  EXPECT_NEAR(d.heading, yaw, DegToRad(1.5));
+  EXPECT_NEAR(d.box.heading, yaw, DegToRad(1.5));
   EXPECT_NEAR(d.top, 1.0, 1e-6);
-  EXPECT_NEAR(d.length, 4.9, 0.15);
-  EXPECT_NEAR(d.width, 1.9, 0.15);
+  EXPECT_NEAR(d.box.length, 4.9, 0.15);
+  EXPECT_NEAR(d.box.width, 1.9, 0.15);
 }
 
 TEST_F(ObjectDetectorTest, AnEmptyOrAllGroundScanHasNoDetections) {
