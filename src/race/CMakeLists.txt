@@ -28,6 +28,7 @@ slipstream_test(vehicle_limits_test SOURCES vehicle_limits_test.cc DEPS slipstre
 slipstream_test(config_loader_test SOURCES config_loader_test.cc DEPS slipstream_race)
 slipstream_test(process_pool_test SOURCES process_pool_test.cc DEPS slipstream_race)
 slipstream_test(worker_pool_test SOURCES worker_pool_test.cc DEPS slipstream_race)
+slipstream_test(race_cache_test SOURCES race_cache_test.cc DEPS slipstream_race)
 slipstream_test(faults_test SOURCES faults_test.cc DEPS slipstream_race)
 slipstream_test(race_faults_test SOURCES race_faults_test.cc DEPS slipstream_race)
 slipstream_test(race_env_test SOURCES race_env_test.cc DEPS slipstream_race)

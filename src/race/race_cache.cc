@@ -1,9 +1,12 @@
 #include "race/race_cache.h"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -134,7 +137,40 @@ void WriteAtomically(const std::filesystem::path& path, const std::string& data)
   }
 }
 
+// Opens (creating) the lock file of `key` and flocks it, blocking or not; -1 when another
+// holds it and `wait` is false.
+int LockFile(const std::filesystem::path& dir, const std::string& key, bool wait) {
+  const std::filesystem::path path = dir / ("free-lap-" + key + ".lock");
+  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    throw InputError(fmt::format("{}: cannot open the lock: {}", path.string(), strerror(errno)));
+  }
+  int rc = 0;
+  do {
+    rc = ::flock(fd, LOCK_EX | (wait ? 0 : LOCK_NB));
+  } while (rc != 0 && errno == EINTR);
+  if (rc == 0) return fd;
+  const int error = errno;
+  ::close(fd);
+  if (!wait && error == EWOULDBLOCK) return -1;
+  throw InputError(fmt::format("{}: cannot lock: {}", path.string(), strerror(error)));
+}
+
 }  // namespace
+
+RaceCache::Claim::~Claim() {
+  if (fd_ >= 0) ::close(fd_);  // closing the last descriptor releases the flock
+}
+
+std::optional<RaceCache::Claim> RaceCache::TryClaimFreeLap(const std::string& key) const {
+  const int fd = LockFile(dir_, key, false);
+  if (fd < 0) return std::nullopt;
+  return Claim(fd);
+}
+
+RaceCache::Claim RaceCache::WaitForFreeLap(const std::string& key) const {
+  return Claim(LockFile(dir_, key, true));
+}
 
 RaceCacheKeys CacheKeysOf(const LoadedScenario& loaded, const std::string& scenario,
                           const RaceConfig& config) {

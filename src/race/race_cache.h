@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "io/scenario_yaml.h"
 #include "planning/race_lines.h"
@@ -41,11 +42,34 @@ RaceCacheKeys CacheKeysOf(const LoadedScenario& loaded, const std::string& scena
 /// entry that is not one is an error naming the file (delete it), not a silent re-run.
 class RaceCache {
  public:
+  /// A held claim on computing one entry: an exclusive flock(2) on `free-lap-KEY.lock`, released
+  /// when this is destroyed or its process ends (a crashed or killed race frees it). The lock files
+  /// stay in the directory (removing one a waiter has open would let two races hold "the" lock).
+  class Claim {
+   public:
+    explicit Claim(int fd) : fd_(fd) {}
+    Claim(Claim&& other) noexcept : fd_(std::exchange(other.fd_, -1)) {}
+    Claim& operator=(Claim&& other) noexcept {
+      std::swap(fd_, other.fd_);
+      return *this;
+    }
+    Claim(const Claim&) = delete;
+    ~Claim();
+
+   private:
+    int fd_;
+  };
+
   /// Creates the directory; throws InputError when it cannot.
   explicit RaceCache(std::filesystem::path dir);
 
   std::optional<FreeLapEntry> ReadFreeLap(const std::string& key) const;
   void WriteFreeLap(const std::string& key, const FreeLapEntry& entry) const;
+  /// The claim on running the free lap of `key`, or nullopt while another race holds it (it is
+  /// running that lap: race first, then WaitForFreeLap and read it).
+  std::optional<Claim> TryClaimFreeLap(const std::string& key) const;
+  /// Blocks until no other race holds the claim on `key`, and takes it.
+  Claim WaitForFreeLap(const std::string& key) const;
   std::optional<RaceLines> ReadLines(const std::string& key) const;
   void WriteLines(const std::string& key, const RaceLines& lines) const;
 

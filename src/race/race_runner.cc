@@ -181,14 +181,25 @@ RaceSummary RunRaceWithFreeLap(const LoadedScenario& loaded, const RaceConfig& c
   LidarSimulator& lidar = *lease.lidar;
 
   const bool cache_free_lap = cache && !options.no_npcs && !config.latency.measured;
-  const std::optional<FreeLapEntry> cached =
+  std::optional<FreeLapEntry> cached =
       cache_free_lap ? cache->ReadFreeLap(keys.free_lap) : std::nullopt;
+  // Parallel races of one sweep start with the same free lap: the first to claim it runs it, the
+  // others race first and then wait for it (the first two races of a sweep used to run it twice).
+  std::optional<RaceCache::Claim> claim;
+  if (cache_free_lap && !cached) {
+    claim = cache->TryClaimFreeLap(keys.free_lap);
+    if (claim)
+      cached = cache->ReadFreeLap(keys.free_lap);  // written between the read and the claim
+  }
+  const bool race_first = cache_free_lap && !cached && !claim;
   StackRun free_lap;
-  if (cached) {
-    free_lap.result.score.time = cached->time;
-    free_lap.result.score.has_finished = cached->finished;
-    free_lap.result.sim_time = cached->sim_time;
-  } else {
+  const auto run_free_lap = [&] {
+    if (cached) {
+      free_lap.result.score.time = cached->time;
+      free_lap.result.score.has_finished = cached->finished;
+      free_lap.result.sim_time = cached->sim_time;
+      return;
+    }
     free_lap = RunStack(loaded.track, alone, lines, StackParamsOf(free_lap_config, vehicle), lidar,
                         hooks(options.no_npcs), free_lap_config.faults);
     if (cache_free_lap && !free_lap.result.interrupted) {
@@ -196,11 +207,24 @@ RaceSummary RunRaceWithFreeLap(const LoadedScenario& loaded, const RaceConfig& c
                           {free_lap.result.score.time, free_lap.result.score.has_finished,
                            free_lap.result.sim_time});
     }
+  };
+  const auto run_race = [&] {
+    return RunStack(loaded.track, loaded.scenario, lines, params, lidar, hooks(true),
+                    config.faults);
+  };
+  StackRun race;
+  if (race_first) {
+    race = run_race();
+    if (!race.result.interrupted) {
+      claim.emplace(cache->WaitForFreeLap(keys.free_lap));
+      cached = cache->ReadFreeLap(keys.free_lap);  // absent if its runner was stopped or died
+      run_free_lap();
+    }
+  } else {
+    run_free_lap();
+    race = options.no_npcs || free_lap.result.interrupted ? free_lap : run_race();
   }
-  const StackRun race = options.no_npcs || free_lap.result.interrupted
-                            ? free_lap
-                            : RunStack(loaded.track, loaded.scenario, lines, params, lidar,
-                                       hooks(true), config.faults);
+  claim.reset();
   BuiltinTrackLidar::Return(std::move(lease));
 
   RaceSummary s;
