@@ -1,6 +1,7 @@
 slipstream_library(perception
   SOURCES ray_ground_classifier.cc crop_box.cc lane_classifier.cc lane_occupancy.cc euclidean_cluster.cc
-          pipeline.cc road_surface.cc map_ground.cc object_detector.cc
+          pipeline.cc road_surface.cc map_ground.cc object_detector.cc assignment.cc
+          object_tracker.cc
   DEPS slipstream_track slipstream_msgs fmt::fmt)
 
 slipstream_test(ray_ground_classifier_test SOURCES ray_ground_classifier_test.cc DEPS slipstream_perception)
@@ -10,3 +11,5 @@ slipstream_test(euclidean_cluster_test SOURCES euclidean_cluster_test.cc DEPS sl
 slipstream_test(road_surface_test SOURCES road_surface_test.cc DEPS slipstream_perception slipstream_track_test_support)
 slipstream_test(map_ground_test SOURCES map_ground_test.cc DEPS slipstream_perception slipstream_track_test_support)
 slipstream_test(object_detector_test SOURCES object_detector_test.cc DEPS slipstream_perception slipstream_track_test_support)
+slipstream_test(assignment_test SOURCES assignment_test.cc DEPS slipstream_perception)
+slipstream_test(object_tracker_test SOURCES object_tracker_test.cc DEPS slipstream_perception slipstream_track_test_support)

@@ -60,6 +60,9 @@ std::string Validate(const DetectorParams& p) {
     return "prior_length: must be in (0, max_length]";
   if (!(p.prior_width > 0.0 && p.prior_width <= p.max_width))
     return "prior_width: must be in (0, max_width]";
+  if (!(std::isfinite(p.wall_band) && p.wall_band >= 0.0 && p.wall_band <= 5.0))
+    return "wall_band: must be in [0, 5] m";
+  if (!(p.wall_share > 0.0 && p.wall_share <= 1.0)) return "wall_share: must be in (0, 1]";
   if (!(p.heading_window_deg >= 0.0 && p.heading_window_deg <= 90.0))
     return "heading_window_deg: must be in [0, 90]";
   if (!(p.heading_step_deg > 0.0 && p.heading_step_deg <= 10.0))
@@ -111,19 +114,25 @@ ObjectDetector::ObjectDetector(const Track& track, const RoadSurfaceGrid& road,
 
 const std::vector<Detection>& ObjectDetector::Detect(std::span<const Vec3> points_base,
                                                      std::span<const std::uint8_t> is_ground,
-                                                     const RoadFrame& T_map_base, double ego_s) {
+                                                     const RoadFrame& T_map_base, double ego_s,
+                                                     std::span<const float> times) {
   detections_.clear();
   candidates_base_.clear();
   candidates_map_.clear();
   over_road_.clear();
+  candidate_times_.clear();
+  const bool timed = times.size() == points_base.size();
   for (std::size_t i = 0; i < points_base.size(); ++i) {
     if (is_ground[i]) continue;
+    const Vec3& q = points_base[i];
+    if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) continue;
     const Vec3 p = T_map_base.ToMap(points_base[i]);
     const double h = road_->HeightAt(p.x, p.y);
     if (std::isnan(h)) continue;  // off the road: a wall, the infield, a stray return
     candidates_base_.push_back(points_base[i]);
     candidates_map_.push_back(p.xy());
     over_road_.push_back(static_cast<float>(p.z - h));
+    candidate_times_.push_back(timed ? times[i] : 0.0f);
   }
   const std::vector<Cluster> clusters = clusterer_.Segment(candidates_base_, labels_);
   if (members_.size() < clusters.size()) members_.resize(clusters.size());
@@ -136,9 +145,11 @@ const std::vector<Detection>& ObjectDetector::Detect(std::span<const Vec3> point
   const Vec2 viewer = T_map_base.origin.xy();
   for (std::size_t k = 0; k < clusters.size(); ++k) {
     float top = -INFINITY;
+    double time_sum = 0.0;
     cluster_points_.clear();
     for (const std::uint32_t i : members_[k]) {
       top = std::max(top, over_road_[i]);
+      time_sum += candidate_times_[i];
       cluster_points_.push_back(candidates_map_[i]);
     }
     if (cluster_points_.empty() || top < params_.min_top || top > params_.max_top) continue;
@@ -147,6 +158,18 @@ const std::vector<Detection>& ObjectDetector::Detect(std::span<const Vec3> point
     for (const Vec2& p : cluster_points_) centroid += p;
     centroid = centroid / static_cast<double>(cluster_points_.size());
     const FrenetPoint at = track_->ToFrenet(centroid, ego_s + clusters[k].centroid.x);
+    // Each point's offset from the track's normal at the centroid (a cluster spans metres, the
+    // track's curvature radius hundreds).
+    const Vec2 tangent = track_->Tangent(at.s);
+    const Vec2 normal{-tangent.y, tangent.x};
+    const double right = -track_->WidthRight(at.s) + params_.wall_band;
+    const double left = track_->WidthLeft(at.s) - params_.wall_band;
+    int at_limit = 0;
+    for (const Vec2& p : cluster_points_) {
+      const double d = at.d + Dot(p - centroid, normal);
+      at_limit += d < right || d > left ? 1 : 0;
+    }
+    if (at_limit >= params_.wall_share * static_cast<double>(cluster_points_.size())) continue;
     const BoxFit fit = FitLShape(cluster_points_, track_->Heading(at.s), viewer, params_);
     if (fit.seen_length > params_.max_length || fit.seen_width > params_.max_width ||
         std::max(fit.seen_length, fit.seen_width) < params_.min_extent) {
@@ -162,6 +185,7 @@ const std::vector<Detection>& ObjectDetector::Detect(std::span<const Vec3> point
     d.points = static_cast<int>(cluster_points_.size());
     d.s = f.s;
     d.d = f.d;
+    d.time = time_sum / static_cast<double>(cluster_points_.size());
     detections_.push_back(d);
   }
   return detections_;

@@ -28,6 +28,10 @@ struct DetectorParams {
   /// m: the size a box takes along an axis the sensor sees only one face of (a car seen from
   /// behind shows its width, not its length): the competition's cars (docs/simulator.md).
   double prior_length = 4.9, prior_width = 1.9;
+  /// m: a cluster with at least wall_share of its points within this of a track limit (or
+  /// beyond it) lies along the limit: the wall's foot or the apron, seen from an ego near the
+  /// edge, and it moves with the ego like a car would. The cars race inside the lanes.
+  double wall_band = 0.5, wall_share = 0.5;
   /// deg around the track's heading that the L-shape fit searches, at heading_step_deg: cars
   /// drive along the track.
   double heading_window_deg = 25.0, heading_step_deg = 1.0;
@@ -43,6 +47,8 @@ struct DetectorParams {
     a.Visit("min_extent", min_extent);
     a.Visit("prior_length", prior_length);
     a.Visit("prior_width", prior_width);
+    a.Visit("wall_band", wall_band);
+    a.Visit("wall_share", wall_share);
     a.Visit("heading_window_deg", heading_window_deg);
     a.Visit("heading_step_deg", heading_step_deg);
   }
@@ -75,6 +81,8 @@ struct Detection {
   double top = 0.0;  ///< m, its highest point over the road
   int points = 0;
   double s = 0.0, d = 0.0;  ///< Frenet of the centre
+  /// s after the scan's stamp: its points' mean firing time (0 when Detect was given no times).
+  double time = 0.0;
 };
 
 /// Cars in a scan: Euclidean clusters of the non-ground points that lie over the road (the map's
@@ -86,10 +94,14 @@ class ObjectDetector {
   ObjectDetector(const Track& track, const RoadSurfaceGrid& road, const DetectorParams& params);
 
   /// `points_base` with their ground labels (the pipeline's), the frame that puts them in the map
-  /// and the ego's s (the hint for the Frenet projections).
+  /// and the ego's s (the hint for the Frenet projections); `times` (s after the stamp, one per
+  /// point, or empty) dates each detection. Non-finite points are skipped.
   const std::vector<Detection>& Detect(std::span<const Vec3> points_base,
                                        std::span<const std::uint8_t> is_ground,
-                                       const RoadFrame& T_map_base, double ego_s);
+                                       const RoadFrame& T_map_base, double ego_s,
+                                       std::span<const float> times = {});
+  /// The last scan's non-ground points over the road, in the map frame (what was clustered).
+  const std::vector<Vec2>& candidates_map() const { return candidates_map_; }
 
  private:
   const Track* track_;
@@ -99,6 +111,7 @@ class ObjectDetector {
   std::vector<Vec3> candidates_base_;
   std::vector<Vec2> candidates_map_;
   std::vector<float> over_road_;
+  std::vector<float> candidate_times_;
   std::vector<std::int32_t> labels_;
   std::vector<std::vector<std::uint32_t>> members_;
   std::vector<Vec2> cluster_points_;
