@@ -9,8 +9,10 @@
 #include <memory>
 
 #include "bench/bench_registry.h"
+#include "geometry/angles.h"
 #include "io/scenario_yaml.h"
 #include "perception/euclidean_cluster.h"
+#include "perception/object_tracker.h"
 #include "perception/pipeline.h"
 #include "sim/centerline_driver.h"
 #include "sim/lidar.h"
@@ -81,6 +83,60 @@ void Pipeline(benchmark::State& state, const char* preset,
     benchmark::DoNotOptimize(pipeline.Process(r.cloud, r.ego, r.lane));
   }
   state.counters["scans"] = static_cast<double>(rec.scans.size());
+}
+
+// The pipeline with lanes.method tracks: detections, tracking and the occupancy from tracks. The
+// recording is replayed in loops, each shifted in time (the tracker ignores a scan older than the
+// last), so the tracker sees its cars go and come back as new ones once a loop.
+void PipelineTracks(benchmark::State& state, const char* preset, GroundMethod ground) {
+  const Recording& rec = Record(preset);
+  PerceptionParams params = Params();
+  params.ground_method = ground;
+  params.lanes.method = LaneMethod::kTracks;
+  PerceptionPipeline pipeline(rec.loaded->track, rec.layout, params);
+  std::vector<Recorded> scans = rec.scans;
+  const double loop = 0.1 * static_cast<double>(scans.size()) + 1.0;
+  std::size_t i = 0;
+  int tracks = 0;
+  for (auto _ : state) {
+    if (i > 0 && i % scans.size() == 0) {
+      for (Recorded& r : scans) r.cloud.stamp += loop;
+    }
+    const Recorded& r = scans[i++ % scans.size()];
+    const PerceptionResult result = pipeline.Process(r.cloud, r.ego, r.lane, 40.0);
+    tracks += result.tracks;
+    benchmark::DoNotOptimize(result);
+  }
+  state.counters["tracks_per_scan"] =
+      static_cast<double>(tracks) / static_cast<double>(std::max<std::size_t>(1, i));
+}
+
+// The tracker alone on five scripted cars at 36–44 m/s spread over 80 m ahead of a sensor driving
+// at 40 m/s on IMS, one detection each per scan.
+void Tracker(benchmark::State& state) {
+  const Track& track = Training().track;
+  ObjectTracker tracker(track, TrackerParams{});
+  std::vector<Detection> found(5);
+  double t = 0.0, stamp = 0.0;  // t restarts when the cars lap; the stamps go on
+  for (auto _ : state) {
+    t += 0.1;
+    stamp += 0.1;
+    const double ego_s = WrapPeriodic(40.0 * t, track.Length());
+    for (std::size_t k = 0; k < found.size(); ++k) {
+      Detection& d = found[k];
+      d.s = WrapPeriodic(
+          20.0 + 16.0 * static_cast<double>(k) + (36.0 + 2.0 * static_cast<double>(k)) * t,
+          track.Length());
+      d.d = -4.0 + 2.0 * static_cast<double>(k % 3);
+      d.box.center = track.ToMap(d.s, d.d);
+      d.box.heading = track.Heading(d.s);
+      d.box.length = 4.9;
+      d.box.width = 1.9;
+    }
+    if (found[0].s < ego_s) t = 0.0;  // the scripted cars lapped: start over
+    benchmark::DoNotOptimize(tracker.Update(found, stamp, track.ToMap(ego_s, -4.0), 40.0));
+    benchmark::DoNotOptimize(tracker.ConfirmedAt(stamp + 0.02));
+  }
 }
 
 // The same method written the straightforward way, as the winning Python did it: atan2 bins into
@@ -220,6 +276,17 @@ void RegisterPerceptionBenchmarks(std::vector<BenchmarkCase>& cases) {
   cases.push_back({"perception/pipeline-map-ground/os128", "perception/pipeline/os128",
                    "the pipeline with the map's ground, os128 scans",
                    [](benchmark::State& s) { Pipeline(s, "os128", GroundMethod::kMap); }});
+  cases.push_back(
+      {"perception/pipeline-tracks/competition", "perception/pipeline/competition",
+       "the pipeline with lanes.method tracks (detector + tracker + occupancy from "
+       "tracks, ray ground; target <= 150 us)",
+       [](benchmark::State& s) { PipelineTracks(s, "competition", GroundMethod::kRay); }});
+  cases.push_back({"perception/pipeline-tracks/os128", "perception/pipeline/os128",
+                   "the pipeline with lanes.method tracks, os128 scans (target <= 4 ms)",
+                   [](benchmark::State& s) { PipelineTracks(s, "os128", GroundMethod::kRay); }});
+  cases.push_back({"perception/tracker/5-cars", "",
+                   "the tracker's update and prediction with five cars (target <= 20 us)",
+                   [](benchmark::State& s) { Tracker(s); }});
   cases.push_back({"perception/clustering/competition", "",
                    "euclidean clustering of the non-ground points",
                    [](benchmark::State& s) { Clustering(s, "competition"); }});

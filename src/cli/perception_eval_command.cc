@@ -43,6 +43,27 @@ nlohmann::ordered_json GroundJson(const GroundConfusion& c) {
           {"recall", c.Recall()}};
 }
 
+nlohmann::ordered_json TrackingJson(const TrackingScore& t) {
+  return {{"mota", t.mot.Mota()},
+          {"motp", t.mot.Motp()},
+          {"idSwitches", t.mot.switches},
+          {"fragmentations", t.mot.fragmentations},
+          {"positionRmse", t.mot.PositionRmse()},
+          {"speedRmse", t.SpeedRmse()},
+          {"ade3s", t.prediction.Ade3()},
+          {"fde1s", t.prediction.Fde1()},
+          {"fde3s", t.prediction.Fde3()},
+          {"truths", t.mot.truths},
+          {"misses", t.mot.misses},
+          {"falsePositives", t.mot.false_positives},
+          {"predictions", t.prediction.predictions},
+          {"racing",
+           {{"ade3s", t.racing_prediction.Ade3()},
+            {"fde1s", t.racing_prediction.Fde1()},
+            {"fde3s", t.racing_prediction.Fde3()},
+            {"predictions", t.racing_prediction.predictions}}}};
+}
+
 int Run(EvalState& state) {
   state.options.params.ground_method = *ValueOf(kGroundMethodNames, state.ground);
   // The ego's sensor height for the ground filter.
@@ -56,7 +77,9 @@ int Run(EvalState& state) {
     j["scans"] = r.scans;
     j["meanPoints"] = r.mean_points;
     j["groundMethod"] = NameOf(kGroundMethodNames, state.options.params.ground_method);
-    j["methods"] = {{"paper", ConfusionJson(r.paper)}, {"frenet", ConfusionJson(r.frenet)}};
+    j["methods"] = {{"paper", ConfusionJson(r.paper)},
+                    {"frenet", ConfusionJson(r.frenet)},
+                    {"tracks", ConfusionJson(r.tracks)}};
     j["ground"] = {{"ray", GroundJson(r.ground_ray)}, {"map", GroundJson(r.ground_map)}};
     const DetectionScore& d = r.detections;
     j["detections"] = {{"truePositive", d.true_positive},
@@ -66,6 +89,10 @@ int Run(EvalState& state) {
                        {"recall", d.Recall()},
                        {"positionRmse", d.PositionRmse()},
                        {"headingRmseDeg", d.HeadingRmseDeg()}};
+    nlohmann::ordered_json tracking = TrackingJson(r.tracking_present);
+    tracking["range90"] = r.range90;
+    tracking["seen"] = TrackingJson(r.tracking_seen);
+    j["tracking"] = tracking;
     std::cout << j.dump(2) << "\n";
     return 0;
   }
@@ -76,7 +103,8 @@ int Run(EvalState& state) {
       NameOf(kGroundMethodNames, state.options.params.ground_method));
   fmt::print("{:8} {:>6} {:>6} {:>6} {:>6} {:>10} {:>8} {:>9}\n", "method", "TP", "FP", "FN", "TN",
              "precision", "recall", "accuracy");
-  for (const auto& [name, c] : {std::pair{"paper", r.paper}, std::pair{"frenet", r.frenet}}) {
+  for (const auto& [name, c] : {std::pair{"paper", r.paper}, std::pair{"frenet", r.frenet},
+                                std::pair{"tracks", r.tracks}}) {
     fmt::print("{:8} {:>6} {:>6} {:>6} {:>6} {:>10.3f} {:>8.3f} {:>9.3f}\n", name, c.true_positive,
                c.false_positive, c.false_negative, c.true_negative, c.Precision(), c.Recall(),
                c.Accuracy());
@@ -96,6 +124,24 @@ int Run(EvalState& state) {
       NameOf(kGroundMethodNames, state.options.params.ground_method), d.true_positive,
       d.false_positive, d.false_negative, d.Precision(), d.Recall(), d.PositionRmse(),
       d.HeadingRmseDeg());
+  fmt::print(
+      "tracking vs the NPCs in the crop region: {:8} {:>6} {:>6} {:>9} {:>9} {:>9} {:>9} {:>6} "
+      "{:>6}\n",
+      "truth", "MOTA", "MOTP", "ID sw.", "frag.", "pos RMSE", "spd RMSE", "FDE1", "FDE3");
+  for (const auto& [name, t] :
+       {std::pair{"present", r.tracking_present}, std::pair{"seen", r.tracking_seen}}) {
+    fmt::print("{:41} {:8} {:>6.3f} {:>6.3f} {:>9} {:>9} {:>9.3f} {:>9.3f} {:>6.2f} {:>6.2f}\n", "",
+               name, t.mot.Mota(), t.mot.Motp(), t.mot.switches, t.mot.fragmentations,
+               t.mot.PositionRmse(), t.SpeedRmse(), t.prediction.Fde1(), t.prediction.Fde3());
+  }
+  const PredictionScore& all = r.tracking_present.prediction;
+  const PredictionScore& racing = r.tracking_present.racing_prediction;
+  fmt::print(
+      "prediction of lane-keeping NPCs: ADE 3 s {:.2f} m, FDE 1 s {:.2f} m, FDE 3 s {:.2f} m ({} "
+      "predictions); after the start: {:.2f} / {:.2f} / {:.2f} m ({}); 90 % of the NPCs tracked "
+      "up to {:.0f} m\n",
+      all.Ade3(), all.Fde1(), all.Fde3(), all.predictions, racing.Ade3(), racing.Fde1(),
+      racing.Fde3(), racing.predictions, r.range90);
   return 0;
 }
 
@@ -107,8 +153,9 @@ Command AddPerceptionEvalCommand(CLI::App& app) {
       "perception-eval",
       "Measure the perception against the simulator's ground truth over a whole race: the "
       "confusion table of each lane's occupied/empty decision, for the paper's and the Frenet lane "
-      "classification; both ground methods' labels; the detector's car boxes against the NPCs "
-      "seen");
+      "classification and from tracks; both ground methods' labels; the detector's car boxes "
+      "against the NPCs seen; the tracker (CLEAR MOT, speed, prediction, range) against the NPCs "
+      "present and seen");
   cmd->add_option("--scenario", state->scenario,
                   "built-in scenario name or scenario YAML (default aichallenge2021-train)");
   cmd->add_option("--lidar", state->options.lidar,
@@ -124,11 +171,16 @@ Command AddPerceptionEvalCommand(CLI::App& app) {
       ->check(CLI::IsMember({"ray", "map"}));
   cmd->add_flag("--json", state->json,
                 "print JSON: scenario, lidar, scans, meanPoints, groundMethod, "
-                "methods.{paper,frenet}.{truePositive, falsePositive, "
+                "methods.{paper,frenet,tracks}.{truePositive, falsePositive, "
                 "falseNegative, trueNegative, precision, recall, accuracy}, "
                 "ground.{ray,map}.{truePositive, falsePositive, falseNegative, trueNegative, "
                 "carAsGround, precision, recall}, detections.{truePositive, falsePositive, "
-                "falseNegative, precision, recall, positionRmse, headingRmseDeg}");
+                "falseNegative, precision, recall, positionRmse, headingRmseDeg}, "
+                "methods.tracks (as paper), tracking.{mota, motp, idSwitches, fragmentations, "
+                "positionRmse, speedRmse, ade3s, fde1s, fde3s, truths, misses, falsePositives, "
+                "predictions, racing.{ade3s, fde1s, fde3s, predictions} (from 10 s, after the "
+                "launch), range90} against the NPCs present in the crop region and "
+                "tracking.seen (the same but range90) against those seen");
   return {cmd, [state]() { return Run(*state); }};
 }
 

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "geometry/angles.h"
+#include "perception/assignment.h"
 #include "sim/centerline_driver.h"
 #include "sim/lidar.h"
 #include "sim/simulation.h"
@@ -29,6 +30,18 @@ double Confusion::Accuracy() const {
 }
 double GroundConfusion::Precision() const { return Share(true_positive, false_positive); }
 double GroundConfusion::Recall() const { return Share(true_positive, false_negative); }
+double TrackingScore::SpeedRmse() const {
+  return mot.matches > 0 ? std::sqrt(squared_speed_error / static_cast<double>(mot.matches)) : 0.0;
+}
+double PredictionScore::Ade3() const {
+  return predictions > 0 ? ade3_sum / static_cast<double>(predictions) : 0.0;
+}
+double PredictionScore::Fde1() const {
+  return predictions > 0 ? fde1_sum / static_cast<double>(predictions) : 0.0;
+}
+double PredictionScore::Fde3() const {
+  return predictions > 0 ? fde3_sum / static_cast<double>(predictions) : 0.0;
+}
 double DetectionScore::Precision() const { return Share(true_positive, false_positive); }
 double DetectionScore::Recall() const { return Share(true_positive, false_negative); }
 double DetectionScore::PositionRmse() const {
@@ -49,8 +62,28 @@ PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
   paper_params.lanes.method = LaneMethod::kPaper;
   PerceptionParams frenet_params = options.params;
   frenet_params.lanes.method = LaneMethod::kFrenet;
+  PerceptionParams tracks_params = options.params;
+  tracks_params.lanes.method = LaneMethod::kTracks;
   PerceptionPipeline paper(track, layout, paper_params);
   PerceptionPipeline frenet(track, layout, frenet_params);
+  PerceptionPipeline tracks(track, layout, tracks_params);
+  MotAccumulator mot_present(options.mot_gate), mot_seen(options.mot_gate);
+  // For the prediction errors: the NPCs at every scan, and the predictions to check.
+  struct TruthAt {
+    double stamp;
+    std::vector<Vec2> center;
+    std::vector<double> d;
+  };
+  std::vector<TruthAt> history;
+  struct Prediction {
+    std::size_t scan, npc;
+    std::vector<Vec2> path;  // at stamp + 0.1 k, k = 1..
+  };
+  std::vector<Prediction> predictions;
+  const int range_bins =
+      static_cast<int>(std::ceil(options.params.tracker.max_range / options.range_bin));
+  std::vector<long long> in_range(static_cast<std::size_t>(range_bins), 0),
+      tracked_in_range(static_cast<std::size_t>(range_bins), 0);
   // The two ground methods, for their labels only.
   PerceptionParams ray_params = paper_params, map_params = paper_params;
   ray_params.ground_method = GroundMethod::kRay;
@@ -59,7 +92,7 @@ PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
   PerceptionPipeline map_probe(track, layout, map_params);
   const RoadSurfaceGrid road(track, options.params.map_ground.cell,
                              options.params.map_ground.margin);
-  ObjectDetector detector(track, road, options.detector);
+  ObjectDetector detector(track, road, options.params.detector);
 
   LidarSimulator lidar(track, LidarPreset(options.lidar));
   CenterlineDriverParams driver_params;
@@ -105,7 +138,7 @@ PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
       }
     }
     const auto score = [&](PerceptionPipeline& pipeline, Confusion& confusion) {
-      const PerceptionResult r = pipeline.Process(scan.cloud, ego, lane);
+      const PerceptionResult r = pipeline.Process(scan.cloud, ego, lane, world.EgoSpeed());
       for (std::size_t l = 0; l < 3; ++l) {
         const bool said = r.occupancy.occupied[l];
         if (said && truth[l]) ++confusion.true_positive;
@@ -133,7 +166,7 @@ PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
         int on_it = 0;
         for (const PointTruth& t : scan.truth)
           on_it += t.kind == PointTruth::Kind::kCar && t.car_id == static_cast<int>(n) + 1;
-        if (on_it >= options.detector.cluster.min_points) seen.push_back(n);
+        if (on_it >= options.params.detector.cluster.min_points) seen.push_back(n);
       }
       // Greedy: the closest pair first.
       struct Pair {
@@ -164,6 +197,93 @@ PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
       for (const std::size_t n : seen) d.false_negative += used_npc[n] ? 0 : 1;
     }
     score(frenet, result.frenet);
+    score(tracks, result.tracks);
+    {
+      // Tracking: the NPCs and the tracks in the crop region (the lanes' window along s).
+      const auto in_region = [&](const Vec2& p) {
+        const double c = std::cos(ego.yaw), sn = std::sin(ego.yaw);
+        const Vec2 rel = p - base;
+        if (!box.Contains({c * rel.x + sn * rel.y, -sn * rel.x + c * rel.y, 0.5})) return false;
+        const double ds = PeriodicDifference(track.ToFrenet(p, ego_f.s).s, ego_f.s, track.Length());
+        return ds >= -behind && ds <= ahead;
+      };
+      TruthAt truth_now{scan.cloud.stamp, {}, {}};
+      std::vector<MotObject> present, seen, unseen_present;
+      std::vector<std::size_t> present_npc;
+      for (std::size_t n = 0; n < world.NumNpcs(); ++n) {
+        const Vec2 center = world.NpcBox(n).center;
+        truth_now.center.push_back(center);
+        truth_now.d.push_back(track.ToFrenet(center, world.NpcTrackS(n)).d);
+        if (!in_region(center)) continue;
+        int on_it = 0;
+        for (const PointTruth& t : scan.truth)
+          on_it += t.kind == PointTruth::Kind::kCar && t.car_id == static_cast<int>(n) + 1;
+        const MotObject o{static_cast<std::int64_t>(n), center};
+        present.push_back(o);
+        present_npc.push_back(n);
+        (on_it >= options.params.detector.cluster.min_points ? seen : unseen_present).push_back(o);
+      }
+      std::vector<MotObject> hypotheses, hypotheses_seen;
+      std::vector<const TrackedObject*> hypothesis_track;
+      for (const TrackedObject& t : tracks.tracked()) {
+        if (!in_region(t.box.center)) continue;
+        const MotObject h{static_cast<std::int64_t>(t.id), t.box.center};
+        hypotheses.push_back(h);
+        hypothesis_track.push_back(&t);
+        bool on_hidden = false;
+        for (const MotObject& u : unseen_present)
+          on_hidden = on_hidden || Norm(u.position - h.position) <= options.mot_gate;
+        if (!on_hidden) hypotheses_seen.push_back(h);
+      }
+      const auto speed_of = [&](std::int64_t npc) {
+        return world.NpcStateAt(static_cast<std::size_t>(npc)).speed;
+      };
+      const auto matched_pairs = mot_present.Update(present, hypotheses);
+      for (const auto& [g, h] : matched_pairs) {
+        const TrackedObject& t = *hypothesis_track[h];
+        const double dv = t.Speed(track) - speed_of(present[g].id);
+        result.tracking_present.squared_speed_error += dv * dv;
+        const PredictedObject p =
+            PredictObject(t, track, options.params.tracker, options.params.prediction);
+        Prediction pred{history.size(), present_npc[g], {}};
+        for (const PredictedState& x : p.path) pred.path.push_back(x.position);
+        predictions.push_back(std::move(pred));
+      }
+      for (const auto& [g, h] : mot_seen.Update(seen, hypotheses_seen)) {
+        for (const TrackedObject* t : hypothesis_track) {
+          if (static_cast<std::int64_t>(t->id) != hypotheses_seen[h].id) continue;
+          const double dv = t->Speed(track) - speed_of(seen[g].id);
+          result.tracking_seen.squared_speed_error += dv * dv;
+        }
+      }
+      history.push_back(std::move(truth_now));
+      // range90: every NPC within range, every track.
+      const SensorToBase& m = options.params.sensor;
+      const Vec2 sensor{base.x + std::cos(ego.yaw) * m.x - std::sin(ego.yaw) * m.y,
+                        base.y + std::sin(ego.yaw) * m.x + std::cos(ego.yaw) * m.y};
+      std::vector<std::size_t> near;
+      for (std::size_t n = 0; n < world.NumNpcs(); ++n) {
+        if (Norm(world.NpcBox(n).center - sensor) < options.params.tracker.max_range)
+          near.push_back(n);
+      }
+      const std::vector<TrackedObject>& all = tracks.tracked();
+      std::vector<double> cost(near.size() * all.size(), INFINITY);
+      for (std::size_t r = 0; r < near.size(); ++r) {
+        for (std::size_t c = 0; c < all.size(); ++c) {
+          const double dist = Norm(world.NpcBox(near[r]).center - all[c].box.center);
+          if (dist <= options.mot_gate) cost[r * all.size() + c] = dist;
+        }
+      }
+      const Assignment a =
+          SolveAssignment(cost, static_cast<int>(near.size()), static_cast<int>(all.size()));
+      for (std::size_t r = 0; r < near.size(); ++r) {
+        const auto bin = static_cast<std::size_t>(std::min(
+            range_bins - 1,
+            static_cast<int>(Norm(world.NpcBox(near[r]).center - sensor) / options.range_bin)));
+        ++in_range[bin];
+        tracked_in_range[bin] += a.row_to_column[r] >= 0 ? 1 : 0;
+      }
+    }
     const auto ground = [&](PerceptionPipeline& pipeline, GroundConfusion& confusion) {
       pipeline.Process(scan.cloud, ego, lane);
       const std::vector<Vec3>& points = pipeline.points_base();
@@ -185,6 +305,45 @@ PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
     ++result.scans;
   };
   RunRace(track, loaded.scenario, driver, run);
+  result.tracking_present.mot = mot_present.summary();
+  result.tracking_seen.mot = mot_seen.summary();
+  // Predictions of NPCs that kept their lane (within 0.5 m of their offset) for the next 3 s.
+  constexpr std::size_t kSteps3 = 30, kSteps1 = 10;
+  for (const Prediction& p : predictions) {
+    if (p.path.size() < kSteps3 || p.scan + kSteps3 >= history.size()) continue;
+    const TruthAt& now = history[p.scan];
+    bool kept = true, uniform = true;
+    for (std::size_t k = 1; k <= kSteps3; ++k) {
+      const TruthAt& later = history[p.scan + k];
+      kept = kept && std::abs(later.d[p.npc] - now.d[p.npc]) <= 0.5;
+      uniform = uniform && std::abs(later.stamp - now.stamp - 0.1 * static_cast<double>(k)) < 1e-6;
+    }
+    if (!kept || !uniform) continue;
+    double sum = 0.0;
+    for (std::size_t k = 1; k <= kSteps3; ++k)
+      sum += Norm(p.path[k - 1] - history[p.scan + k].center[p.npc]);
+    const double fde1 = Norm(p.path[kSteps1 - 1] - history[p.scan + kSteps1].center[p.npc]);
+    const double fde3 = Norm(p.path[kSteps3 - 1] - history[p.scan + kSteps3].center[p.npc]);
+    for (PredictionScore* t :
+         {&result.tracking_present.prediction, now.stamp >= options.racing_after
+                                                   ? &result.tracking_present.racing_prediction
+                                                   : nullptr}) {
+      if (t == nullptr) continue;
+      t->ade3_sum += sum / static_cast<double>(kSteps3);
+      t->fde1_sum += fde1;
+      t->fde3_sum += fde3;
+      ++t->predictions;
+    }
+  }
+  result.tracking_seen.prediction = result.tracking_present.prediction;
+  result.tracking_seen.racing_prediction = result.tracking_present.racing_prediction;
+  // Bins without NPCs neither break the run nor extend it.
+  for (int b = 0; b < range_bins; ++b) {
+    const auto ub = static_cast<std::size_t>(b);
+    if (in_range[ub] == 0) continue;
+    if (static_cast<double>(tracked_in_range[ub]) < 0.9 * static_cast<double>(in_range[ub])) break;
+    result.range90 = (b + 1) * options.range_bin;
+  }
   result.mean_points = result.scans > 0 ? total_points / result.scans : 0.0;
   return result;
 }

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "eval/mot_metrics.h"
 #include "io/scenario_yaml.h"
 #include "perception/object_detector.h"
 #include "perception/pipeline.h"
@@ -45,6 +46,27 @@ struct DetectionScore {
   double HeadingRmseDeg() const;  ///< deg
 };
 
+/// Prediction (PredictObject) of matched NPCs that kept their lane for the next 3 s, against
+/// where they were: the mean error over 0.1–3 s, and the error at 1 s and at 3 s.
+struct PredictionScore {
+  double ade3_sum = 0.0, fde1_sum = 0.0, fde3_sum = 0.0;  ///< m
+  long long predictions = 0;
+  double Ade3() const;
+  double Fde1() const;
+  double Fde3() const;
+};
+
+/// The tracker against one truth: CLEAR MOT, speed and prediction errors.
+struct TrackingScore {
+  MotSummary mot;
+  double squared_speed_error = 0.0;  ///< (m/s)², over the matches
+  PredictionScore prediction;        ///< all of the race
+  /// From racing_after on: the standing start's launch (the NPCs gain ~25 m/s in 5 s) is not
+  /// the constant speed the prediction assumes.
+  PredictionScore racing_prediction;
+  double SpeedRmse() const;
+};
+
 struct PerceptionEvalOptions {
   std::string lidar = "competition";
   double ego_offset = -4.0;  ///< m, the test driver's line (the ego starts in the outer lane)
@@ -53,8 +75,12 @@ struct PerceptionEvalOptions {
   /// comparison runs both ground methods whatever it says.
   PerceptionParams params;
   double lane_half_width = 1.4;  ///< m around a lane's line that an NPC's footprint must reach
-  DetectorParams detector;
-  double match_distance = 2.5;  ///< m between a detection's centre and an NPC's
+  double match_distance = 2.5;   ///< m between a detection's centre and an NPC's
+  /// m between a track's centre and an NPC's box centre for a CLEAR MOT match (nuScenes' 2 m
+  /// centre distance, tracking_nips_2019.json).
+  double mot_gate = 2.0;
+  double range_bin = 10.0;     ///< m, the bins of range90
+  double racing_after = 10.0;  ///< s, racing_prediction counts predictions made after this
 };
 
 struct PerceptionEvalResult {
@@ -65,6 +91,14 @@ struct PerceptionEvalResult {
   Confusion frenet;
   GroundConfusion ground_ray, ground_map;
   DetectionScore detections;  ///< after the options' ground method
+  /// The lanes' occupancy from tracks (lanes.method tracks), against the same truth as paper's.
+  Confusion tracks;
+  /// The tracks in the crop region against the NPCs there: present (seen or hidden: a coasting
+  /// track counts) and seen (at least min_points points on it; tracks on a hidden NPC ignored).
+  TrackingScore tracking_present, tracking_seen;
+  /// m: the range up to which, bin by bin (range_bin), at least 90 % of the NPCs within the
+  /// sensor's range are matched by a track (all tracks, wherever they are).
+  double range90 = 0.0;
   double mean_points = 0.0;
 };
 

@@ -83,6 +83,7 @@ LaneId LaneClassifier::NearestLane(const Pose2& ego) {
 std::array<int, 3> LaneClassifier::Classify(std::span<const Vec3> points_base, const Pose2& ego,
                                             std::vector<std::uint8_t>& lane_mask) {
   lane_mask.assign(points_base.size(), 0);
+  // The tracks method's points are classified as frenet's (for the logs and the nudge).
   return params_.method == LaneMethod::kPaper ? ClassifyPaper(points_base, ego, lane_mask)
                                               : ClassifyFrenet(points_base, ego, lane_mask);
 }

@@ -39,9 +39,14 @@ enum class LaneMethod {
   /// lane offsets, the outermost bins `radius` beyond their lanes), within the same distances
   /// behind and ahead along s.
   kFrenet,
+  /// Occupancy from the tracked cars (perception/object_tracker.h): a lane is occupied while a
+  /// track's footprint is in it, now or predicted within track_occupancy.lookahead_time. The
+  /// points are still classified, as kFrenet, for the logs and the nudge.
+  kTracks,
 };
-inline constexpr EnumNames<LaneMethod, 2> kLaneMethodNames{
-    {{LaneMethod::kPaper, "paper"}, {LaneMethod::kFrenet, "frenet"}}};
+inline constexpr EnumNames<LaneMethod, 3> kLaneMethodNames{{{LaneMethod::kPaper, "paper"},
+                                                            {LaneMethod::kFrenet, "frenet"},
+                                                            {LaneMethod::kTracks, "tracks"}}};
 
 struct LaneClassifierParams {
   LaneMethod method = LaneMethod::kPaper;

@@ -1,6 +1,9 @@
 #pragma once
 
+#include <array>
+#include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,6 +13,8 @@
 #include "perception/lane_classifier.h"
 #include "perception/lane_occupancy.h"
 #include "perception/map_ground.h"
+#include "perception/object_detector.h"
+#include "perception/object_tracker.h"
 #include "perception/ray_ground_classifier.h"
 #include "perception/road_surface.h"
 #include "track/track.h"
@@ -28,6 +33,28 @@ struct SensorToBase {
   }
 };
 
+/// Lane occupancy from tracks (lanes.method tracks).
+struct TrackOccupancyParams {
+  /// s: a lane is occupied by a track whose footprint is in it now or at any time up to this far
+  /// ahead (constant speed relative to the ego, PredictObject's lateral rule), at 0.1 s steps.
+  double lookahead_time = 0.5;
+  /// m: a track's footprint is in a lane when its centre is within this plus half the car's
+  /// width of the lane's line (the paper's classifier radius, lanes.radius, by default).
+  double lane_half_width = 1.4;
+  /// The count a lane reports per track in it, for the lane selector's point thresholds
+  /// (planning.selector.occupied_above): a tracked car, seen or coasting, is always "occupied".
+  int count_per_track = 100;
+
+  template <typename Archive>
+  void Serialize(Archive& a) {
+    a.Visit("lookahead_time", lookahead_time);
+    a.Visit("lane_half_width", lane_half_width);
+    a.Visit("count_per_track", count_per_track);
+  }
+};
+
+std::string Validate(const TrackOccupancyParams& params);
+
 struct PerceptionParams {
   /// ray: the paper's ray-ground filter; map: the map's road surface, the ray filter off the map.
   GroundMethod ground_method = GroundMethod::kRay;
@@ -36,6 +63,12 @@ struct PerceptionParams {
   LaneClassifierParams lanes;
   OccupancyParams occupancy;
   SensorToBase sensor;
+  /// The cars (lanes.method tracks; perception-eval always): detections of the non-ground points
+  /// over the road, tracked, predicted, and the lanes' occupancy from them.
+  DetectorParams detector;
+  TrackerParams tracker;
+  PredictionParams prediction;
+  TrackOccupancyParams track_occupancy;
 
   template <typename Archive>
   void Serialize(Archive& a) {
@@ -45,6 +78,10 @@ struct PerceptionParams {
     a.Visit("lanes", lanes);
     a.Visit("occupancy", occupancy);
     a.Visit("sensor", sensor);
+    a.Visit("detector", detector);
+    a.Visit("tracker", tracker);
+    a.Visit("prediction", prediction);
+    a.Visit("track_occupancy", track_occupancy);
   }
 };
 
@@ -57,8 +94,14 @@ struct PerceptionResult {
   LaneId nearest_lane = LaneId::kCenter;  ///< the lane nearest the ego
   int points = 0;
   int nonground = 0;
-  int on_map = 0;   ///< points over the road grid (ground_method map), labelled from it
-  int cropped = 0;  ///< non-ground points inside the crop box
+  int on_map = 0;      ///< points over the road grid (ground_method map), labelled from it
+  int cropped = 0;     ///< non-ground points inside the crop box
+  int detections = 0;  ///< cars detected (lanes.method tracks)
+  int tracks = 0;      ///< confirmed tracks (lanes.method tracks)
+  TrackerUpdate tracker;
+  /// m, per lane (LaneId), lanes.method tracks: the rear of the nearest tracked car ahead in the
+  /// lane, in the base frame's x; +inf when none.
+  std::array<double, 3> nearest_track_ahead{INFINITY, INFINITY, INFINITY};
 };
 
 /// The paper's perception, scan by scan: ray-ground filter (or the map's road surface) → crop box
@@ -68,18 +111,31 @@ struct PerceptionResult {
 class PerceptionPipeline {
  public:
   PerceptionPipeline(const Track& track, LaneLayout layout, const PerceptionParams& params);
+  // The detector points into road_.
+  PerceptionPipeline(const PerceptionPipeline&) = delete;
+  PerceptionPipeline& operator=(const PerceptionPipeline&) = delete;
 
   /// `crop_lane` picks the crop box (the lane the ego is driving in; the center on the optimized
-  /// line).
-  PerceptionResult Process(const msgs::PointCloud& cloud, const Pose2& ego, LaneId crop_lane);
+  /// line). `ego_speed` (m/s, odometry) seeds new tracks' speed and the occupancy lookahead
+  /// (lanes.method tracks; unused otherwise).
+  PerceptionResult Process(const msgs::PointCloud& cloud, const Pose2& ego, LaneId crop_lane,
+                           double ego_speed = 0.0);
 
   /// The last scan's intermediate results, for logs and evaluation.
   const std::vector<Vec3>& points_base() const { return points_base_; }
   const std::vector<std::uint8_t>& is_ground() const { return is_ground_; }
   const std::vector<std::uint32_t>& cropped_indices() const { return cropped_indices_; }
   const std::vector<std::uint8_t>& lane_mask() const { return lane_mask_; }  ///< per cropped point
+  /// lanes.method tracks: the last scan's detections and the confirmed tracks at its stamp.
+  const std::vector<Detection>& detections() const { return detections_; }
+  const std::vector<TrackedObject>& tracked() const { return tracked_; }
+  const ObjectTracker* tracker() const { return tracker_ ? &*tracker_ : nullptr; }
+  const PerceptionParams& params() const { return params_; }
 
  private:
+  void TrackScan(const msgs::PointCloud& cloud, const Pose2& ego, const FrenetPoint& ego_frenet,
+                 const CropBox& box, double ego_speed, PerceptionResult& result);
+
   PerceptionParams params_;
   double inside_sign_;
   const Track* track_;
@@ -95,6 +151,12 @@ class PerceptionPipeline {
   std::vector<Vec3> cropped_;
   std::vector<std::uint8_t> lane_mask_;
   double ego_s_hint_ = 0.0;
+  // lanes.method tracks only.
+  std::optional<ObjectDetector> detector_;
+  std::optional<ObjectTracker> tracker_;
+  std::vector<float> times_;
+  std::vector<Detection> detections_;
+  std::vector<TrackedObject> tracked_;
 };
 
 }  // namespace slipstream

@@ -88,8 +88,8 @@ void RaceEnv::TakeScans() {
       // The crop box of the lane the ego is in (the odometry of the scan's tick, as the stack).
       const msgs::Odometry& odom = sim_->odometry();
       const double d = track_.ToFrenet({odom.x, odom.y}, sim_->world().EgoTrackS()).d;
-      perception_result_ =
-          pipeline_->Process(scan.cloud, {odom.x, odom.y, odom.yaw}, NearestLane(layout_, d));
+      perception_result_ = pipeline_->Process(scan.cloud, {odom.x, odom.y, odom.yaw},
+                                              NearestLane(layout_, d), odom.linear_x);
     }
   }
   if (lidar_new_) latest_scan_ = std::make_shared<msgs::PointCloud>(sim_->scans().back().cloud);

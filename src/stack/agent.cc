@@ -49,8 +49,9 @@ void Agent::OnPointCloud(const msgs::PointCloud& cloud) {
   last_scan_stamp_ = cloud.stamp;
   const auto t0 = std::chrono::steady_clock::now();
   const Pose2 ego = *pose;
+  // The speed of the odometry the pose came from: seeds new tracks (lanes.method tracks).
   const PerceptionResult result =
-      perception_.Process(cloud, ego, CropLane(planner_.selected_line()));
+      perception_.Process(cloud, ego, CropLane(planner_.selected_line()), odometry_.linear_x);
   PerceivedScan scan;
   const LateralNudgeParams& nudge = params_.planner.nudge;
   DescribeScan(perception_, ego, *track_, frenet_, nudge.enabled ? &nudge : nullptr, scan);
@@ -58,6 +59,9 @@ void Agent::OnPointCloud(const msgs::PointCloud& cloud) {
   scan.compute_time = Since(t0);
   if (observer_ != nullptr) observer_->OnPerception(cloud, ego, perception_);
   scan.counts = result.occupancy.counts;
+  // With tracks the gap keeping follows the tracked cars' rears, not the nearest point.
+  if (params_.perception.lanes.method == LaneMethod::kTracks)
+    scan.nearest_ahead = result.nearest_track_ahead;
   const double latency =
       params_.perception_latency >= 0.0 ? params_.perception_latency : scan.compute_time;
   scan.delivered = cloud.stamp + latency;
