@@ -2,7 +2,7 @@
 // driver in the outer lane, from t = 20 s: 50 competition or 10 os128 scans): the pipeline
 // (ray-ground filter + crop box + paper lane occupancy), against a straightforward reference of the
 // same method measured in the same run; the same with the map's ground against it; and the
-// euclidean clustering of the non-ground points.
+// euclidean clustering of the non-ground points against a k-d-tree flood fill.
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -12,6 +12,7 @@
 #include "geometry/angles.h"
 #include "io/scenario_yaml.h"
 #include "perception/euclidean_cluster.h"
+#include "perception/kd_tree_cluster.h"
 #include "perception/object_tracker.h"
 #include "perception/pipeline.h"
 #include "sim/centerline_driver.h"
@@ -230,10 +231,12 @@ void Reference(benchmark::State& state, const char* preset) {
         ReferenceProcess(rec.scans[i++ % rec.scans.size()], rec.layout, params));
 }
 
-void Clustering(benchmark::State& state, const char* preset) {
+// The non-ground points of each recorded scan, in the base frame.
+const std::vector<std::vector<Vec3>>& NonGround(const char* preset) {
+  static std::map<std::string, std::vector<std::vector<Vec3>>> cache;
+  auto [it, fresh] = cache.try_emplace(preset);
+  if (!fresh) return it->second;
   const Recording& rec = Record(preset);
-  // The non-ground points of each scan, in the base frame.
-  std::vector<std::vector<Vec3>> clouds;
   PerceptionPipeline pipeline(rec.loaded->track, rec.layout, Params());
   for (const Recorded& r : rec.scans) {
     pipeline.Process(r.cloud, r.ego, r.lane);
@@ -241,15 +244,37 @@ void Clustering(benchmark::State& state, const char* preset) {
     for (std::size_t k = 0; k < pipeline.points_base().size(); ++k) {
       if (!pipeline.is_ground()[k]) nonground.push_back(pipeline.points_base()[k]);
     }
-    clouds.push_back(std::move(nonground));
+    it->second.push_back(std::move(nonground));
   }
-  EuclideanClusterer clusterer;
-  std::vector<std::int32_t> labels;
+  return it->second;
+}
+
+// Our voxel-grid clustering, or (kd_tree) the k-d-tree radius-search flood fill it is measured
+// against, on the same clouds; the grid's results are checked equal to the reference's first.
+void Clustering(benchmark::State& state, const char* preset, bool kd_tree) {
+  const std::vector<std::vector<Vec3>>& clouds = NonGround(preset);
+  const ClusterParams params;
+  EuclideanClusterer clusterer(params);
+  std::vector<std::int32_t> labels, reference;
+  if (!kd_tree) {
+    for (const auto& cloud : clouds) {
+      const std::size_t found = clusterer.Segment(cloud, labels).size();
+      if (KdTreeEuclideanClusters(cloud, params, reference).size() != found ||
+          labels != reference) {
+        state.SkipWithError("the grid's clusters differ from the k-d tree's");
+        return;
+      }
+    }
+  }
   std::size_t i = 0, points = 0;
   for (auto _ : state) {
     const auto& cloud = clouds[i++ % clouds.size()];
     points += cloud.size();
-    benchmark::DoNotOptimize(clusterer.Segment(cloud, labels));
+    if (kd_tree) {
+      benchmark::DoNotOptimize(KdTreeEuclideanClusters(cloud, params, labels));
+    } else {
+      benchmark::DoNotOptimize(clusterer.Segment(cloud, labels));
+    }
   }
   state.counters["points_per_scan"] =
       static_cast<double>(points) / static_cast<double>(std::max<std::size_t>(1, i));
@@ -287,12 +312,17 @@ void RegisterPerceptionBenchmarks(std::vector<BenchmarkCase>& cases) {
   cases.push_back({"perception/tracker/5-cars", "",
                    "the tracker's update and prediction with five cars (target <= 20 us)",
                    [](benchmark::State& s) { Tracker(s); }});
-  cases.push_back({"perception/clustering/competition", "",
-                   "euclidean clustering of the non-ground points",
-                   [](benchmark::State& s) { Clustering(s, "competition"); }});
-  cases.push_back({"perception/clustering/os128", "",
-                   "euclidean clustering of the non-ground points",
-                   [](benchmark::State& s) { Clustering(s, "os128"); }});
+  for (const char* preset : {"competition", "os128"}) {
+    const std::string name = preset;
+    cases.push_back({"perception/clustering-kd-tree/" + name, "",
+                     "the k-d-tree radius-search flood fill (PCL's EuclideanClusterExtraction "
+                     "over nanoflann) of the non-ground points",
+                     [preset](benchmark::State& s) { Clustering(s, preset, true); }});
+    cases.push_back({"perception/clustering/" + name, "perception/clustering-kd-tree/" + name,
+                     "our voxel-grid euclidean clustering of the same points, results checked "
+                     "identical (target >= 10x the k-d tree)",
+                     [preset](benchmark::State& s) { Clustering(s, preset, false); }});
+  }
 }
 
 }  // namespace slipstream::bench

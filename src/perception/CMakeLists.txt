@@ -1,8 +1,8 @@
 slipstream_library(perception
   SOURCES ray_ground_classifier.cc crop_box.cc lane_classifier.cc lane_occupancy.cc euclidean_cluster.cc
           pipeline.cc road_surface.cc map_ground.cc object_detector.cc assignment.cc
-          object_tracker.cc
-  DEPS slipstream_track slipstream_msgs fmt::fmt)
+          object_tracker.cc kd_tree_cluster.cc
+  DEPS slipstream_track slipstream_msgs fmt::fmt nanoflann::nanoflann)
 
 slipstream_test(ray_ground_classifier_test SOURCES ray_ground_classifier_test.cc DEPS slipstream_perception)
 slipstream_test(lane_classifier_test SOURCES lane_classifier_test.cc DEPS slipstream_perception slipstream_track_test_support)

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <unordered_map>
 
 namespace slipstream {
 namespace {
@@ -24,94 +23,163 @@ std::string Validate(const ClusterParams& p) {
   return "";
 }
 
+std::int64_t EuclideanClusterer::Find(std::uint64_t key) const {
+  // Fibonacci hashing: the top bits of key × 2^64/φ spread the packed coordinates.
+  std::uint64_t slot = (key * 0x9E3779B97F4A7C15ull) >> table_shift_;
+  while (true) {
+    const auto& [k, cell] = table_[slot];
+    if (cell == 0) return -1;
+    if (k == key) return static_cast<std::int64_t>(cell) - 1;
+    slot = (slot + 1) & table_mask_;
+  }
+}
+
+std::span<const std::uint32_t> EuclideanClusterer::Neighbours(std::uint32_t cell) {
+  Cell& c = cells_[cell];
+  if (c.neighbours < 0) {
+    c.neighbours = static_cast<std::int32_t>(neighbours_.size());
+    // Keys are x << 42 | y << 21 | z, offset to be non-negative: a neighbour's key is the sum.
+    for (std::int64_t dx = -1; dx <= 1; ++dx) {
+      for (std::int64_t dy = -1; dy <= 1; ++dy) {
+        for (std::int64_t dz = -1; dz <= 1; ++dz) {
+          const std::uint64_t key =
+              c.key + static_cast<std::uint64_t>(dx * (std::int64_t{1} << 42) +
+                                                 dy * (std::int64_t{1} << 21) + dz);
+          const std::int64_t found = Find(key);
+          if (found >= 0) neighbours_.push_back(static_cast<std::uint32_t>(found));
+        }
+      }
+    }
+    c.neighbour_count =
+        static_cast<std::uint32_t>(neighbours_.size()) - static_cast<std::uint32_t>(c.neighbours);
+  }
+  return {neighbours_.data() + c.neighbours, c.neighbour_count};
+}
+
 std::vector<Cluster> EuclideanClusterer::Segment(std::span<const Vec3> points,
                                                  std::vector<std::int32_t>& label) {
   const std::size_t n = points.size();
   const double inv = 1.0 / params_.tolerance;
   const double tol2 = params_.tolerance * params_.tolerance;
-  keys_.resize(n);
-  order_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    keys_[i] = Key(static_cast<std::int64_t>(std::floor(points[i].x * inv)),
-                   static_cast<std::int64_t>(std::floor(points[i].y * inv)),
-                   static_cast<std::int64_t>(std::floor(points[i].z * inv)));
-  }
-  std::iota(order_.begin(), order_.end(), 0u);
-  std::sort(order_.begin(), order_.end(),
-            [&](std::uint32_t a, std::uint32_t b) { return keys_[a] < keys_[b]; });
-  // Each occupied cell's run in the sorted order, found in O(1) through a hash map. Within a run
-  // the points already in a cluster are kept at the front ([begin, unvisited)), so a cell is only
-  // ever searched through its unvisited points: dense cells (walls) stop costing once absorbed.
+  // The occupied cells, in order of their first point, through the hash table (sized for every
+  // point in a cell of its own), then the points placed cell by cell (a counting sort: within a
+  // cell in point order).
+  int bits = 4;
+  while ((std::size_t{1} << bits) < 2 * n) ++bits;
+  table_shift_ = 64 - bits;
+  table_mask_ = (std::uint64_t{1} << bits) - 1;
+  table_.assign(std::size_t{1} << bits, {0, 0});
   cells_.clear();
-  cells_.reserve(n);
-  cell_keys_.clear();
-  for (std::size_t k = 0; k < n;) {
-    std::size_t e = k + 1;
-    while (e < n && keys_[order_[e]] == keys_[order_[k]]) ++e;
-    cells_.emplace(keys_[order_[k]],
-                   CellRun{static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(e)});
-    cell_keys_.push_back(keys_[order_[k]]);
-    k = e;
+  neighbours_.clear();
+  cell_of_.resize(n);
+  constexpr std::uint32_t kNoCell = ~std::uint32_t{0};
+  // Coordinates beyond the keys' ±2^20 cells (or not finite) would alias: such a point is noise.
+  const double limit = 1048575.0 * params_.tolerance;
+  std::size_t placed = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& p = points[i];
+    if (!(std::abs(p.x) < limit && std::abs(p.y) < limit && std::abs(p.z) < limit)) {
+      cell_of_[i] = kNoCell;
+      continue;
+    }
+    ++placed;
+    const std::uint64_t key = Key(static_cast<std::int64_t>(std::floor(points[i].x * inv)),
+                                  static_cast<std::int64_t>(std::floor(points[i].y * inv)),
+                                  static_cast<std::int64_t>(std::floor(points[i].z * inv)));
+    std::uint64_t slot = (key * 0x9E3779B97F4A7C15ull) >> table_shift_;
+    while (table_[slot].second != 0 && table_[slot].first != key) slot = (slot + 1) & table_mask_;
+    if (table_[slot].second == 0) {
+      table_[slot] = {key, static_cast<std::uint32_t>(cells_.size() + 1)};
+      cells_.push_back({key, 0, 0});
+    }
+    const std::uint32_t c = table_[slot].second - 1;
+    cell_of_[i] = c;
+    ++cells_[c].end;  // the count, for now
+  }
+  std::uint32_t begin = 0;
+  for (Cell& c : cells_) {
+    c.unvisited = begin;  // the placing cursor, for now
+    begin += c.end;
+    c.end = begin;
+  }
+  order_.resize(placed);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (cell_of_[i] != kNoCell)
+      order_[cells_[cell_of_[i]].unvisited++] = static_cast<std::uint32_t>(i);
+  }
+  // Each cursor stopped at its cell's end; the cells lie back to back.
+  begin = 0;
+  for (Cell& c : cells_) {
+    c.unvisited = begin;
+    begin = c.end;
   }
   label.assign(n, -2);  // -2 unvisited
+  for (std::size_t i = 0; i < n; ++i) {
+    if (cell_of_[i] == kNoCell) label[i] = -1;
+  }
   std::vector<Cluster> clusters;
-  std::vector<std::uint32_t> members;
-  const auto take = [&](CellRun& cell, std::uint32_t position, std::int32_t id) {
+  firsts_.clear();
+  const auto take = [&](Cell& cell, std::uint32_t position, std::int32_t id) {
     const std::uint32_t j = order_[position];
     std::swap(order_[position], order_[cell.unvisited]);
     ++cell.unvisited;
     label[j] = id;
     stack_.push_back(j);
   };
-  // Seeds in cell-key order, so cluster ids do not depend on the hash map's iteration order.
-  for (const std::uint64_t seed_key : cell_keys_) {
-    CellRun& seed_cell = cells_.find(seed_key)->second;
-    while (seed_cell.unvisited < seed_cell.end) {
+  for (std::uint32_t seed = 0; seed < cells_.size(); ++seed) {
+    while (cells_[seed].unvisited < cells_[seed].end) {
       const auto id = static_cast<std::int32_t>(clusters.size());
-      members.clear();
+      members_.clear();
       stack_.clear();
-      take(seed_cell, seed_cell.unvisited, id);
+      take(cells_[seed], cells_[seed].unvisited, id);
       while (!stack_.empty()) {
         const std::uint32_t i = stack_.back();
         stack_.pop_back();
-        members.push_back(i);
-        const auto cx = static_cast<std::int64_t>(std::floor(points[i].x * inv));
-        const auto cy = static_cast<std::int64_t>(std::floor(points[i].y * inv));
-        const auto cz = static_cast<std::int64_t>(std::floor(points[i].z * inv));
-        for (std::int64_t dx = -1; dx <= 1; ++dx)
-          for (std::int64_t dy = -1; dy <= 1; ++dy)
-            for (std::int64_t dz = -1; dz <= 1; ++dz) {
-              const auto it = cells_.find(Key(cx + dx, cy + dy, cz + dz));
-              if (it == cells_.end()) continue;
-              CellRun& cell = it->second;
-              for (std::uint32_t k = cell.unvisited; k < cell.end; ++k) {
-                const std::uint32_t j = order_[k];
-                const double ex = points[j].x - points[i].x, ey = points[j].y - points[i].y,
-                             ez = points[j].z - points[i].z;
-                if (ex * ex + ey * ey + ez * ez <= tol2) take(cell, k, id);
-              }
-            }
+        members_.push_back(i);
+        const Vec3 pi = points[i];
+        for (const std::uint32_t c : Neighbours(cell_of_[i])) {
+          Cell& cell = cells_[c];
+          for (std::uint32_t k = cell.unvisited; k < cell.end; ++k) {
+            const Vec3& pj = points[order_[k]];
+            const double ex = pj.x - pi.x, ey = pj.y - pi.y, ez = pj.z - pi.z;
+            if (ex * ex + ey * ey + ez * ez <= tol2) take(cell, k, id);
+          }
+        }
       }
-      const int size = static_cast<int>(members.size());
+      const int size = static_cast<int>(members_.size());
       if (size < params_.min_points || size > params_.max_points) {
-        for (const std::uint32_t m : members) label[m] = -1;
+        for (const std::uint32_t m : members_) label[m] = -1;
         continue;
       }
+      // Members in point order: the centroid's sum does not depend on the traversal.
+      std::sort(members_.begin(), members_.end());
       Cluster c;
       c.points = size;
-      c.min = c.max = points[members[0]];
-      for (const std::uint32_t m : members) {
+      c.min = c.max = points[members_[0]];
+      for (const std::uint32_t m : members_) {
         const Vec3& p = points[m];
         c.centroid = {c.centroid.x + p.x / size, c.centroid.y + p.y / size,
                       c.centroid.z + p.z / size};
         c.min = {std::min(c.min.x, p.x), std::min(c.min.y, p.y), std::min(c.min.z, p.z)};
         c.max = {std::max(c.max.x, p.x), std::max(c.max.y, p.y), std::max(c.max.z, p.z)};
       }
+      firsts_.push_back({members_[0], static_cast<std::int32_t>(clusters.size())});
       clusters.push_back(c);
     }
   }
-  // Ids are dense: a dropped cluster's id is reused by the next one, its members set to -1.
-  return clusters;
+  // Ids are dense (a dropped cluster's id is reused by the next one, its members set to -1), and
+  // renumbered into the order of each cluster's lowest point.
+  std::sort(firsts_.begin(), firsts_.end());
+  renumber_.resize(clusters.size());
+  std::vector<Cluster> ordered(clusters.size());
+  for (std::size_t k = 0; k < firsts_.size(); ++k) {
+    renumber_[static_cast<std::size_t>(firsts_[k].second)] = static_cast<std::int32_t>(k);
+    ordered[k] = clusters[static_cast<std::size_t>(firsts_[k].second)];
+  }
+  for (std::int32_t& l : label) {
+    if (l >= 0) l = renumber_[static_cast<std::size_t>(l)];
+  }
+  return ordered;
 }
 
 }  // namespace slipstream

@@ -3,7 +3,6 @@
 #include <cstdint>
 #include <span>
 #include <string>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -26,28 +25,49 @@ struct Cluster {
   int points = 0;
 };
 
-/// Euclidean clustering (the paper's baseline, Autoware.Auto's euclidean_cluster design): points
-/// are hashed into a voxel grid of `tolerance`-sized cells (sorted by cell key, each cell's run
-/// found through a hash map), and clusters grow by flood fill over the 27 neighbouring cells (each
-/// point is visited once). Buffers are reused across calls.
+/// Euclidean clustering (the paper's baseline, Autoware.Auto's euclidean_cluster design): the
+/// connected components of the graph joining points closer than `tolerance` (3D). Points are
+/// binned into a voxel grid of `tolerance`-sized cells through an open-addressing hash table and
+/// placed cell by cell (a counting sort), and a cell's 27 neighbours are looked up once per cell
+/// rather than once per point. Clusters grow by flood
+/// fill, each point taken once; within a cell the points already taken are kept at the front, so
+/// a dense cell (a wall) stops costing once absorbed. Buffers are reused across calls.
 class EuclideanClusterer {
  public:
   explicit EuclideanClusterer(const ClusterParams& params = {}) : params_(params) {}
 
-  /// Clusters of `points`; `label[i]` is the cluster index of point i, or -1 (noise / too small).
+  /// Clusters of `points`; `label[i]` is the cluster index of point i, or -1 (noise / too small;
+  /// a point not finite, or beyond ±2^20 tolerances of the origin, is noise).
+  /// Cluster ids are in order of their lowest point index (the order PCL's flood fill finds them
+  /// in), whatever order the grid visits them in.
   std::vector<Cluster> Segment(std::span<const Vec3> points, std::vector<std::int32_t>& label);
 
  private:
-  ClusterParams params_;
-  std::vector<std::uint64_t> keys_;
-  std::vector<std::uint32_t> order_;
-  std::vector<std::uint32_t> stack_;
-  struct CellRun {
-    std::uint32_t unvisited;  // [begin, unvisited) already clustered; the run starts at begin
+  struct Cell {
+    std::uint64_t key;
+    std::uint32_t unvisited;  // [begin, unvisited) already clustered
     std::uint32_t end;
+    std::int32_t neighbours = -1;  // offset of its neighbour list in neighbours_, -1 not yet
+    std::uint32_t neighbour_count = 0;
   };
-  std::unordered_map<std::uint64_t, CellRun> cells_;
-  std::vector<std::uint64_t> cell_keys_;  // in sorted order
+  // The cells within one cell of `cell` (itself included), found on first use.
+  std::span<const std::uint32_t> Neighbours(std::uint32_t cell);
+
+  ClusterParams params_;
+  std::vector<std::uint32_t> order_;    // the points in cell order (within a cell: taken first)
+  std::vector<std::uint32_t> cell_of_;  // per point, its cell's index in cells_
+  std::vector<std::uint32_t> stack_;
+  std::vector<std::uint32_t> members_;
+  std::vector<std::pair<std::uint32_t, std::int32_t>> firsts_;  // (lowest point, grid's id)
+  std::vector<std::int32_t> renumber_;
+  std::vector<Cell> cells_;  // sorted by key
+  // Open addressing, linear probing: (key, cell index + 1), 0 = empty; a power of two at least
+  // twice the cells.
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> table_;
+  std::uint64_t table_mask_ = 0;
+  int table_shift_ = 64;
+  std::int64_t Find(std::uint64_t key) const;
+  std::vector<std::uint32_t> neighbours_;
 };
 
 }  // namespace slipstream
