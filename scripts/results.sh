@@ -3,12 +3,14 @@
 # the command that made it, the date and the commit. Rerun it when a change moves the figures
 # (expect ~30 minutes on 2 cores with the defaults).
 # Usage: scripts/results.sh [PATH/TO/slipstream] [SEEDS] [OUT.md]
-#   SEEDS: generated scenarios 1..SEEDS for the sweep (default 20).
+#   SEEDS: generated scenarios 1..SEEDS for the sweep (default 20); TRACK_SEEDS=K (default 10)
+#   those for the tracking table.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=$(realpath "${1:-build/slipstream}")
 seeds=${2:-20}
 out=${3:-docs/results.md}
+track_seeds=${TRACK_SEEDS:-10}  # generated scenarios for the tracking table
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 for tool in node sqlite3; do
@@ -168,9 +170,10 @@ progress "perception-eval"
 echo "## Lane occupancy against the simulator's truth"
 echo
 echo "\`slipstream perception-eval --lidar L --ground G --json\`: the training race with the centerline test"
-echo "driver in the outer lane, both lane methods at every scan, after the ray-ground filter (ray, the"
-echo "paper's) or the map's road surface (map); a lane is truly occupied when an NPC the sensor saw has"
-echo "its footprint within 1.4 m of the lane's line inside the crop box."
+echo "driver in the outer lane, the three lane methods at every scan (paper and frenet count points,"
+echo "tracks reads the tracker's cars: docs/stack.md), after the ray-ground filter (ray, the paper's) or"
+echo "the map's road surface (map); a lane is truly occupied when an NPC the sensor saw has its"
+echo "footprint within 1.4 m of the lane's line inside the crop box."
 stamp
 echo
 echo "| sensor | ground | method | scans | TP | FP | FN | TN | precision | recall | accuracy | FP points on road / car |"
@@ -178,7 +181,7 @@ echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
 for lidar in competition vlp32 os128; do
   for ground in ray map; do
     "$bin" perception-eval --lidar $lidar --ground $ground --json >"$tmp/pe-$lidar-$ground.json"
-    for method in paper frenet; do
+    for method in paper frenet tracks; do
       json "$tmp/pe-$lidar-$ground.json" "(m => \`| $lidar | $ground | $method | \${j.scans} | \${m.truePositive} | \${m.falsePositive} | \${m.falseNegative} | \${m.trueNegative} | \${m.precision.toFixed(3)} | \${m.recall.toFixed(3)} | \${m.accuracy.toFixed(3)} | \${m.falsePositivePoints.road} / \${m.falsePositivePoints.car} |\`)(j.methods.$method)"
     done
   done
@@ -206,6 +209,46 @@ for lidar in competition vlp32 os128; do
   for ground in ray map; do
     json "$tmp/pe-$lidar-$ground.json" "(d => \`| $lidar | $ground | \${d.truePositive} | \${d.falsePositive} | \${d.falseNegative} | \${d.precision.toFixed(3)} | \${d.recall.toFixed(3)} | \${d.positionRmse.toFixed(3)} m | \${d.headingRmseDeg.toFixed(2)}° |\`)(j.detections)"
   done
+done
+echo
+echo "The tracker (perception/object_tracker.h) against the NPCs present in the crop region, seen or"
+echo "occluded (\"seen\": only those with LiDAR points on them), CLEAR MOT with a 2 m gate; FDE of the"
+echo "5 s predictions of lane-keeping NPCs over the race and from 10 s (after the standing start);"
+echo "range90: the distance up to which 90 % of the NPCs in view are tracked (per 10 m bin); from the"
+echo "same runs."
+echo
+echo "| sensor | ground | MOTA present / seen | MOTP | id switches | fragmentations | position RMSE | speed RMSE | FDE 1 / 3 s | from 10 s | range90 |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|"
+for lidar in competition vlp32 os128; do
+  for ground in ray map; do
+    json "$tmp/pe-$lidar-$ground.json" "(t => \`| $lidar | $ground | \${t.mota.toFixed(3)} / \${t.seen.mota.toFixed(3)} | \${t.motp.toFixed(3)} m | \${t.idSwitches} | \${t.fragmentations} | \${t.positionRmse.toFixed(3)} m | \${t.speedRmse.toFixed(2)} m/s | \${t.fde1s.toFixed(2)} / \${t.fde3s.toFixed(2)} m | \${t.racing.fde1s.toFixed(2)} / \${t.racing.fde3s.toFixed(2)} m | \${t.range90.toFixed(0)} m |\`)(j.tracking)"
+  done
+done
+echo
+progress "perception-eval over seeds 1..$track_seeds"
+echo "The tracks method and the tracker over generated scenarios 1..$track_seeds (\`slipstream scenario"
+echo "generate --seed K\`, then \`slipstream perception-eval --scenario FILE --ground G --json\`), the"
+echo "competition sensor: the worst and the mean over the seeds."
+stamp
+echo
+echo "| ground | occupancy precision min / mean | recall min / mean | MOTA min / mean | position RMSE max | speed RMSE max | FDE 3 s from 10 s max |"
+echo "|---|---|---|---|---|---|---|"
+for ground in ray map; do
+  for k in $(seq 1 "$track_seeds"); do
+    "$bin" scenario generate --seed "$k" --out "$tmp/seed-$k.yaml" >/dev/null
+    "$bin" perception-eval --scenario "$tmp/seed-$k.yaml" --ground $ground --json >"$tmp/pe-seed-$k-$ground.json"
+  done
+  node -e "
+    const fs = require('fs');
+    const runs = [...Array($track_seeds).keys()].map(k => JSON.parse(fs.readFileSync('$tmp/pe-seed-' + (k + 1) + '-$ground.json', 'utf8')));
+    const col = f => runs.map(f);
+    const min = a => Math.min(...a).toFixed(3), max = a => Math.max(...a).toFixed(3);
+    const mean = a => (a.reduce((x, y) => x + y, 0) / a.length).toFixed(3);
+    const p = col(j => j.methods.tracks.precision), r = col(j => j.methods.tracks.recall);
+    const m = col(j => j.tracking.mota);
+    console.log('| $ground | ' + min(p) + ' / ' + mean(p) + ' | ' + min(r) + ' / ' + mean(r) + ' | ' + min(m) + ' / ' + mean(m) + ' | ' +
+      max(col(j => j.tracking.positionRmse)) + ' m | ' + max(col(j => j.tracking.speedRmse)) + ' m/s | ' + max(col(j => j.tracking.racing.fde3s)) + ' m |');
+  "
 done
 echo
 

@@ -10,10 +10,16 @@ namespace {
 
 // The closeness score of a heading (Zhang et al. 2017, eq. 5): each point's distance to the
 // nearer of the rectangle's two nearest edges, floored at d0, inverted and summed.
-double Closeness(std::span<const Vec2> points, const Vec2& origin, const Vec2& e1, const Vec2& e2) {
+// The closeness score of a heading (Zhang et al. 2017, eq. 5) over `count` of the points evenly
+// strided: each point's distance to the nearer of the rectangle's two nearest edges, floored at
+// d0, inverted and summed.
+double Closeness(std::span<const Vec2> points, std::size_t count, const Vec2& origin,
+                 const Vec2& e1, const Vec2& e2) {
+  const std::size_t n = points.size();
+  const auto at = [&](std::size_t k) -> const Vec2& { return points[k * n / count]; };
   double min1 = INFINITY, max1 = -INFINITY, min2 = INFINITY, max2 = -INFINITY;
-  for (const Vec2& q : points) {
-    const Vec2 p = q - origin;
+  for (std::size_t k = 0; k < count; ++k) {
+    const Vec2 p = at(k) - origin;
     const double c1 = Dot(p, e1), c2 = Dot(p, e2);
     min1 = std::min(min1, c1);
     max1 = std::max(max1, c1);
@@ -22,8 +28,8 @@ double Closeness(std::span<const Vec2> points, const Vec2& origin, const Vec2& e
   }
   constexpr double kD0 = 0.01;  // m
   double score = 0.0;
-  for (const Vec2& q : points) {
-    const Vec2 p = q - origin;
+  for (std::size_t k = 0; k < count; ++k) {
+    const Vec2 p = at(k) - origin;
     const double c1 = Dot(p, e1), c2 = Dot(p, e2);
     const double d1 = std::min(max1 - c1, c1 - min1), d2 = std::min(max2 - c2, c2 - min2);
     score += 1.0 / std::max(std::min(d1, d2), kD0);
@@ -52,7 +58,10 @@ std::string Validate(const DetectorParams& p) {
     return "cluster_tolerance: must be in (0, 5] m";
   if (p.cluster.min_points < 1 || p.cluster.min_points > 10000)
     return "min_points: must be 1..10000";
-  if (!(p.min_top >= 0.0 && p.max_top > p.min_top)) return "max_top: must exceed min_top >= 0";
+  if (!(std::isfinite(p.min_height) && p.min_height >= 0.0 && p.min_height <= 1.0))
+    return "min_height: must be in [0, 1] m";
+  if (!(p.min_top >= p.min_height && p.max_top > p.min_top))
+    return "min_top, max_top: need min_height <= min_top < max_top";
   if (!(p.max_length > 0.0) || !(p.max_width > 0.0)) return "max_length, max_width: must be > 0";
   if (!(p.min_extent >= 0.0 && p.min_extent < p.max_length))
     return "min_extent: must be in [0, max_length)";
@@ -76,11 +85,16 @@ BoxFit FitLShape(std::span<const Vec2> points, double heading_prior, const Vec2&
   const Vec2 origin = points.front();
   const int steps =
       static_cast<int>(std::floor(params.heading_window_deg / params.heading_step_deg));
+  // The heading search scores at most kScored points, evenly strided: a car 5 m away shows
+  // hundreds, and its faces are as well defined by a hundred of them; the box's extents below
+  // use every point.
+  constexpr std::size_t kScored = 96;
+  const std::size_t scored = std::min(points.size(), kScored);
   double best_score = -1.0, best = heading_prior;
   for (int k = -steps; k <= steps; ++k) {
     const double theta = heading_prior + DegToRad(k * params.heading_step_deg);
     const Vec2 e1{std::cos(theta), std::sin(theta)}, e2{-e1.y, e1.x};
-    const double score = Closeness(points, origin, e1, e2);
+    const double score = Closeness(points, scored, origin, e1, e2);
     if (score > best_score) {
       best_score = score;
       best = theta;
@@ -120,6 +134,7 @@ const std::vector<Detection>& ObjectDetector::Detect(std::span<const Vec3> point
   candidates_base_.clear();
   candidates_map_.clear();
   over_road_.clear();
+  beyond_limits_.clear();
   candidate_times_.clear();
   const bool timed = times.size() == points_base.size();
   for (std::size_t i = 0; i < points_base.size(); ++i) {
@@ -127,14 +142,20 @@ const std::vector<Detection>& ObjectDetector::Detect(std::span<const Vec3> point
     const Vec3& q = points_base[i];
     if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) continue;
     const Vec3 p = T_map_base.ToMap(points_base[i]);
-    const double h = road_->HeightAt(p.x, p.y);
-    if (std::isnan(h)) continue;  // off the road: a wall, the infield, a stray return
+    const RoadSurfaceGrid::Sample road = road_->At(p.x, p.y);
+    // Off the map, or beyond the limits: a wall, the infield, a stray return. The cars race
+    // within the limits; a wall's face in the road grid's margin would cost the clustering two
+    // thirds of its points and make no car.
+    if (!(road.beyond_limits <= 0.0)) continue;
+    if (p.z - road.height < params_.min_height) continue;
     candidates_base_.push_back(points_base[i]);
     candidates_map_.push_back(p.xy());
-    over_road_.push_back(static_cast<float>(p.z - h));
+    over_road_.push_back(static_cast<float>(p.z - road.height));
+    beyond_limits_.push_back(static_cast<float>(road.beyond_limits));
     candidate_times_.push_back(timed ? times[i] : 0.0f);
   }
   const std::vector<Cluster> clusters = clusterer_.Segment(candidates_base_, labels_);
+
   if (members_.size() < clusters.size()) members_.resize(clusters.size());
   for (std::size_t k = 0; k < clusters.size(); ++k) members_[k].clear();
   for (std::size_t i = 0; i < labels_.size(); ++i) {
@@ -158,17 +179,9 @@ const std::vector<Detection>& ObjectDetector::Detect(std::span<const Vec3> point
     for (const Vec2& p : cluster_points_) centroid += p;
     centroid = centroid / static_cast<double>(cluster_points_.size());
     const FrenetPoint at = track_->ToFrenet(centroid, ego_s + clusters[k].centroid.x);
-    // Each point's offset from the track's normal at the centroid (a cluster spans metres, the
-    // track's curvature radius hundreds).
-    const Vec2 tangent = track_->Tangent(at.s);
-    const Vec2 normal{-tangent.y, tangent.x};
-    const double right = -track_->WidthRight(at.s) + params_.wall_band;
-    const double left = track_->WidthLeft(at.s) - params_.wall_band;
     int at_limit = 0;
-    for (const Vec2& p : cluster_points_) {
-      const double d = at.d + Dot(p - centroid, normal);
-      at_limit += d < right || d > left ? 1 : 0;
-    }
+    for (const std::uint32_t i : members_[k])
+      at_limit += beyond_limits_[i] > -params_.wall_band ? 1 : 0;
     if (at_limit >= params_.wall_share * static_cast<double>(cluster_points_.size())) continue;
     const BoxFit fit = FitLShape(cluster_points_, track_->Heading(at.s), viewer, params_);
     if (fit.seen_length > params_.max_length || fit.seen_width > params_.max_width ||

@@ -16,9 +16,17 @@ namespace slipstream {
 
 struct DetectorParams {
   ClusterParams cluster;  ///< Euclidean clustering of the non-ground points on the road
-  /// m: a cluster whose highest point is lower over the road is debris or a road point the ground
-  /// labelling missed; higher than max_top, not a race car.
-  double min_top = 0.3, max_top = 2.5;
+  /// m a point must be above the map's road surface to be clustered at all. The ray-ground
+  /// filter labels much of IMS's banked road as non-ground (its 0.3 m global height is exceeded
+  /// across a 9-12 deg bank); those points would grow clusters of road that cost the clustering
+  /// most of its time and pull the boxes' fits. Within this of the surface a point is road
+  /// whatever the ground labelling said (the map ground's own tolerance, map_ground.tolerance).
+  double min_height = 0.1;
+  /// m: a cluster whose highest point is lower over the road is debris; higher than max_top, not
+  /// a race car. Low, because the 16-laser sensor puts 1–4 points low on a car 40–60 m ahead
+  /// (0.3 lost them: MOTA 0.574 → 0.649 with 0.15 on the training race, map ground,
+  /// docs/experiments/tracking.md), and the road itself is gone below min_height already.
+  double min_top = 0.15, max_top = 2.5;
   /// m: the largest box a car can be; longer or wider clusters are walls or merged cars.
   double max_length = 6.5, max_width = 3.5;
   /// m: the smallest extent a cluster's larger side may have: a car shows a face of 1.9 m or more
@@ -40,6 +48,7 @@ struct DetectorParams {
   void Serialize(Archive& a) {
     a.Visit("cluster_tolerance", cluster.tolerance);
     a.Visit("min_points", cluster.min_points);
+    a.Visit("min_height", min_height);
     a.Visit("min_top", min_top);
     a.Visit("max_top", max_top);
     a.Visit("max_length", max_length);
@@ -111,6 +120,7 @@ class ObjectDetector {
   std::vector<Vec3> candidates_base_;
   std::vector<Vec2> candidates_map_;
   std::vector<float> over_road_;
+  std::vector<float> beyond_limits_;  // m beyond the nearer limit (negative inside)
   std::vector<float> candidate_times_;
   std::vector<std::int32_t> labels_;
   std::vector<std::vector<std::uint32_t>> members_;

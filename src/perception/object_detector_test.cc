@@ -119,6 +119,37 @@ TEST_F(ObjectDetectorTest, FindsTheCarAndDropsWallsDebrisAndRoad) {
   EXPECT_NEAR(d.box.width, 1.9, 0.15);
 }
 
+// The ray-ground filter labels banked road as non-ground: those points, within min_height of the
+// map's surface, neither make a detection of their own nor join (and stretch) a car's cluster.
+TEST_F(ObjectDetectorTest, RoadPointsTheGroundLabellingMissedAreNotClustered) {
+  const RoadFrame frame = Frame();
+  std::vector<Vec3> points;
+  std::vector<std::uint8_t> ground;
+  const auto add = [&](const Vec2& xy, double z) {
+    points.push_back(ToBase(frame, {xy.x, xy.y, z}));
+    ground.push_back(0);
+  };
+  // A sheet of road 0.05 m over the surface every 0.3 m from s = 10 to 50 m across the lanes,
+  // all labelled non-ground, and a car at s = 30 m standing in it.
+  for (double s = 10.0; s < 50.0; s += 0.3)
+    for (double d = -4.5; d <= 4.5; d += 0.3) add(track_.ToMap(s, d), 0.05);
+  const Vec2 car = track_.ToMap(30.0, 0.0);
+  for (const Vec2& p : VisibleFaces(car, track_.Heading(30.0), 4.9, 1.9, frame.origin.xy()))
+    for (double z = 0.3; z <= 1.0; z += 0.2) add(p, z);
+  ObjectDetector detector(track_, road_, {});
+  const std::vector<Detection>& found = detector.Detect(points, ground, frame, 0.0);
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_NEAR(found[0].s, 30.0, 0.15);
+  EXPECT_NEAR(found[0].d, 0.0, 0.15);
+  EXPECT_NEAR(found[0].box.length, 4.9, 0.15);
+  // Without the height rule the road joins the car into one cluster far beyond a car's size.
+  DetectorParams all;
+  all.min_height = 0.0;
+  all.min_top = 0.0;
+  ObjectDetector unfiltered(track_, road_, all);
+  EXPECT_TRUE(unfiltered.Detect(points, ground, frame, 0.0).empty());
+}
+
 TEST_F(ObjectDetectorTest, AnEmptyOrAllGroundScanHasNoDetections) {
   ObjectDetector detector(track_, road_, {});
   EXPECT_TRUE(detector.Detect({}, {}, Frame(), 0.0).empty());
@@ -134,7 +165,13 @@ TEST(DetectorParams, ValidateNamesTheField) {
   EXPECT_EQ(Validate(p), "cluster_tolerance: must be in (0, 5] m");
   p = {};
   p.max_top = 0.1;
-  EXPECT_EQ(Validate(p), "max_top: must exceed min_top >= 0");
+  EXPECT_EQ(Validate(p), "min_top, max_top: need min_height <= min_top < max_top");
+  p = {};
+  p.min_height = 0.5;
+  EXPECT_EQ(Validate(p), "min_top, max_top: need min_height <= min_top < max_top");
+  p = {};
+  p.min_height = NAN;
+  EXPECT_EQ(Validate(p), "min_height: must be in [0, 1] m");
   p = {};
   p.prior_length = 9.0;
   EXPECT_EQ(Validate(p), "prior_length: must be in (0, max_length]");

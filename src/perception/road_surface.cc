@@ -14,6 +14,7 @@ constexpr float kOff = std::numeric_limits<float>::quiet_NaN();
 struct Station {
   Vec2 center, tangent, normal;  // normal: to the left
   double elevation, grade, tan_banking, d_min, d_max;
+  double right_limit, left_limit;  // d of the track limits (without the margin)
 };
 
 }  // namespace
@@ -42,6 +43,8 @@ RoadSurfaceGrid::RoadSurfaceGrid(const Track& track, double cell, double margin)
     st.tan_banking = std::tan(track.Banking(s));
     st.d_min = -(track.WidthRight(s) + margin);
     st.d_max = track.WidthLeft(s) + margin;
+    st.right_limit = -track.WidthRight(s);
+    st.left_limit = track.WidthLeft(s);
     for (const double d : {st.d_min, st.d_max}) {
       const Vec2 p = st.center + d * st.normal;
       min_x = std::min(min_x, p.x);
@@ -71,6 +74,7 @@ RoadSurfaceGrid::RoadSurfaceGrid(const Track& track, double cell, double margin)
       if (index < 0) {
         index = static_cast<std::int32_t>(tile_heights_.size() / (kTile * kTile));
         tile_heights_.resize(tile_heights_.size() + kTile * kTile, kOff);
+        tile_beyond_.resize(tile_heights_.size(), kOff);
         nearest.resize(tile_heights_.size(), INFINITY);
       }
       const std::size_t node = (static_cast<std::size_t>(index) << (2 * kTileBits)) +
@@ -86,18 +90,57 @@ RoadSurfaceGrid::RoadSurfaceGrid(const Track& track, double cell, double margin)
       const double lateral = offset.x * st.normal.x + offset.y * st.normal.y;
       tile_heights_[node] = static_cast<float>(st.elevation + d * st.tan_banking +
                                                along * st.grade + lateral * st.tan_banking);
+      const double d_node = d + lateral;
+      tile_beyond_[node] =
+          static_cast<float>(std::max(d_node - st.left_limit, st.right_limit - d_node));
     }
   }
 }
 
-double RoadSurfaceGrid::HeightAt(double x, double y) const {
+bool RoadSurfaceGrid::Locate(double x, double y, std::size_t& i, std::size_t& j, double& u,
+                             double& v) const {
   const double fi = (x - x0_) * inverse_cell_, fj = (y - y0_) * inverse_cell_;
   // Also false for NaN; the upper bound keeps the conversion defined (Node checks the tiles).
-  if (!(fi >= 0.0 && fj >= 0.0 && fi < 1e9 && fj < 1e9)) {
-    return std::numeric_limits<double>::quiet_NaN();
+  if (!(fi >= 0.0 && fj >= 0.0 && fi < 1e9 && fj < 1e9)) return false;
+  i = static_cast<std::size_t>(fi);
+  j = static_cast<std::size_t>(fj);
+  u = fi - static_cast<double>(i);
+  v = fj - static_cast<double>(j);
+  return true;
+}
+
+RoadSurfaceGrid::Sample RoadSurfaceGrid::At(double x, double y) const {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  std::size_t i = 0, j = 0;
+  double u = 0.0, v = 0.0;
+  if (!Locate(x, y, i, j, u, v)) return {kNaN, kNaN};
+  std::ptrdiff_t k00 = NodeOffset(i, j), k10, k01, k11;
+  if ((i & (kTile - 1)) != kTile - 1 && (j & (kTile - 1)) != kTile - 1) {
+    // All four nodes in one tile (31 cells in 32): one tile lookup.
+    if (k00 < 0) return {kNaN, kNaN};
+    k10 = k00 + kTile;
+    k01 = k00 + 1;
+    k11 = k00 + kTile + 1;
+  } else {
+    k10 = NodeOffset(i + 1, j);
+    k01 = NodeOffset(i, j + 1);
+    k11 = NodeOffset(i + 1, j + 1);
+    if (k00 < 0 || k10 < 0 || k01 < 0 || k11 < 0) return {kNaN, kNaN};
   }
-  const auto i = static_cast<std::size_t>(fi), j = static_cast<std::size_t>(fj);
-  const double u = fi - static_cast<double>(i), v = fj - static_cast<double>(j);
+  const auto blend = [&](const std::vector<float>& f) {
+    const double f00 = f[static_cast<std::size_t>(k00)], f10 = f[static_cast<std::size_t>(k10)],
+                 f01 = f[static_cast<std::size_t>(k01)], f11 = f[static_cast<std::size_t>(k11)];
+    return (1.0 - u) * ((1.0 - v) * f00 + v * f01) + u * ((1.0 - v) * f10 + v * f11);
+  };
+  // A NaN corner (a node off the road in an allocated tile) makes both NaN.
+  const double height = blend(tile_heights_);
+  return {height, std::isnan(height) ? kNaN : blend(tile_beyond_)};
+}
+
+double RoadSurfaceGrid::HeightAt(double x, double y) const {
+  std::size_t i = 0, j = 0;
+  double u = 0.0, v = 0.0;
+  if (!Locate(x, y, i, j, u, v)) return std::numeric_limits<double>::quiet_NaN();
   const double h00 = Node(i, j), h10 = Node(i + 1, j), h01 = Node(i, j + 1),
                h11 = Node(i + 1, j + 1);
   // Any NaN corner makes the result NaN: the point is at or beyond the road's edge.
