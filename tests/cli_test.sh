@@ -71,6 +71,16 @@ if "$bin" sim --lidar competition --json | grep -q '"pointsPerScan"'; then ok; e
 if "$bin" perception-eval --json >"$tmp/pe.json" && grep -q '"paper"' "$tmp/pe.json" && grep -q '"frenet"' "$tmp/pe.json" &&
    grep -q '"truePositive"' "$tmp/pe.json" && grep -q '"scans": [1-9]' "$tmp/pe.json" &&
    grep -q '"carAsGround"' "$tmp/pe.json" && grep -q '"positionRmse"' "$tmp/pe.json"; then ok; else bad "perception-eval --json: $(head -c 300 "$tmp/pe.json")"; fi
+# The range bins: the NPCs seen are among those present, the tracked among each, and the seen
+# NPCs' range90 reaches at least as far as the present ones'.
+if python3 -c "
+import json, sys
+t = json.load(open(sys.argv[1]))['tracking']
+bins = t['rangeBins']
+assert len(bins) == 10 and sum(b['npcs'] for b in bins) > 0, bins
+assert all(b['seen'] <= b['npcs'] and b['tracked'] <= b['npcs'] and b['seenTracked'] <= b['seen'] for b in bins), bins
+assert t['seen']['range90'] >= t['range90'], t
+" "$tmp/pe.json"; then ok; else bad "perception-eval --json rangeBins"; fi
 
 # Bad input.
 printf '# x_m,y_m,w_tr_right_m,w_tr_left_m\n0,0,1,1\n10,0,1\n' >"$tmp/ragged.csv"

@@ -91,7 +91,17 @@ int Run(EvalState& state) {
                        {"headingRmseDeg", d.HeadingRmseDeg()}};
     nlohmann::ordered_json tracking = TrackingJson(r.tracking_present);
     tracking["range90"] = r.range90;
+    nlohmann::ordered_json bins = nlohmann::ordered_json::array();
+    for (std::size_t b = 0; b < r.range_npcs.size(); ++b) {
+      bins.push_back({{"to", static_cast<double>(b + 1) * state.options.range_bin},
+                      {"npcs", r.range_npcs[b]},
+                      {"tracked", r.range_tracked[b]},
+                      {"seen", r.range_seen[b]},
+                      {"seenTracked", r.range_seen_tracked[b]}});
+    }
+    tracking["rangeBins"] = bins;
     tracking["seen"] = TrackingJson(r.tracking_seen);
+    tracking["seen"]["range90"] = r.range90_seen;
     j["tracking"] = tracking;
     std::cout << j.dump(2) << "\n";
     return 0;
@@ -139,9 +149,9 @@ int Run(EvalState& state) {
   fmt::print(
       "prediction of lane-keeping NPCs: ADE 3 s {:.2f} m, FDE 1 s {:.2f} m, FDE 3 s {:.2f} m ({} "
       "predictions); after the start: {:.2f} / {:.2f} / {:.2f} m ({}); 90 % of the NPCs tracked "
-      "up to {:.0f} m\n",
+      "up to {:.0f} m ({:.0f} m of those seen)\n",
       all.Ade3(), all.Fde1(), all.Fde3(), all.predictions, racing.Ade3(), racing.Fde1(),
-      racing.Fde3(), racing.predictions, r.range90);
+      racing.Fde3(), racing.predictions, r.range90, r.range90_seen);
   return 0;
 }
 
@@ -179,8 +189,10 @@ Command AddPerceptionEvalCommand(CLI::App& app) {
                 "methods.tracks (as paper), tracking.{mota, motp, idSwitches, fragmentations, "
                 "positionRmse, speedRmse, ade3s, fde1s, fde3s, truths, misses, falsePositives, "
                 "predictions, racing.{ade3s, fde1s, fde3s, predictions} (from 10 s, after the "
-                "launch), range90} against the NPCs present in the crop region and "
-                "tracking.seen (the same but range90) against those seen");
+                "launch), range90, rangeBins[{to, npcs, tracked, seen, seenTracked}]} against the "
+                "NPCs present in the "
+                "crop region and "
+                "tracking.seen (the same) against those seen");
   return {cmd, [state]() { return Run(*state); }};
 }
 

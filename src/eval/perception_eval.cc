@@ -83,7 +83,9 @@ PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
   const int range_bins =
       static_cast<int>(std::ceil(options.params.tracker.max_range / options.range_bin));
   std::vector<long long> in_range(static_cast<std::size_t>(range_bins), 0),
-      tracked_in_range(static_cast<std::size_t>(range_bins), 0);
+      tracked_in_range(static_cast<std::size_t>(range_bins), 0),
+      seen_in_range(static_cast<std::size_t>(range_bins), 0),
+      seen_tracked_in_range(static_cast<std::size_t>(range_bins), 0);
   // The two ground methods, for their labels only.
   PerceptionParams ray_params = paper_params, map_params = paper_params;
   ray_params.ground_method = GroundMethod::kRay;
@@ -276,12 +278,23 @@ PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
       }
       const Assignment a =
           SolveAssignment(cost, static_cast<int>(near.size()), static_cast<int>(all.size()));
+      std::vector<int> points_on(world.NumNpcs(), 0);
+      for (const PointTruth& t : scan.truth) {
+        if (t.kind == PointTruth::Kind::kCar && t.car_id >= 1 &&
+            static_cast<std::size_t>(t.car_id) <= points_on.size())
+          ++points_on[static_cast<std::size_t>(t.car_id - 1)];
+      }
       for (std::size_t r = 0; r < near.size(); ++r) {
         const auto bin = static_cast<std::size_t>(std::min(
             range_bins - 1,
             static_cast<int>(Norm(world.NpcBox(near[r]).center - sensor) / options.range_bin)));
+        const int tracked = a.row_to_column[r] >= 0 ? 1 : 0;
         ++in_range[bin];
-        tracked_in_range[bin] += a.row_to_column[r] >= 0 ? 1 : 0;
+        tracked_in_range[bin] += tracked;
+        if (points_on[near[r]] >= options.params.detector.cluster.min_points) {
+          ++seen_in_range[bin];
+          seen_tracked_in_range[bin] += tracked;
+        }
       }
     }
     const auto ground = [&](PerceptionPipeline& pipeline, GroundConfusion& confusion) {
@@ -338,12 +351,22 @@ PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
   result.tracking_seen.prediction = result.tracking_present.prediction;
   result.tracking_seen.racing_prediction = result.tracking_present.racing_prediction;
   // Bins without NPCs neither break the run nor extend it.
-  for (int b = 0; b < range_bins; ++b) {
-    const auto ub = static_cast<std::size_t>(b);
-    if (in_range[ub] == 0) continue;
-    if (static_cast<double>(tracked_in_range[ub]) < 0.9 * static_cast<double>(in_range[ub])) break;
-    result.range90 = (b + 1) * options.range_bin;
-  }
+  const auto range90 = [&](const std::vector<long long>& npcs, const std::vector<long long>& hit) {
+    double reach = 0.0;
+    for (int b = 0; b < range_bins; ++b) {
+      const auto ub = static_cast<std::size_t>(b);
+      if (npcs[ub] == 0) continue;
+      if (static_cast<double>(hit[ub]) < 0.9 * static_cast<double>(npcs[ub])) break;
+      reach = (b + 1) * options.range_bin;
+    }
+    return reach;
+  };
+  result.range90 = range90(in_range, tracked_in_range);
+  result.range90_seen = range90(seen_in_range, seen_tracked_in_range);
+  result.range_npcs = in_range;
+  result.range_tracked = tracked_in_range;
+  result.range_seen = seen_in_range;
+  result.range_seen_tracked = seen_tracked_in_range;
   result.mean_points = result.scans > 0 ? total_points / result.scans : 0.0;
   return result;
 }

@@ -99,6 +99,13 @@ struct PerceptionEvalResult {
   /// m: the range up to which, bin by bin (range_bin), at least 90 % of the NPCs within the
   /// sensor's range are matched by a track (all tracks, wherever they are).
   double range90 = 0.0;
+  /// The same over the NPCs the sensor saw (at least min_points points on them): a car hidden
+  /// behind another from the start has never been seen and cannot be tracked; one hidden later
+  /// is tracked only by coasting, which the present range90 counts.
+  double range90_seen = 0.0;
+  /// Per range bin (from 0, range_bin wide): NPC-scans within the sensor's range, and those of
+  /// them matched by a track; the same for the NPCs seen.
+  std::vector<long long> range_npcs, range_tracked, range_seen, range_seen_tracked;
   double mean_points = 0.0;
 };
 
