@@ -41,6 +41,10 @@ if head -1 "$tmp/out/scans.csv" | grep -q '^stamp,delivered,outer,center,inner,s
 if "$bin" race --no-npcs --log "$tmp/lz4.mcap" --log-compression lz4 --json >"$tmp/lz4.json"; then ok; else bad "race --log-compression lz4"; fi
 run_node "MCAP log (lz4)" "$src/web/test/mcap_log_test.mjs" "$tmp/lz4.mcap" "$tmp/lz4.json"
 
+# 2b. With the tracks method: the tracked and predicted objects, on the NPCs.
+if "$bin" race --set perception.lanes.method=tracks --log "$tmp/tracks.mcap" --json >"$tmp/tracks.json"; then ok; else bad "race --set perception.lanes.method=tracks --log"; fi
+run_node "MCAP log (tracks)" "$src/web/test/mcap_log_test.mjs" "$tmp/tracks.mcap" "$tmp/tracks.json" --tracks
+
 # 3. Ctrl-C mid-race: exit 130 and a complete, indexed log of what ran.
 "$bin" race --no-npcs --log "$tmp/int.mcap" --report "$tmp/int.html" --json >"$tmp/int.json" 2>"$tmp/int.err" &
 pid=$!

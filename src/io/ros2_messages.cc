@@ -1,5 +1,8 @@
 #include "io/ros2_messages.h"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 #include <utility>
@@ -47,6 +50,32 @@ constexpr std::string_view kLateral =
     "float32 steering_tire_rotation_rate\n";
 constexpr std::string_view kLongitudinal =
     "builtin_interfaces/Time stamp\nfloat32 speed\nfloat32 acceleration\nfloat32 jerk\n";
+
+// autoware_auto_perception_msgs (tier4/autoware_auto_msgs; the .idl's fields as .msg).
+constexpr std::string_view kUuid = "uint8[16] uuid\n";
+constexpr std::string_view kClassification =
+    "uint8 UNKNOWN=0\nuint8 CAR=1\nuint8 TRUCK=2\nuint8 BUS=3\nuint8 TRAILER=4\n"
+    "uint8 MOTORCYCLE=5\nuint8 BICYCLE=6\nuint8 PEDESTRIAN=7\nuint8 label\nfloat32 probability\n";
+constexpr std::string_view kShape =
+    "uint8 BOUNDING_BOX=0\nuint8 CYLINDER=1\nuint8 POLYGON=2\nuint8 type\n"
+    "geometry_msgs/Polygon footprint\ngeometry_msgs/Vector3 dimensions\n";
+constexpr std::string_view kPolygon = "geometry_msgs/Point32[] points\n";
+constexpr std::string_view kPoint32 = "float32 x\nfloat32 y\nfloat32 z\n";
+constexpr std::string_view kAccelWithCovariance =
+    "geometry_msgs/Accel accel\nfloat64[36] covariance\n";
+constexpr std::string_view kTrackedKinematics =
+    "uint8 UNAVAILABLE=0\nuint8 SIGN_UNKNOWN=1\nuint8 AVAILABLE=2\n"
+    "geometry_msgs/PoseWithCovariance pose_with_covariance\nuint8 orientation_availability\n"
+    "geometry_msgs/TwistWithCovariance twist_with_covariance\n"
+    "geometry_msgs/AccelWithCovariance acceleration_with_covariance\nbool is_stationary\n";
+constexpr std::string_view kPredictedKinematics =
+    "geometry_msgs/PoseWithCovariance initial_pose_with_covariance\n"
+    "geometry_msgs/TwistWithCovariance initial_twist_with_covariance\n"
+    "geometry_msgs/AccelWithCovariance initial_acceleration_with_covariance\n"
+    "autoware_auto_perception_msgs/PredictedPath[<=100] predicted_paths\n";
+constexpr std::string_view kPredictedPath =
+    "geometry_msgs/Pose[<=100] path\nbuiltin_interfaces/Duration time_step\n"
+    "float32 confidence\n";
 
 using Dependency = std::pair<std::string_view, std::string_view>;
 
@@ -193,6 +222,137 @@ MessageType RaceScoreType() {
                   "int32 contacts\nint32 overtakes\nint32 npcs\nfloat64 avg_speed\n"
                   "float64 peak_speed\nfloat64 distance\n",
                   {kHeaderDeps[0], kHeaderDeps[1]})};
+}
+
+namespace {
+
+// What TrackedObject and PredictedObject share, then their own kinematics.
+std::string Objects(std::string_view object_type, std::string_view kinematics_type,
+                    std::string_view kinematics, bool predicted) {
+  const std::string object = fmt::format(
+      "unique_identifier_msgs/UUID object_id\nfloat32 existence_probability\n"
+      "autoware_auto_perception_msgs/ObjectClassification[] classification\n"
+      "{} kinematics\nautoware_auto_perception_msgs/Shape shape\n",
+      kinematics_type);
+  std::string out = fmt::format("std_msgs/Header header\n{}[] objects\n", object_type);
+  const auto add = [&](std::string_view name, std::string_view text) {
+    out += std::string(80, '=');
+    out += fmt::format("\nMSG: {}\n{}", name, text);
+  };
+  add("std_msgs/Header", kHeader);
+  add("builtin_interfaces/Time", kTime);
+  add(object_type, object);
+  add("unique_identifier_msgs/UUID", kUuid);
+  add("autoware_auto_perception_msgs/ObjectClassification", kClassification);
+  add(kinematics_type, kinematics);
+  if (predicted) {
+    add("autoware_auto_perception_msgs/PredictedPath", kPredictedPath);
+    add("builtin_interfaces/Duration", kTime);
+  }
+  add("geometry_msgs/PoseWithCovariance", kPoseWithCovariance);
+  add("geometry_msgs/Pose", kPose);
+  add("geometry_msgs/Point", kPoint);
+  add("geometry_msgs/Quaternion", kQuaternion);
+  add("geometry_msgs/TwistWithCovariance", kTwistWithCovariance);
+  add("geometry_msgs/Twist", kTwist);
+  add("geometry_msgs/Vector3", kPoint);
+  add("geometry_msgs/AccelWithCovariance", kAccelWithCovariance);
+  add("geometry_msgs/Accel", kTwist);
+  add("autoware_auto_perception_msgs/Shape", kShape);
+  add("geometry_msgs/Polygon", kPolygon);
+  add("geometry_msgs/Point32", kPoint32);
+  return out;
+}
+
+void WriteCovariance(CdrWriter& w, double xx, double xy, double yy, double yawyaw) {
+  // Row-major 6 × 6 over (x, y, z, rotation about x, y, z).
+  for (int r = 0; r < 6; ++r) {
+    for (int c = 0; c < 6; ++c) {
+      double v = 0.0;
+      if (r == 0 && c == 0) v = xx;
+      if ((r == 0 && c == 1) || (r == 1 && c == 0)) v = xy;
+      if (r == 1 && c == 1) v = yy;
+      if (r == 5 && c == 5) v = yawyaw;
+      w.Float64(v);
+    }
+  }
+}
+
+// Everything of an object before its kinematics: UUID, existence, classification.
+void WriteObjectHead(CdrWriter& w, const TrackedCar& car) {
+  for (int b = 0; b < 16; ++b)
+    w.Uint8(b < 4 ? static_cast<std::uint8_t>((car.id >> (8 * b)) & 0xff) : 0);
+  w.Float32(1.0f);
+  w.SequenceLength(1);
+  w.Uint8(1);  // CAR
+  w.Float32(1.0f);
+}
+
+void WritePoseTwistAccel(CdrWriter& w, const TrackedCar& car, bool with_orientation_flag) {
+  WritePose(w, car.pose);
+  WriteCovariance(w, car.var_x, car.cov_xy, car.var_y, car.var_yaw);
+  if (with_orientation_flag) w.Uint8(2);  // AVAILABLE
+  w.Float64(car.v_forward);
+  w.Float64(car.v_left);
+  for (int k = 0; k < 4; ++k) w.Float64(0.0);
+  WriteCovariance(w, car.var_v_forward, 0.0, car.var_v_left, 0.0);
+  for (int k = 0; k < 6; ++k) w.Float64(0.0);  // acceleration: not estimated
+  for (int k = 0; k < 36; ++k) w.Float64(0.0);
+}
+
+void WriteShape(CdrWriter& w, const TrackedCar& car) {
+  w.Uint8(0);  // BOUNDING_BOX
+  w.SequenceLength(0);
+  w.Float64(car.length);
+  w.Float64(car.width);
+  w.Float64(car.height);
+}
+
+}  // namespace
+
+MessageType TrackedObjectsType() {
+  return {
+      "autoware_auto_perception_msgs/msg/TrackedObjects",
+      Objects("autoware_auto_perception_msgs/TrackedObject",
+              "autoware_auto_perception_msgs/TrackedObjectKinematics", kTrackedKinematics, false)};
+}
+
+MessageType PredictedObjectsType() {
+  return {"autoware_auto_perception_msgs/msg/PredictedObjects",
+          Objects("autoware_auto_perception_msgs/PredictedObject",
+                  "autoware_auto_perception_msgs/PredictedObjectKinematics", kPredictedKinematics,
+                  true)};
+}
+
+void EncodeTrackedObjects(CdrWriter& w, double stamp, std::string_view frame_id,
+                          const std::vector<TrackedCar>& cars) {
+  w.Reset();
+  WriteHeader(w, stamp, frame_id);
+  w.SequenceLength(cars.size());
+  for (const TrackedCar& car : cars) {
+    WriteObjectHead(w, car);
+    WritePoseTwistAccel(w, car, true);
+    w.Bool(false);  // is_stationary
+    WriteShape(w, car);
+  }
+}
+
+void EncodePredictedObjects(CdrWriter& w, double stamp, std::string_view frame_id,
+                            const std::vector<TrackedCar>& cars) {
+  w.Reset();
+  WriteHeader(w, stamp, frame_id);
+  w.SequenceLength(cars.size());
+  for (const TrackedCar& car : cars) {
+    WriteObjectHead(w, car);
+    WritePoseTwistAccel(w, car, false);
+    w.SequenceLength(1);
+    const std::size_t n = std::min<std::size_t>(car.path.size(), 100);
+    w.SequenceLength(n);
+    for (std::size_t k = 0; k < n; ++k) WritePose(w, car.path[k]);
+    WriteTime(w, car.time_step);
+    w.Float32(1.0f);
+    WriteShape(w, car);
+  }
 }
 
 void EncodePointCloud2(CdrWriter& w, double stamp, std::string_view frame_id,

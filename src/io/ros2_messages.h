@@ -34,6 +34,11 @@ MessageType LaneOccupancyType();
 MessageType LaneDecisionType();
 /// slipstream_msgs/msg/RaceScore: the competition's score fields.
 MessageType RaceScoreType();
+/// autoware_auto_perception_msgs/msg/TrackedObjects (tier4/autoware_auto_msgs, the fields in
+/// ../shared/reference/ros2-dds-interop.md §9).
+MessageType TrackedObjectsType();
+/// autoware_auto_perception_msgs/msg/PredictedObjects: the same objects with predicted paths.
+MessageType PredictedObjectsType();
 
 /// One LiDAR return with its perception labels, as a PointCloud2 point of 20 bytes: x, y, z,
 /// intensity (FLOAT32), ring (UINT16), ground (UINT8: 1 = the ray-ground filter's ground) and lane
@@ -74,6 +79,21 @@ struct Marker {
   std::string text;
 };
 
+/// One tracked car, for TrackedObjects and PredictedObjects, in the message's frame.
+struct TrackedCar {
+  std::uint32_t id = 0;  ///< the tracker's id, in the UUID's first four bytes (little endian)
+  Pose pose;             ///< the box's centre (z: half its height) and heading
+  /// The position's covariance in the plane (m²) and the heading's variance (rad²).
+  double var_x = 0.0, cov_xy = 0.0, var_y = 0.0, var_yaw = 0.0;
+  /// m/s, in the box's frame (x forward along its heading, y left), as Autoware's twists are.
+  double v_forward = 0.0, v_left = 0.0;
+  double var_v_forward = 0.0, var_v_left = 0.0;
+  double length = 0.0, width = 0.0, height = 0.0;  ///< m
+  /// PredictedObjects only: one path, `time_step` apart from the stamp + time_step.
+  std::vector<Pose> path;
+  double time_step = 0.1;
+};
+
 struct Score {
   double time = 0.0, raw_time = 0.0, contact_penalty = 0.0, track_limit_penalty = 0.0;
   bool has_finished = false;
@@ -99,6 +119,12 @@ void EncodeLaneDecision(CdrWriter& w, double stamp, std::string_view selected,
                         std::string_view effective, std::string_view reason, bool lead_present,
                         double lead_gap, double lead_speed);
 void EncodeRaceScore(CdrWriter& w, double stamp, const Score& score);
+/// Cars classified CAR with probability 1, existence 1, a BOUNDING_BOX shape.
+void EncodeTrackedObjects(CdrWriter& w, double stamp, std::string_view frame_id,
+                          const std::vector<TrackedCar>& cars);
+/// The same with each car's path as its one PredictedPath (confidence 1; at most 100 poses).
+void EncodePredictedObjects(CdrWriter& w, double stamp, std::string_view frame_id,
+                            const std::vector<TrackedCar>& cars);
 
 /// Seconds → nanoseconds for MCAP log times (negative times clamp to 0).
 std::uint64_t Nanoseconds(double seconds);

@@ -292,7 +292,56 @@ void RaceRecorder::OnPerception(const msgs::PointCloud& cloud, const Pose2& ego,
   if (mcap_) {
     ros2::EncodePointCloud2(cdr_, cloud.stamp, "base_link", points_);
     WriteMcap(ch_.points, cloud.stamp);
+    if (pipeline.params().lanes.method == LaneMethod::kTracks) WriteObjects(cloud.stamp, pipeline);
   }
+}
+
+void RaceRecorder::WriteObjects(double stamp, const PerceptionPipeline& pipeline) {
+  if (!ch_.objects) {
+    // Autoware's topic names (perception/object_recognition); only a race that tracks has them.
+    auto channel = [&](std::string_view topic, const ros2::MessageType& type) {
+      const std::uint16_t schema = mcap_->AddSchema(type.name, "ros2msg", type.definition);
+      return mcap_->AddChannel(topic, schema, "cdr", {{"offered_qos_profiles", ""}});
+    };
+    ch_.tracked_objects =
+        channel("/perception/object_recognition/tracking/objects", ros2::TrackedObjectsType());
+    ch_.predicted_objects =
+        channel("/perception/object_recognition/objects", ros2::PredictedObjectsType());
+    ch_.objects = true;
+  }
+  const PerceptionParams& params = pipeline.params();
+  cars_tracked_.clear();
+  for (const TrackedObject& t : pipeline.tracked()) {
+    // Frenet (s, d) state → the map frame: along the tangent and the normal at s.
+    const Vec2 tangent = track_->Tangent(t.s.x);
+    const Vec2 normal{-tangent.y, tangent.x};
+    const Vec2 v_map = t.Speed(*track_) * tangent + t.d.v * normal;
+    const double c = std::cos(t.box.heading), sn = std::sin(t.box.heading);
+    ros2::TrackedCar car;
+    car.id = t.id;
+    car.pose = {t.box.center.x, t.box.center.y, 0.6, t.box.heading};
+    // Σ_map = R diag(σs², σd²) Rᵀ, R = [tangent normal].
+    const double ss = t.s.pp, dd = t.d.pp;
+    car.var_x = ss * tangent.x * tangent.x + dd * normal.x * normal.x;
+    car.cov_xy = ss * tangent.x * tangent.y + dd * normal.x * normal.y;
+    car.var_y = ss * tangent.y * tangent.y + dd * normal.y * normal.y;
+    car.v_forward = c * v_map.x + sn * v_map.y;
+    car.v_left = -sn * v_map.x + c * v_map.y;
+    car.var_v_forward = t.s.vv;
+    car.var_v_left = t.d.vv;
+    car.length = t.box.length;
+    car.width = t.box.width;
+    car.height = 1.2;
+    const PredictedObject predicted = PredictObject(t, *track_, params.tracker, params.prediction);
+    for (const PredictedState& p : predicted.path)
+      car.path.push_back({p.position.x, p.position.y, 0.6, p.heading});
+    car.time_step = params.prediction.step;
+    cars_tracked_.push_back(std::move(car));
+  }
+  ros2::EncodeTrackedObjects(cdr_, stamp, "map", cars_tracked_);
+  WriteMcap(ch_.tracked_objects, stamp);
+  ros2::EncodePredictedObjects(cdr_, stamp, "map", cars_tracked_);
+  WriteMcap(ch_.predicted_objects, stamp);
 }
 
 void RaceRecorder::OnPlan(const ScanRecord& r) {

@@ -75,7 +75,12 @@ class RaceRecorder : public AgentObserver {
   struct Channels {
     std::uint16_t points, odometry, tf, occupancy, decision, trajectory, command, markers, score;
     std::vector<std::uint16_t> npc_odometry;
+    // Created on the first scan perceived with lanes.method tracks: 0 until then.
+    std::uint16_t tracked_objects = 0, predicted_objects = 0;
+    bool objects = false;
   } ch_{};
+  std::vector<ros2::TrackedCar> cars_tracked_;
+  void WriteObjects(double stamp, const PerceptionPipeline& pipeline);
   long long step_ = 0;
   long long steps_per_sample_ = 1;
   long long samples_ = 0;

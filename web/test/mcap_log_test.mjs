@@ -1,8 +1,10 @@
 // Reads a race's MCAP log with independent readers, as Foxglove does: @mcap/core (indexed and
 // streamed, CRCs checked), fzstd / lz4js for the chunks, @foxglove/rosmsg + rosmsg2-serialization
 // to decode the CDR of every topic with the schemas the file carries.
-//   node web/test/mcap_log_test.mjs LOG.mcap RESULT.json [--partial]
-// RESULT.json is `slipstream race --json` of the same run; --partial: the race was interrupted.
+//   node web/test/mcap_log_test.mjs LOG.mcap RESULT.json [--partial | --tracks]
+// RESULT.json is `slipstream race --json` of the same run; --partial: the race was interrupted;
+// --tracks: it raced with perception.lanes.method tracks, and the tracked / predicted objects
+// must be there and lie on the NPCs.
 import { McapIndexedReader, McapStreamReader } from "@mcap/core";
 import { crc32 } from "@foxglove/crc";
 import { parse } from "@foxglove/rosmsg";
@@ -17,6 +19,7 @@ if (!logPath || !resultPath) {
   process.exit(2);
 }
 const partial = flag === "--partial";
+const tracks = flag === "--tracks";
 const result = JSON.parse(await readFile(resultPath, "utf8"));
 const failures = [];
 const check = (ok, what) => {
@@ -57,6 +60,12 @@ const expected = {
 };
 const npcs = partial ? 0 : result.npcs;
 for (let i = 1; i <= npcs; ++i) expected[`/npc/npc${i}/odometry`] = "nav_msgs/msg/Odometry";
+const trackedTopic = "/perception/object_recognition/tracking/objects";
+const predictedTopic = "/perception/object_recognition/objects";
+if (tracks) {
+  expected[trackedTopic] = "autoware_auto_perception_msgs/msg/TrackedObjects";
+  expected[predictedTopic] = "autoware_auto_perception_msgs/msg/PredictedObjects";
+}
 
 const channels = new Map();  // topic → { id, reader }
 for (const [id, channel] of reader.channelsById) {
@@ -82,9 +91,30 @@ let total = 0n;
 let lastTime = -1n;
 let ordered = true;
 const perChannel = new Map();
+// The tracked cars against the NPCs' own odometry at the same log time (both in map).
+const npcAt = new Map();  // topic → [x, y]
+let objects = 0, onAnNpc = 0, predictedPaths = 0, goodPaths = 0, labelled = 0;
 for await (const m of reader.readMessages()) {
   const topic = reader.channelsById.get(m.channelId).topic;
   const msg = channels.get(topic).reader.readMessage(m.data);
+  if (topic.startsWith("/npc/")) npcAt.set(topic, [msg.pose.pose.position.x, msg.pose.pose.position.y]);
+  if (topic === trackedTopic) {
+    for (const o of msg.objects) {
+      ++objects;
+      const p = o.kinematics.pose_with_covariance.pose.position;
+      const nearest = Math.min(...[...npcAt.values()].map(([x, y]) => Math.hypot(x - p.x, y - p.y)));
+      onAnNpc += nearest < 3 ? 1 : 0;
+      labelled += o.classification.length === 1 && o.classification[0].label === 1 &&
+        o.object_id.uuid.length === 16 && o.shape.dimensions.x > 4 ? 1 : 0;
+    }
+  }
+  if (topic === predictedTopic) {
+    for (const o of msg.objects) {
+      ++predictedPaths;
+      const path = o.kinematics.predicted_paths[0]?.path ?? [];
+      goodPaths += o.kinematics.predicted_paths.length === 1 && path.length > 10 && path.length <= 100 ? 1 : 0;
+    }
+  }
   if (!decoded.has(topic)) decoded.set(topic, [msg, msg]);
   decoded.get(topic)[1] = msg;
   perChannel.set(topic, (perChannel.get(topic) ?? 0n) + 1n);
@@ -147,6 +177,16 @@ if (score) {
   check(Math.abs(score.time - result.time) < 1e-9 && score.contacts === result.contacts &&
     score.overtakes === result.overtakes && score.has_finished === Boolean(result.hasFinished),
     `score ${score.time.toFixed(3)} s, ${score.contacts} contacts, ${score.overtakes} overtakes = race --json`);
+}
+
+if (tracks) {
+  check(objects > 0 && onAnNpc >= 0.9 * objects,
+    `tracked objects: ${onAnNpc} of ${objects} within 3 m of an NPC's odometry`);
+  check(labelled === objects, `tracked objects: ${labelled} of ${objects} a CAR with a UUID and a box`);
+  check(predictedPaths === objects && goodPaths === predictedPaths,
+    `predicted objects: ${goodPaths} of ${predictedPaths} with one path of 11..100 poses`);
+} else {
+  check(!channels.has(trackedTopic), "no tracked objects without the tracks method");
 }
 
 // ---- streamed from the first byte, every record and CRC checked ----
