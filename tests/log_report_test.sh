@@ -42,8 +42,10 @@ if "$bin" race --no-npcs --log "$tmp/lz4.mcap" --log-compression lz4 --json >"$t
 run_node "MCAP log (lz4)" "$src/web/test/mcap_log_test.mjs" "$tmp/lz4.mcap" "$tmp/lz4.json"
 
 # 2b. With the tracks method: the tracked and predicted objects, on the NPCs.
-if "$bin" race --set perception.lanes.method=tracks --log "$tmp/tracks.mcap" --json >"$tmp/tracks.json"; then ok; else bad "race --set perception.lanes.method=tracks --log"; fi
+if "$bin" race --set perception.lanes.method=tracks --log "$tmp/tracks.mcap" --report "$tmp/tracks.html" --json >"$tmp/tracks.json"; then ok; else bad "race --set perception.lanes.method=tracks --log"; fi
 run_node "MCAP log (tracks)" "$src/web/test/mcap_log_test.mjs" "$tmp/tracks.mcap" "$tmp/tracks.json" --tracks
+run_node "report in Chromium (tracks)" "$src/web/test/report_test.mjs" "$tmp/tracks.html" "$tmp/tracks.png" --tracks
+if [ -n "${SLIPSTREAM_KEEP_REPORT:-}" ]; then cp "$tmp/tracks.png" "${SLIPSTREAM_KEEP_REPORT%.png}-tracks.png"; fi
 
 # 3. Ctrl-C mid-race: exit 130 and a complete, indexed log of what ran.
 "$bin" race --no-npcs --log "$tmp/int.mcap" --report "$tmp/int.html" --json >"$tmp/int.json" 2>"$tmp/int.err" &

@@ -5,6 +5,7 @@
   const data = JSON.parse(document.getElementById("race-data").textContent);
   const LANE_COLORS = ["#80868b", "#e8710a", "#188038", "#a142f4", "#1a73e8", "#a142f4", "#a142f4", "#a142f4"];
   const LINE_COLORS = { outer: "#e8710a", center: "#188038", inner: "#1a73e8", optimized: "#8e24aa" };
+  const TRACK_COLOR = "#00897b";  // the tracker's cars
 
   // ---- score ----
   document.getElementById("title").textContent = "slipstream race report: " + data.meta.scenario;
@@ -149,6 +150,19 @@
     }
     // Outlines, so that the points on the cars stay visible.
     current.cars.forEach((c, i) => drawCar(c2, vc, c.x, c.y, c.yaw, cars.length[i], cars.width[i], carColors[i], true));
+    // The tracker's cars (lanes.method tracks): box, id and the predicted path.
+    current.tracks = [];
+    if (data.tracks) {
+      const k = indexAt(data.tracks.t, t);
+      current.tracks = k >= 0 ? data.tracks.cars[k] : [];
+      c2.font = "12px sans-serif";
+      for (const tr of current.tracks) {
+        drawCar(c2, vc, tr.x, tr.y, tr.yaw, 4.9, 1.9, TRACK_COLOR, true);
+        polyline(c2, vc, [tr.x, ...tr.px], [tr.y, ...tr.py], TRACK_COLOR, 1.5, false);
+        c2.fillStyle = TRACK_COLOR;
+        c2.fillText(`#${tr.id} ${tr.v.toFixed(1)} m/s`, vc.tx(tr.x) + 8, vc.ty(tr.y) - 8);
+      }
+    }
     document.getElementById("clock").textContent = t.toFixed(1) + " s";
     mapCanvas.dataset.time = t.toFixed(2);
   }
@@ -216,6 +230,36 @@
     axes: [{ label: "race time, s" }, { label: "perception, ms" }],
     series: [{ label: "t" }, { label: "perception compute (ms)", stroke: "#188038", width: 1 }, { label: "delivered after (ms)", stroke: "#5f6368", width: 1, dash: [3, 3] }],
   }, [sc.t, sc.perceptionMs, sc.latencyMs]);
+  // Each NPC's true speed against the speed of the track on it (the nearest within 3 m at the
+  // same scan), when the race tracked.
+  if (data.tracks) {
+    document.getElementById("npc-speed-section").hidden = false;
+    const cars = data.cars;
+    const series = [{ label: "t" }], columns = [cars.t];
+    const palette = ["#1a73e8", "#188038", "#e37400", "#8e24aa", "#d01884", "#007b83", "#5f6368"];
+    for (let i = 1; i < cars.names.length; ++i) {
+      const color = palette[(i - 1) % palette.length];
+      const tracked = cars.t.map((tc, j) => {
+        const k = indexAt(data.tracks.t, tc);
+        if (k < 0 || tc - data.tracks.t[k] > 0.15) return null;
+        let best = null, bestD = 3;
+        for (const tr of data.tracks.cars[k]) {
+          const d = Math.hypot(tr.x - cars.x[i][j], tr.y - cars.y[i][j]);
+          if (d < bestD) { bestD = d; best = tr.v; }
+        }
+        return best;
+      });
+      series.push({ label: `${cars.names[i]} true`, stroke: color, width: 1.2 });
+      series.push({ label: `${cars.names[i]} tracked`, stroke: color, width: 1, dash: [4, 3] });
+      columns.push(cars.v[i], tracked);
+    }
+    plot("plot-npc-speed", {
+      syncKey: "t",
+      scales: { x: { time: false } },
+      axes: [{ label: "race time, s" }, { label: "speed, m/s" }],
+      series,
+    }, columns);
+  }
   window.addEventListener("resize", () => plots.forEach((u) => u.setSize({ width: width(), height: 240 })));
 
   // For tests and the console: where every car is at the scrubber's time.

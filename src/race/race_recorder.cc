@@ -101,7 +101,7 @@ RaceRecorder::RaceRecorder(const Track& track, const Scenario& scenario, const R
   }
   cars_ = {
       {"names", names}, {"length", lengths}, {"width", widths}, {"t", nlohmann::json::array()}};
-  cars_["x"] = cars_["y"] = cars_["yaw"] =
+  cars_["x"] = cars_["y"] = cars_["yaw"] = cars_["v"] =
       nlohmann::json(std::vector<nlohmann::json>(names.size(), nlohmann::json::array()));
   for (const char* key : {"t", "x", "y", "s", "v", "planned", "latErr"}) {
     ego_[key] = nlohmann::json::array();
@@ -182,11 +182,13 @@ void RaceRecorder::OnStep(const World& world) {
     cars_["x"][0].push_back(Round(e.x, 0.01));
     cars_["y"][0].push_back(Round(e.y, 0.01));
     cars_["yaw"][0].push_back(Round(e.yaw, 0.001));
+    cars_["v"][0].push_back(Round(world.EgoSpeed(), 0.01));
     for (std::size_t i = 0; i < world.NumNpcs(); ++i) {
       const NpcPose& p = world.NpcPoseOf(i);
       cars_["x"][i + 1].push_back(Round(p.position.x, 0.01));
       cars_["y"][i + 1].push_back(Round(p.position.y, 0.01));
       cars_["yaw"][i + 1].push_back(Round(p.yaw, 0.001));
+      cars_["v"][i + 1].push_back(Round(world.NpcStateAt(i).speed, 0.01));
     }
     ego_["t"].push_back(Round(t, 0.001));
     ego_["x"].push_back(Round(base.x, 0.01));
@@ -292,11 +294,36 @@ void RaceRecorder::OnPerception(const msgs::PointCloud& cloud, const Pose2& ego,
   if (mcap_) {
     ros2::EncodePointCloud2(cdr_, cloud.stamp, "base_link", points_);
     WriteMcap(ch_.points, cloud.stamp);
-    if (pipeline.params().lanes.method == LaneMethod::kTracks) WriteObjects(cloud.stamp, pipeline);
+  }
+  if (pipeline.params().lanes.method == LaneMethod::kTracks && (mcap_ || report)) {
+    BuildTrackedCars(pipeline);
+    if (mcap_) WriteObjects(cloud.stamp);
+    if (report) AddReportTracks(cloud.stamp);
   }
 }
 
-void RaceRecorder::WriteObjects(double stamp, const PerceptionPipeline& pipeline) {
+void RaceRecorder::AddReportTracks(double stamp) {
+  // Per scan: each confirmed track's box, speed and its predicted path at 0.5 s steps.
+  nlohmann::json cars = nlohmann::json::array();
+  for (const ros2::TrackedCar& car : cars_tracked_) {
+    nlohmann::json px = nlohmann::json::array(), py = nlohmann::json::array();
+    for (std::size_t k = 4; k < car.path.size(); k += 5) {
+      px.push_back(Round(car.path[k].x, 0.01));
+      py.push_back(Round(car.path[k].y, 0.01));
+    }
+    cars.push_back({{"id", car.id},
+                    {"x", Round(car.pose.x, 0.01)},
+                    {"y", Round(car.pose.y, 0.01)},
+                    {"yaw", Round(car.pose.yaw, 0.001)},
+                    {"v", Round(std::hypot(car.v_forward, car.v_left), 0.01)},
+                    {"px", px},
+                    {"py", py}});
+  }
+  tracks_["t"].push_back(Round(stamp, 0.001));
+  tracks_["cars"].push_back(std::move(cars));
+}
+
+void RaceRecorder::WriteObjects(double stamp) {
   if (!ch_.objects) {
     // Autoware's topic names (perception/object_recognition); only a race that tracks has them.
     auto channel = [&](std::string_view topic, const ros2::MessageType& type) {
@@ -309,6 +336,13 @@ void RaceRecorder::WriteObjects(double stamp, const PerceptionPipeline& pipeline
         channel("/perception/object_recognition/objects", ros2::PredictedObjectsType());
     ch_.objects = true;
   }
+  ros2::EncodeTrackedObjects(cdr_, stamp, "map", cars_tracked_);
+  WriteMcap(ch_.tracked_objects, stamp);
+  ros2::EncodePredictedObjects(cdr_, stamp, "map", cars_tracked_);
+  WriteMcap(ch_.predicted_objects, stamp);
+}
+
+void RaceRecorder::BuildTrackedCars(const PerceptionPipeline& pipeline) {
   const PerceptionParams& params = pipeline.params();
   cars_tracked_.clear();
   for (const TrackedObject& t : pipeline.tracked()) {
@@ -338,10 +372,6 @@ void RaceRecorder::WriteObjects(double stamp, const PerceptionPipeline& pipeline
     car.time_step = params.prediction.step;
     cars_tracked_.push_back(std::move(car));
   }
-  ros2::EncodeTrackedObjects(cdr_, stamp, "map", cars_tracked_);
-  WriteMcap(ch_.tracked_objects, stamp);
-  ros2::EncodePredictedObjects(cdr_, stamp, "map", cars_tracked_);
-  WriteMcap(ch_.predicted_objects, stamp);
 }
 
 void RaceRecorder::OnPlan(const ScanRecord& r) {
@@ -480,6 +510,7 @@ void RaceRecorder::Finish(const SimulationResult& result, const nlohmann::ordere
                    {"right", XY(track_->RightBoundary(), 2)},
                    {"lines", lines}};
   data["cars"] = cars_;
+  if (!tracks_.empty()) data["tracks"] = tracks_;
   data["ego"] = ego_;
   data["scans"] = scans_;
   data["control"] = control_;

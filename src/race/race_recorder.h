@@ -79,8 +79,11 @@ class RaceRecorder : public AgentObserver {
     std::uint16_t tracked_objects = 0, predicted_objects = 0;
     bool objects = false;
   } ch_{};
-  std::vector<ros2::TrackedCar> cars_tracked_;
-  void WriteObjects(double stamp, const PerceptionPipeline& pipeline);
+  std::vector<ros2::TrackedCar> cars_tracked_;  // the last scan's confirmed tracks
+  nlohmann::json tracks_;                       // the report's: {t: [], cars: [[...], ...]}
+  void BuildTrackedCars(const PerceptionPipeline& pipeline);
+  void WriteObjects(double stamp);
+  void AddReportTracks(double stamp);
   long long step_ = 0;
   long long steps_per_sample_ = 1;
   long long samples_ = 0;

@@ -1,10 +1,14 @@
 // Opens a race report in headless Chromium as a person would and checks that it works:
 // no console errors, the five plots and both replay canvases render, and the scrubber moves the cars.
-//   node web/test/report_test.mjs REPORT.html SCREENSHOT.png
+//   node web/test/report_test.mjs REPORT.html SCREENSHOT.png [--tracks]
+// --tracks: the race tracked (lanes.method tracks): a sixth plot (NPC speed, true and tracked)
+// and the tracker's boxes in the close-up, each on an NPC.
 import { chromium } from "playwright-core";
 import { pathToFileURL } from "node:url";
 
-const [report, screenshot] = process.argv.slice(2);
+const [report, screenshot, flag] = process.argv.slice(2);
+const tracks = flag === "--tracks";
+const plotCount = tracks ? 6 : 5;
 if (!report || !screenshot) {
   console.error("usage: report_test.mjs REPORT.html SCREENSHOT.png");
   process.exit(2);
@@ -30,10 +34,10 @@ try {
   check(errors.length === 0, `no console errors (${errors.join(" | ") || "none"})`);
   check(external.length === 0, `nothing fetched from the network (${external.length} requests)`);
   const plots = await page.locator(".uplot").count();
-  check(plots === 5, `five uPlot plots rendered (${plots})`);
+  check(plots === plotCount, `${plotCount} uPlot plots rendered (${plots})`);
   const plotCanvases = await page.evaluate(() =>
     [...document.querySelectorAll(".uplot canvas")].filter((c) => c.width > 100 && c.height > 100).length);
-  check(plotCanvases === 5, `each plot has a drawn canvas (${plotCanvases})`);
+  check(plotCanvases === plotCount, `each plot has a drawn canvas (${plotCanvases})`);
   const title = await page.textContent("#title");
   check(/slipstream race report: /.test(title), `title names the scenario (${title})`);
   const rows = await page.locator("#score tr").count();
@@ -64,6 +68,23 @@ try {
   const scanInfo = await page.textContent("#scan-info");
   check(/^scan at /.test(scanInfo), `the close-up shows a scan (${scanInfo})`);
   check((await inked("closeup")) > 500, "the close-up is drawn");
+  if (tracks) {
+    // The first scan after the first second with three or more tracks, replayed there.
+    const at = await page.evaluate(() => {
+      const d = JSON.parse(document.getElementById("race-data").textContent).tracks;
+      const k = d.cars.findIndex((cars, i) => d.t[i] > 1 && cars.length >= 3);
+      if (k < 0) return null;
+      window.slipstreamReport.render(d.t[k]);
+      return d.t[k];
+    });
+    const shown = await page.evaluate(() => window.slipstreamReport.state());
+    const onNpc = shown.tracks.filter((tr) =>
+      shown.cars.slice(1).some((c) => Math.hypot(c.x - tr.x, c.y - tr.y) < 3)).length;
+    check(at !== null && onNpc === shown.tracks.length,
+      `the close-up's tracks at ${at} s lie on NPCs (${onNpc} of ${shown.tracks.length})`);
+    const visible = await page.isVisible("#plot-npc-speed");
+    check(visible, "the NPC speed plot is shown");
+  }
   await page.screenshot({ path: screenshot, fullPage: true });
   check(errors.length === 0, `still no console errors after scrubbing (${errors.join(" | ") || "none"})`);
 } finally {
