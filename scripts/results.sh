@@ -213,15 +213,15 @@ done
 echo
 echo "The tracker (perception/object_tracker.h) against the NPCs present in the crop region, seen or"
 echo "occluded (\"seen\": only those with LiDAR points on them), CLEAR MOT with a 2 m gate; FDE of the"
-echo "5 s predictions of lane-keeping NPCs over the race and from 10 s (after the standing start);"
-echo "range90: the distance up to which 90 % of the NPCs in view are tracked (per 10 m bin); from the"
-echo "same runs."
+echo "5 s predictions of lane-keeping NPCs over the race and from 10 s (after the standing start,"
+echo "whose launch a constant-speed model lags); range90: the distance up to which 90 % of the NPCs"
+echo "within the sensor's range are tracked (every 10 m bin from 0), present or seen; from the same runs."
 echo
-echo "| sensor | ground | MOTA present / seen | MOTP | id switches | fragmentations | position RMSE | speed RMSE | FDE 1 / 3 s | from 10 s | range90 |"
+echo "| sensor | ground | MOTA present / seen | MOTP | id switches | fragmentations | position RMSE | speed RMSE (from 10 s) | FDE 1 / 3 s | from 10 s | range90 present / seen |"
 echo "|---|---|---|---|---|---|---|---|---|---|---|"
 for lidar in competition vlp32 os128; do
   for ground in ray map; do
-    json "$tmp/pe-$lidar-$ground.json" "(t => \`| $lidar | $ground | \${t.mota.toFixed(3)} / \${t.seen.mota.toFixed(3)} | \${t.motp.toFixed(3)} m | \${t.idSwitches} | \${t.fragmentations} | \${t.positionRmse.toFixed(3)} m | \${t.speedRmse.toFixed(2)} m/s | \${t.fde1s.toFixed(2)} / \${t.fde3s.toFixed(2)} m | \${t.racing.fde1s.toFixed(2)} / \${t.racing.fde3s.toFixed(2)} m | \${t.range90.toFixed(0)} m |\`)(j.tracking)"
+    json "$tmp/pe-$lidar-$ground.json" "(t => \`| $lidar | $ground | \${t.mota.toFixed(3)} / \${t.seen.mota.toFixed(3)} | \${t.motp.toFixed(3)} m | \${t.idSwitches} | \${t.fragmentations} | \${t.positionRmse.toFixed(3)} m | \${t.speedRmse.toFixed(2)} (\${t.racing.speedRmse.toFixed(2)}) m/s | \${t.fde1s.toFixed(2)} / \${t.fde3s.toFixed(2)} m | \${t.racing.fde1s.toFixed(2)} / \${t.racing.fde3s.toFixed(2)} m | \${t.range90.toFixed(0)} / \${t.seen.range90.toFixed(0)} m |\`)(j.tracking)"
   done
 done
 echo
@@ -231,7 +231,7 @@ echo "generate --seed K\`, then \`slipstream perception-eval --scenario FILE --g
 echo "competition sensor: the worst and the mean over the seeds."
 stamp
 echo
-echo "| ground | occupancy precision min / mean | recall min / mean | MOTA min / mean | position RMSE max | speed RMSE max | FDE 3 s from 10 s max |"
+echo "| ground | occupancy precision min / mean | recall min / mean | MOTA min / mean | position RMSE max | speed RMSE max (from 10 s) | FDE 3 s from 10 s max |"
 echo "|---|---|---|---|---|---|---|"
 for ground in ray map; do
   for k in $(seq 1 "$track_seeds"); do
@@ -247,7 +247,7 @@ for ground in ray map; do
     const p = col(j => j.methods.tracks.precision), r = col(j => j.methods.tracks.recall);
     const m = col(j => j.tracking.mota);
     console.log('| $ground | ' + min(p) + ' / ' + mean(p) + ' | ' + min(r) + ' / ' + mean(r) + ' | ' + min(m) + ' / ' + mean(m) + ' | ' +
-      max(col(j => j.tracking.positionRmse)) + ' m | ' + max(col(j => j.tracking.speedRmse)) + ' m/s | ' + max(col(j => j.tracking.racing.fde3s)) + ' m |');
+      max(col(j => j.tracking.positionRmse)) + ' m | ' + max(col(j => j.tracking.speedRmse)) + ' (' + max(col(j => j.tracking.racing.speedRmse)) + ') m/s | ' + max(col(j => j.tracking.racing.fde3s)) + ' m |');
   "
 done
 echo

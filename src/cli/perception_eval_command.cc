@@ -61,7 +61,8 @@ nlohmann::ordered_json TrackingJson(const TrackingScore& t) {
            {{"ade3s", t.racing_prediction.Ade3()},
             {"fde1s", t.racing_prediction.Fde1()},
             {"fde3s", t.racing_prediction.Fde3()},
-            {"predictions", t.racing_prediction.predictions}}}};
+            {"predictions", t.racing_prediction.predictions},
+            {"speedRmse", t.RacingSpeedRmse()}}}};
 }
 
 int Run(EvalState& state) {
@@ -179,20 +180,21 @@ Command AddPerceptionEvalCommand(CLI::App& app) {
                   "ray-ground filter, the default) or map (the map's road surface; = "
                   "perception.ground_method)")
       ->check(CLI::IsMember({"ray", "map"}));
-  cmd->add_flag("--json", state->json,
-                "print JSON: scenario, lidar, scans, meanPoints, groundMethod, "
-                "methods.{paper,frenet,tracks}.{truePositive, falsePositive, "
-                "falseNegative, trueNegative, precision, recall, accuracy}, "
-                "ground.{ray,map}.{truePositive, falsePositive, falseNegative, trueNegative, "
-                "carAsGround, precision, recall}, detections.{truePositive, falsePositive, "
-                "falseNegative, precision, recall, positionRmse, headingRmseDeg}, "
-                "methods.tracks (as paper), tracking.{mota, motp, idSwitches, fragmentations, "
-                "positionRmse, speedRmse, ade3s, fde1s, fde3s, truths, misses, falsePositives, "
-                "predictions, racing.{ade3s, fde1s, fde3s, predictions} (from 10 s, after the "
-                "launch), range90, rangeBins[{to, npcs, tracked, seen, seenTracked}]} against the "
-                "NPCs present in the "
-                "crop region and "
-                "tracking.seen (the same) against those seen");
+  cmd->add_flag(
+      "--json", state->json,
+      "print JSON: scenario, lidar, scans, meanPoints, groundMethod, "
+      "methods.{paper,frenet,tracks}.{truePositive, falsePositive, "
+      "falseNegative, trueNegative, precision, recall, accuracy}, "
+      "ground.{ray,map}.{truePositive, falsePositive, falseNegative, trueNegative, "
+      "carAsGround, precision, recall}, detections.{truePositive, falsePositive, "
+      "falseNegative, precision, recall, positionRmse, headingRmseDeg}, "
+      "methods.tracks (as paper), tracking.{mota, motp, idSwitches, fragmentations, "
+      "positionRmse, speedRmse, ade3s, fde1s, fde3s, truths, misses, falsePositives, "
+      "predictions, racing.{ade3s, fde1s, fde3s, predictions, speedRmse} (from 10 s, after the "
+      "launch), range90, rangeBins[{to, npcs, tracked, seen, seenTracked}]} against the "
+      "NPCs present in the "
+      "crop region and "
+      "tracking.seen (the same) against those seen");
   return {cmd, [state]() { return Run(*state); }};
 }
 

@@ -30,6 +30,12 @@ double Confusion::Accuracy() const {
 }
 double GroundConfusion::Precision() const { return Share(true_positive, false_positive); }
 double GroundConfusion::Recall() const { return Share(true_positive, false_negative); }
+double TrackingScore::RacingSpeedRmse() const {
+  return racing_speed_matches > 0
+             ? std::sqrt(racing_squared_speed_error / static_cast<double>(racing_speed_matches))
+             : 0.0;
+}
+
 double TrackingScore::SpeedRmse() const {
   return mot.matches > 0 ? std::sqrt(squared_speed_error / static_cast<double>(mot.matches)) : 0.0;
 }
@@ -245,6 +251,10 @@ PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
         const TrackedObject& t = *hypothesis_track[h];
         const double dv = t.Speed(track) - speed_of(present[g].id);
         result.tracking_present.squared_speed_error += dv * dv;
+        if (scan.cloud.stamp >= options.racing_after) {
+          result.tracking_present.racing_squared_speed_error += dv * dv;
+          ++result.tracking_present.racing_speed_matches;
+        }
         const PredictedObject p =
             PredictObject(t, track, options.params.tracker, options.params.prediction);
         Prediction pred{history.size(), present_npc[g], {}};
@@ -256,6 +266,10 @@ PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
           if (static_cast<std::int64_t>(t->id) != hypotheses_seen[h].id) continue;
           const double dv = t->Speed(track) - speed_of(seen[g].id);
           result.tracking_seen.squared_speed_error += dv * dv;
+          if (scan.cloud.stamp >= options.racing_after) {
+            result.tracking_seen.racing_squared_speed_error += dv * dv;
+            ++result.tracking_seen.racing_speed_matches;
+          }
         }
       }
       history.push_back(std::move(truth_now));

@@ -64,7 +64,11 @@ struct TrackingScore {
   /// From racing_after on: the standing start's launch (the NPCs gain ~25 m/s in 5 s) is not
   /// the constant speed the prediction assumes.
   PredictionScore racing_prediction;
+  /// The speed error over the matches from racing_after on, and their count.
+  double racing_squared_speed_error = 0.0;
+  long long racing_speed_matches = 0;
   double SpeedRmse() const;
+  double RacingSpeedRmse() const;
 };
 
 struct PerceptionEvalOptions {
