@@ -103,9 +103,12 @@ std::vector<Cluster> EuclideanClusterer::Segment(std::span<const Vec3> points,
     c.end = begin;
   }
   order_.resize(placed);
+  placed_.resize(placed);
   for (std::size_t i = 0; i < n; ++i) {
-    if (cell_of_[i] != kNoCell)
-      order_[cells_[cell_of_[i]].unvisited++] = static_cast<std::uint32_t>(i);
+    if (cell_of_[i] == kNoCell) continue;
+    const std::uint32_t k = cells_[cell_of_[i]].unvisited++;
+    order_[k] = static_cast<std::uint32_t>(i);
+    placed_[k] = points[i];
   }
   // Each cursor stopped at its cell's end; the cells lie back to back.
   begin = 0;
@@ -122,6 +125,7 @@ std::vector<Cluster> EuclideanClusterer::Segment(std::span<const Vec3> points,
   const auto take = [&](Cell& cell, std::uint32_t position, std::int32_t id) {
     const std::uint32_t j = order_[position];
     std::swap(order_[position], order_[cell.unvisited]);
+    std::swap(placed_[position], placed_[cell.unvisited]);
     ++cell.unvisited;
     label[j] = id;
     stack_.push_back(j);
@@ -140,7 +144,7 @@ std::vector<Cluster> EuclideanClusterer::Segment(std::span<const Vec3> points,
         for (const std::uint32_t c : Neighbours(cell_of_[i])) {
           Cell& cell = cells_[c];
           for (std::uint32_t k = cell.unvisited; k < cell.end; ++k) {
-            const Vec3& pj = points[order_[k]];
+            const Vec3& pj = placed_[k];
             const double ex = pj.x - pi.x, ey = pj.y - pi.y, ez = pj.z - pi.z;
             if (ex * ex + ey * ey + ez * ez <= tol2) take(cell, k, id);
           }

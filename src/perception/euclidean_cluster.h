@@ -55,6 +55,7 @@ class EuclideanClusterer {
 
   ClusterParams params_;
   std::vector<std::uint32_t> order_;    // the points in cell order (within a cell: taken first)
+  std::vector<Vec3> placed_;            // their coordinates in the same order, scanned contiguously
   std::vector<std::uint32_t> cell_of_;  // per point, its cell's index in cells_
   std::vector<std::uint32_t> stack_;
   std::vector<std::uint32_t> members_;
