@@ -235,7 +235,7 @@ echo "| ground | occupancy precision min / mean | recall min / mean | MOTA min /
 echo "|---|---|---|---|---|---|---|"
 for ground in ray map; do
   for k in $(seq 1 "$track_seeds"); do
-    "$bin" scenario generate --seed "$k" --out "$tmp/seed-$k.yaml" >/dev/null
+    "$bin" scenario generate --seed "$k" --out "$tmp/seed-$k.yaml" >/dev/null 2>&1
     "$bin" perception-eval --scenario "$tmp/seed-$k.yaml" --ground $ground --json >"$tmp/pe-seed-$k-$ground.json"
   done
   node -e "
