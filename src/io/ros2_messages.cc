@@ -324,35 +324,42 @@ MessageType PredictedObjectsType() {
                   true)};
 }
 
-void EncodeTrackedObjects(CdrWriter& w, double stamp, std::string_view frame_id,
-                          const std::vector<TrackedCar>& cars) {
+namespace {
+
+// TrackedObjects and PredictedObjects differ only in the kinematics' tail: is_stationary, or the
+// predicted path.
+void EncodeObjects(CdrWriter& w, double stamp, std::string_view frame_id,
+                   const std::vector<TrackedCar>& cars, bool predicted) {
   w.Reset();
   WriteHeader(w, stamp, frame_id);
   w.SequenceLength(cars.size());
   for (const TrackedCar& car : cars) {
     WriteObjectHead(w, car);
-    WritePoseTwistAccel(w, car, true);
-    w.Bool(false);  // is_stationary
+    WritePoseTwistAccel(w, car, !predicted);
+    if (predicted) {
+      w.SequenceLength(1);
+      const std::size_t n = std::min<std::size_t>(car.path.size(), 100);
+      w.SequenceLength(n);
+      for (std::size_t k = 0; k < n; ++k) WritePose(w, car.path[k]);
+      WriteTime(w, car.time_step);
+      w.Float32(1.0f);
+    } else {
+      w.Bool(false);  // is_stationary
+    }
     WriteShape(w, car);
   }
 }
 
+}  // namespace
+
+void EncodeTrackedObjects(CdrWriter& w, double stamp, std::string_view frame_id,
+                          const std::vector<TrackedCar>& cars) {
+  EncodeObjects(w, stamp, frame_id, cars, false);
+}
+
 void EncodePredictedObjects(CdrWriter& w, double stamp, std::string_view frame_id,
                             const std::vector<TrackedCar>& cars) {
-  w.Reset();
-  WriteHeader(w, stamp, frame_id);
-  w.SequenceLength(cars.size());
-  for (const TrackedCar& car : cars) {
-    WriteObjectHead(w, car);
-    WritePoseTwistAccel(w, car, false);
-    w.SequenceLength(1);
-    const std::size_t n = std::min<std::size_t>(car.path.size(), 100);
-    w.SequenceLength(n);
-    for (std::size_t k = 0; k < n; ++k) WritePose(w, car.path[k]);
-    WriteTime(w, car.time_step);
-    w.Float32(1.0f);
-    WriteShape(w, car);
-  }
+  EncodeObjects(w, stamp, frame_id, cars, true);
 }
 
 void EncodePointCloud2(CdrWriter& w, double stamp, std::string_view frame_id,

@@ -16,6 +16,21 @@ std::uint64_t Key(std::int64_t x, std::int64_t y, std::int64_t z) {
 
 }  // namespace
 
+Cluster SummarizeCluster(std::span<const Vec3> points, std::span<const std::uint32_t> members) {
+  Cluster c;
+  const int size = static_cast<int>(members.size());
+  c.points = size;
+  if (members.empty()) return c;
+  c.min = c.max = points[members[0]];
+  for (const std::uint32_t m : members) {
+    const Vec3& p = points[m];
+    c.centroid = {c.centroid.x + p.x / size, c.centroid.y + p.y / size, c.centroid.z + p.z / size};
+    c.min = {std::min(c.min.x, p.x), std::min(c.min.y, p.y), std::min(c.min.z, p.z)};
+    c.max = {std::max(c.max.x, p.x), std::max(c.max.y, p.y), std::max(c.max.z, p.z)};
+  }
+  return c;
+}
+
 std::string Validate(const ClusterParams& p) {
   if (!(p.tolerance > 0.0)) return "tolerance: must be > 0";
   if (p.min_points < 1) return "min_points: must be >= 1";
@@ -157,18 +172,8 @@ std::vector<Cluster> EuclideanClusterer::Segment(std::span<const Vec3> points,
       }
       // Members in point order: the centroid's sum does not depend on the traversal.
       std::sort(members_.begin(), members_.end());
-      Cluster c;
-      c.points = size;
-      c.min = c.max = points[members_[0]];
-      for (const std::uint32_t m : members_) {
-        const Vec3& p = points[m];
-        c.centroid = {c.centroid.x + p.x / size, c.centroid.y + p.y / size,
-                      c.centroid.z + p.z / size};
-        c.min = {std::min(c.min.x, p.x), std::min(c.min.y, p.y), std::min(c.min.z, p.z)};
-        c.max = {std::max(c.max.x, p.x), std::max(c.max.y, p.y), std::max(c.max.z, p.z)};
-      }
       firsts_.push_back({members_[0], static_cast<std::int32_t>(clusters.size())});
-      clusters.push_back(c);
+      clusters.push_back(SummarizeCluster(points, members_));
     }
   }
   // Ids are dense (a dropped cluster's id is reused by the next one, its members set to -1), and

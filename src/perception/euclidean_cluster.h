@@ -25,6 +25,9 @@ struct Cluster {
   int points = 0;
 };
 
+/// A cluster's box and centroid from its members (point indices), summed in the members' order.
+Cluster SummarizeCluster(std::span<const Vec3> points, std::span<const std::uint32_t> members);
+
 /// Euclidean clustering (the paper's baseline, Autoware.Auto's euclidean_cluster design): the
 /// connected components of the graph joining points closer than `tolerance` (3D). Points are
 /// binned into a voxel grid of `tolerance`-sized cells through an open-addressing hash table and

@@ -73,17 +73,7 @@ std::vector<Cluster> KdTreeEuclideanClusters(std::span<const Vec3> points,
       continue;
     }
     std::sort(queue.begin(), queue.end());
-    Cluster c;
-    c.points = size;
-    c.min = c.max = points[queue[0]];
-    for (const std::uint32_t m : queue) {
-      const Vec3& v = points[m];
-      c.centroid = {c.centroid.x + v.x / size, c.centroid.y + v.y / size,
-                    c.centroid.z + v.z / size};
-      c.min = {std::min(c.min.x, v.x), std::min(c.min.y, v.y), std::min(c.min.z, v.z)};
-      c.max = {std::max(c.max.x, v.x), std::max(c.max.y, v.y), std::max(c.max.z, v.z)};
-    }
-    clusters.push_back(c);
+    clusters.push_back(SummarizeCluster(points, queue));
   }
   return clusters;
 }
