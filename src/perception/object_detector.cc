@@ -8,8 +8,6 @@
 namespace slipstream {
 namespace {
 
-// The closeness score of a heading (Zhang et al. 2017, eq. 5): each point's distance to the
-// nearer of the rectangle's two nearest edges, floored at d0, inverted and summed.
 // The closeness score of a heading (Zhang et al. 2017, eq. 5) over `count` of the points evenly
 // strided: each point's distance to the nearer of the rectangle's two nearest edges, floored at
 // d0, inverted and summed.
@@ -155,7 +153,6 @@ const std::vector<Detection>& ObjectDetector::Detect(std::span<const Vec3> point
     candidate_times_.push_back(timed ? times[i] : 0.0f);
   }
   const std::vector<Cluster> clusters = clusterer_.Segment(candidates_base_, labels_);
-
   if (members_.size() < clusters.size()) members_.resize(clusters.size());
   for (std::size_t k = 0; k < clusters.size(); ++k) members_[k].clear();
   for (std::size_t i = 0; i < labels_.size(); ++i) {

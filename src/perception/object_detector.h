@@ -94,8 +94,8 @@ struct Detection {
   double time = 0.0;
 };
 
-/// Cars in a scan: Euclidean clusters of the non-ground points that lie over the road (the map's
-/// grid: within the limits plus its margin), each fitted with an L-shape box in the map frame
+/// Cars in a scan: Euclidean clusters of the non-ground points inside the track limits and at
+/// least min_height above the map's road surface, each fitted with an L-shape box in the map frame
 /// about the track's heading there; clusters too low, too high or too big for a car are dropped.
 /// Buffers are reused across scans.
 class ObjectDetector {
@@ -109,7 +109,8 @@ class ObjectDetector {
                                        std::span<const std::uint8_t> is_ground,
                                        const RoadFrame& T_map_base, double ego_s,
                                        std::span<const float> times = {});
-  /// The last scan's non-ground points over the road, in the map frame (what was clustered).
+  /// The last scan's candidate points (inside the limits, min_height over the road) in the map
+  /// frame: what was clustered.
   const std::vector<Vec2>& candidates_map() const { return candidates_map_; }
 
  private:
