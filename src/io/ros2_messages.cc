@@ -280,8 +280,10 @@ void WriteCovariance(CdrWriter& w, double xx, double xy, double yy, double yawya
 
 // Everything of an object before its kinematics: UUID, existence, classification.
 void WriteObjectHead(CdrWriter& w, const TrackedCar& car) {
-  for (int b = 0; b < 16; ++b)
-    w.Uint8(b < 4 ? static_cast<std::uint8_t>((car.id >> (8 * b)) & 0xff) : 0);
+  for (int b = 0; b < 16; ++b) {
+    const std::uint32_t byte = b < 4 ? (car.id >> (8 * b)) & 0xffu : 0u;
+    w.Uint8(static_cast<std::uint8_t>(byte));
+  }
   w.Float32(1.0f);
   w.SequenceLength(1);
   w.Uint8(1);  // CAR
