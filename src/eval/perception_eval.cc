@@ -124,13 +124,17 @@ PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
     // The ego's own lane: the one whose line is nearest.
     const LaneId lane = NearestLane(layout, ego_f.d);
     const CropBox box = PaperCropBox(lane, track.InsideSign());
-    // Truth.
+    // Truth: the LiDAR points on each NPC this scan.
+    std::vector<int> points_on(world.NumNpcs(), 0);
+    for (const PointTruth& t : scan.truth) {
+      if (t.kind == PointTruth::Kind::kCar && t.car_id >= 1 &&
+          static_cast<std::size_t>(t.car_id) <= points_on.size())
+        ++points_on[static_cast<std::size_t>(t.car_id - 1)];
+    }
+    const int min_points = options.params.detector.cluster.min_points;
     std::array<bool, 3> truth{};
     for (std::size_t n = 0; n < world.NumNpcs(); ++n) {
-      bool seen = false;
-      for (const PointTruth& t : scan.truth)
-        seen = seen || (t.kind == PointTruth::Kind::kCar && t.car_id == static_cast<int>(n) + 1);
-      if (!seen) continue;
+      if (points_on[n] == 0) continue;
       const NpcPose& pose = world.NpcPoseOf(n);
       const double c = std::cos(ego.yaw), s = std::sin(ego.yaw);
       const Vec2 rel = pose.position - base;
@@ -171,10 +175,7 @@ PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
                                                             BaseOnRoad(track, ego, ego_f), ego_f.s);
       std::vector<std::size_t> seen;
       for (std::size_t n = 0; n < world.NumNpcs(); ++n) {
-        int on_it = 0;
-        for (const PointTruth& t : scan.truth)
-          on_it += t.kind == PointTruth::Kind::kCar && t.car_id == static_cast<int>(n) + 1;
-        if (on_it >= options.params.detector.cluster.min_points) seen.push_back(n);
+        if (points_on[n] >= min_points) seen.push_back(n);
       }
       // Greedy: the closest pair first.
       struct Pair {
@@ -223,16 +224,13 @@ PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
         truth_now.center.push_back(center);
         truth_now.d.push_back(track.ToFrenet(center, world.NpcTrackS(n)).d);
         if (!in_region(center)) continue;
-        int on_it = 0;
-        for (const PointTruth& t : scan.truth)
-          on_it += t.kind == PointTruth::Kind::kCar && t.car_id == static_cast<int>(n) + 1;
         const MotObject o{static_cast<std::int64_t>(n), center};
         present.push_back(o);
         present_npc.push_back(n);
-        (on_it >= options.params.detector.cluster.min_points ? seen : unseen_present).push_back(o);
+        (points_on[n] >= min_points ? seen : unseen_present).push_back(o);
       }
       std::vector<MotObject> hypotheses, hypotheses_seen;
-      std::vector<const TrackedObject*> hypothesis_track;
+      std::vector<const TrackedObject*> hypothesis_track, hypothesis_seen_track;
       for (const TrackedObject& t : tracks.tracked()) {
         if (!in_region(t.box.center)) continue;
         const MotObject h{static_cast<std::int64_t>(t.id), t.box.center};
@@ -241,37 +239,32 @@ PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
         bool on_hidden = false;
         for (const MotObject& u : unseen_present)
           on_hidden = on_hidden || Norm(u.position - h.position) <= options.mot_gate;
-        if (!on_hidden) hypotheses_seen.push_back(h);
+        if (!on_hidden) {
+          hypotheses_seen.push_back(h);
+          hypothesis_seen_track.push_back(&t);
+        }
       }
-      const auto speed_of = [&](std::int64_t npc) {
-        return world.NpcStateAt(static_cast<std::size_t>(npc)).speed;
+      const auto add_speed_error = [&](TrackingScore& into, const TrackedObject& t,
+                                       std::int64_t npc) {
+        const double dv = t.Speed(track) - world.NpcStateAt(static_cast<std::size_t>(npc)).speed;
+        into.squared_speed_error += dv * dv;
+        if (scan.cloud.stamp >= options.racing_after) {
+          into.racing_squared_speed_error += dv * dv;
+          ++into.racing_speed_matches;
+        }
       };
       const auto matched_pairs = mot_present.Update(present, hypotheses);
       for (const auto& [g, h] : matched_pairs) {
         const TrackedObject& t = *hypothesis_track[h];
-        const double dv = t.Speed(track) - speed_of(present[g].id);
-        result.tracking_present.squared_speed_error += dv * dv;
-        if (scan.cloud.stamp >= options.racing_after) {
-          result.tracking_present.racing_squared_speed_error += dv * dv;
-          ++result.tracking_present.racing_speed_matches;
-        }
+        add_speed_error(result.tracking_present, t, present[g].id);
         const PredictedObject p =
             PredictObject(t, track, options.params.tracker, options.params.prediction);
         Prediction pred{history.size(), present_npc[g], {}};
         for (const PredictedState& x : p.path) pred.path.push_back(x.position);
         predictions.push_back(std::move(pred));
       }
-      for (const auto& [g, h] : mot_seen.Update(seen, hypotheses_seen)) {
-        for (const TrackedObject* t : hypothesis_track) {
-          if (static_cast<std::int64_t>(t->id) != hypotheses_seen[h].id) continue;
-          const double dv = t->Speed(track) - speed_of(seen[g].id);
-          result.tracking_seen.squared_speed_error += dv * dv;
-          if (scan.cloud.stamp >= options.racing_after) {
-            result.tracking_seen.racing_squared_speed_error += dv * dv;
-            ++result.tracking_seen.racing_speed_matches;
-          }
-        }
-      }
+      for (const auto& [g, h] : mot_seen.Update(seen, hypotheses_seen))
+        add_speed_error(result.tracking_seen, *hypothesis_seen_track[h], seen[g].id);
       history.push_back(std::move(truth_now));
       // range90: every NPC within range, every track.
       const SensorToBase& m = options.params.sensor;
@@ -292,12 +285,6 @@ PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
       }
       const Assignment a =
           SolveAssignment(cost, static_cast<int>(near.size()), static_cast<int>(all.size()));
-      std::vector<int> points_on(world.NumNpcs(), 0);
-      for (const PointTruth& t : scan.truth) {
-        if (t.kind == PointTruth::Kind::kCar && t.car_id >= 1 &&
-            static_cast<std::size_t>(t.car_id) <= points_on.size())
-          ++points_on[static_cast<std::size_t>(t.car_id - 1)];
-      }
       for (std::size_t r = 0; r < near.size(); ++r) {
         const auto bin = static_cast<std::size_t>(std::min(
             range_bins - 1,
@@ -305,7 +292,7 @@ PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
         const int tracked = a.row_to_column[r] >= 0 ? 1 : 0;
         ++in_range[bin];
         tracked_in_range[bin] += tracked;
-        if (points_on[near[r]] >= options.params.detector.cluster.min_points) {
+        if (points_on[near[r]] >= min_points) {
           ++seen_in_range[bin];
           seen_tracked_in_range[bin] += tracked;
         }

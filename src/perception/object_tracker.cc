@@ -236,9 +236,10 @@ TrackerUpdate ObjectTracker::Update(std::span<const Detection> detections, doubl
       t.last_seen = t.time;
       detection_used_[static_cast<std::size_t>(k)] = 1;
       ++u.matched;
+      PlaceBox(t);
     } else {
       Predict(t, stamp);
-      PlaceBox(t);
+      PlaceBox(t);  // where it should have been seen, for the shadow and support checks
       t.coasting = true;
       // An empty scan tells nothing; a hidden or out-of-range car could not have been seen; one
       // with points in its box was seen, too sparsely to be detected.
@@ -250,7 +251,6 @@ TrackerUpdate ObjectTracker::Update(std::span<const Detection> detections, doubl
         }
       }
     }
-    PlaceBox(t);
     const int window_hits =
         std::popcount(t.history & ((1u << static_cast<unsigned>(params_.confirm_window)) - 1u));
     if (!t.confirmed && window_hits >= params_.confirm_hits) {
