@@ -41,6 +41,7 @@ std::vector<BenchmarkCase> AllBenchmarks() {
   RegisterPerceptionBenchmarks(cases);
   RegisterRacelineBenchmarks(cases);
   RegisterMpcBenchmarks(cases);
+  RegisterPlannerBenchmarks(cases);
   return cases;
 }
 

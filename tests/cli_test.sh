@@ -320,7 +320,7 @@ printf 'planning:
     grip_scale: 3
 ' >"$tmp/badrange.yaml"
 expect_error "badrange.yaml:3: planning.lines.grip_scale: must be in (0, 1.5]" race --config "$tmp/badrange.yaml" --json
-expect_error "--set planning.pause_scans=20: unknown key 'planning.pause_scans' (allowed here: strategy, lines, selector, nudge, publisher); did you mean planning.selector.pause_scans?" race --set planning.pause_scans=20
+expect_error "--set planning.pause_scans=20: unknown key 'planning.pause_scans' (allowed here: strategy, lines, selector, nudge, publisher, predictive); did you mean planning.selector.pause_scans?" race --set planning.pause_scans=20
 expect_error "--set control.mpc.horizon=500: control.mpc.horizon: must be 2..200 steps" race --set control.mpc.horizon=500
 expect_error "config 'builtin:fast': no such built-in config (built-in: paper, slipstream)" race --config builtin:fast
 expect_error "$tmp/none.yaml: cannot read" race --config "$tmp/none.yaml"

@@ -147,7 +147,7 @@ expect_error "--set 'grip_scale': 'grip_scale' is not PATH=VALUE" sweep --genera
 expect_error "--set 'planning.lines.grip_scale=9': planning.lines.grip_scale: must be in (0, 1.5]" sweep --generate 1 --set planning.lines.grip_scale=9 --db "$tmp/x.sqlite"
 expect_error "key 'lidar' given twice" sweep --generate 1 --set lidar=os128,lidar=vlp32 --db "$tmp/x.sqlite"
 expect_error "--set 'preset=fast': config 'builtin:fast': no such built-in config" sweep --generate 1 --set preset=fast --db "$tmp/x.sqlite"
-expect_error "--strategy 'fast': expected paper or lanes" sweep --generate 1 --strategy fast --db "$tmp/x.sqlite"
+expect_error "--strategy 'fast': expected paper, lanes or predictive" sweep --generate 1 --strategy fast --db "$tmp/x.sqlite"
 expect_error "give either --generate N (with --seed S) or --scenarios DIR" sweep --db "$tmp/x.sqlite"
 expect_error "--scenarios $tmp/none: not a directory" sweep --scenarios "$tmp/none" --db "$tmp/x.sqlite"
 expect_error "--db FILE is required" sweep --generate 1

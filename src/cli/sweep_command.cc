@@ -116,7 +116,7 @@ Command AddSweepCommand(CLI::App& app) {
   cmd->add_option("--scenarios", options->scenarios_dir,
                   "race every .yaml scenario file in this directory instead");
   cmd->add_option("--strategy", options->strategies,
-                  "comma-separated strategies (paper, lanes; default paper)")
+                  "comma-separated strategies (paper, lanes, predictive; default paper)")
       ->delimiter(',');
   cmd->add_option("--set", options->sets,
                   "a parameter set: comma-separated PATH=VALUE config keys (docs/config.md), "

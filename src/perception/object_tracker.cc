@@ -329,6 +329,9 @@ PredictedObject PredictObject(const TrackedObject& object, const Track& track,
   PredictedObject p;
   p.id = object.id;
   p.box = object.box;
+  p.time = object.time;
+  p.sigma_s = object.SigmaS();
+  p.sigma_d = object.SigmaD();
   p.s = object.s.x;
   p.d = object.d.x;
   p.v_s = object.s.v;
@@ -355,7 +358,9 @@ PredictedObject PredictObject(const TrackedObject& object, const Track& track,
     x.position = track.ToMap(x.s, x.d);
     const double along = object.s.v * (1.0 - track.Curvature(x.s) * x.d);
     x.heading = track.Heading(x.s) + std::atan2(lateral, std::max(along, 1.0));
-    x.sigma = std::sqrt(std::max({s.pp, d.pp, 0.0}));
+    x.sigma_s = std::sqrt(std::max(s.pp, 0.0));
+    x.sigma_d = std::sqrt(std::max(d.pp, 0.0));
+    x.sigma = std::max(x.sigma_s, x.sigma_d);
     p.path.push_back(x);
   }
   return p;

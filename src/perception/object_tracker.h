@@ -179,6 +179,7 @@ struct PredictedState {
   Vec2 position;  ///< map frame
   double heading = 0.0;
   double sigma = 0.0;  ///< m, the position's σ (the larger of along and across the track)
+  double sigma_s = 0.0, sigma_d = 0.0;  ///< m, along and across the track
 };
 
 struct PredictionParams {
@@ -200,8 +201,10 @@ std::string Validate(const PredictionParams& params);
 /// A track over the planning horizon.
 struct PredictedObject {
   std::uint32_t id = 0;
-  BoxFit box;  ///< now
+  BoxFit box;         ///< now
+  double time = 0.0;  ///< s, the time "now" is (the track's state's)
   double s = 0.0, d = 0.0, v_s = 0.0, v_d = 0.0;
+  double sigma_s = 0.0, sigma_d = 0.0;  ///< m, now
   bool lane_change = false;
   std::vector<PredictedState> path;  ///< from `time` + step to the horizon
 };

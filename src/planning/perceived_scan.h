@@ -33,6 +33,8 @@ struct PerceivedScan {
   /// The crop box's points near the ego's window on the track and away from its limits (those
   /// are the wall): only when the nudge is on.
   std::vector<ObstaclePoint> obstacles;
+  /// The tracked cars predicted over the planning horizon (the predictive strategy only).
+  std::vector<PredictedObject> objects;
 };
 
 /// The planner's view of the pipeline's last scan, taken from `ego`: the nearest point ahead per

@@ -16,6 +16,7 @@ std::string Validate(const PlannerParams& p) {
   if (std::string e = Validate(p.selector); !e.empty()) return "selector." + e;
   if (std::string e = Validate(p.nudge); !e.empty()) return "nudge." + e;
   if (std::string e = Validate(p.publisher); !e.empty()) return "publisher." + e;
+  if (std::string e = Validate(p.predictive); !e.empty()) return "predictive." + e;
   return {};
 }
 

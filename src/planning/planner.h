@@ -11,44 +11,34 @@
 #include "planning/lane_selector.h"
 #include "planning/lateral_nudge.h"
 #include "planning/perceived_scan.h"
+#include "planning/predictive_planner.h"
 #include "planning/race_lines.h"
+#include "planning/scan_record.h"
 #include "planning/trajectory_publisher.h"
 #include "track/track.h"
 
 namespace slipstream {
 
 /// The planner's parameters: the paper's lane-switch state machine, the lateral nudge (off: the
-/// paper's stack) and the trajectory publisher's gap keeping.
+/// paper's stack), the trajectory publisher's gap keeping and the predictive strategy.
 struct PlannerParams {
   LaneSelectorParams selector;
   LateralNudgeParams nudge;
   TrajectoryPublisherParams publisher;
+  /// The predictive strategy's (planning.strategy predictive: PredictivePlanner instead).
+  PredictiveParams predictive;
 
   template <typename Archive>
   void Serialize(Archive& a) {
     a.Visit("selector", selector);
     a.Visit("nudge", nudge);
     a.Visit("publisher", publisher);
+    a.Visit("predictive", predictive);
   }
 };
 
 /// Empty when valid, else "FIELD: RULE" with the field's path (selector.pause_scans: ...).
 std::string Validate(const PlannerParams& params);
-
-/// One planning cycle, as logged: the scan it planned on and what it decided.
-struct ScanRecord {
-  double stamp = 0.0;         ///< the scan's time
-  double delivered = 0.0;     ///< when the planner got it
-  double compute_time = 0.0;  ///< s, perception wall time
-  std::array<int, 3> counts{};
-  EgoLane selected = EgoLane::kOuter;
-  EgoLane effective = EgoLane::kOuter;
-  LaneDecisionReason reason = LaneDecisionReason::kKeep;
-  bool lead_present = false;
-  double lead_gap = 0.0, lead_speed = 0.0;
-  NudgeStatus nudge = NudgeStatus::kClear;
-  double nudge_offset = 0.0;  ///< m, the path's shift to the left of the selected line
-};
 
 /// The planner of the paper's stack and its additions, as plain state and decisions: on each
 /// delivered scan it selects a line (LaneSelector: a lane or the optimized line), estimates the

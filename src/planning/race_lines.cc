@@ -16,6 +16,12 @@ std::string Validate(const RaceLinesParams& p) {
   return {};
 }
 
+SpeedProfileParams LineLimits(const SpeedProfileParams& limits, const RaceLinesParams& params) {
+  SpeedProfileParams scaled = limits;
+  scaled.friction *= params.grip_scale;
+  return scaled;
+}
+
 RaceLines BuildRaceLines(const Track& track, const SpeedProfileParams& limits, double vehicle_width,
                          const RaceLinesParams& params) {
   RaceLines out;
@@ -44,6 +50,8 @@ RaceLines BuildRaceLines(const Track& track, const SpeedProfileParams& limits, d
     if (choice.kept) points = std::move(choice.optimized.points);
   }
   out.paths[3] = MakeLanePath(track, "optimized", points, limits, profile);
+  out.profile = LineLimits(limits, params);
+  out.speed_scale = params.speed_scale;
   return out;
 }
 

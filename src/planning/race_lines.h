@@ -49,7 +49,14 @@ struct RaceLines {
   std::array<LanePath, 4> paths;
   LaneLayout layout;
   double raceline_solve_time = 0.0;  ///< s, the optimized line's search
+  /// The limits the lines' speed profiles were computed with (the car's, friction × grip_scale)
+  /// and the scale on their speeds: a planner that bends a line uses them for the bent one.
+  SpeedProfileParams profile;
+  double speed_scale = 1.0;
 };
+
+/// The limits a line's speed profile is computed with: the car's, with its friction × grip_scale.
+SpeedProfileParams LineLimits(const SpeedProfileParams& limits, const RaceLinesParams& params);
 
 /// The winning entry's three lanes and a lap-time raceline for `track` and the car's limits.
 /// Throws InputError when a line is not drivable.

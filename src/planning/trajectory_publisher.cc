@@ -35,21 +35,8 @@ msgs::Trajectory PublishTrajectory(const LanePath& lane, const Vec2& ego_base, d
   msgs::Trajectory out;
   out.spacing = lane.spacing;
   out.points.resize(static_cast<std::size_t>(params.points));
-  // Speed cap behind the lead: reached after the gap closes at no more than max_decel.
-  const double cap = GapSpeedLimit(lead, params);
   for (std::size_t k = 0; k < out.points.size(); ++k) {
     msgs::TrajectoryPoint q = lane.points[(start + k) % n];
-    if (std::isfinite(cap)) {
-      // From the ego's speed down to the cap at max_decel, then the cap.
-      const double s = static_cast<double>(k) * lane.spacing;
-      const double reachable =
-          std::sqrt(std::max(0.0, ego_speed * ego_speed - 2.0 * params.max_decel * s));
-      const double limit = std::max(cap, std::min(ego_speed, reachable));
-      if (limit < q.speed) {
-        q.speed = limit;
-        q.acceleration = std::min(q.acceleration, limit > cap ? -params.max_decel : 0.0);
-      }
-    }
     if (shift.at_ego != 0.0 || shift.target != 0.0) {
       const double s = static_cast<double>(k) * lane.spacing;
       const double offset = ShiftAt(shift, s, ego_speed);
@@ -63,7 +50,27 @@ msgs::Trajectory PublishTrajectory(const LanePath& lane, const Vec2& ego_base, d
     }
     out.points[k] = q;
   }
+  CapBehindLead(out, ego_speed, lead, params);
   return out;
+}
+
+void CapBehindLead(msgs::Trajectory& trajectory, double ego_speed, const LeadVehicle& lead,
+                   const TrajectoryPublisherParams& params) {
+  // Speed cap behind the lead: reached after the gap closes at no more than max_decel.
+  const double cap = GapSpeedLimit(lead, params);
+  if (!std::isfinite(cap)) return;
+  for (std::size_t k = 0; k < trajectory.points.size(); ++k) {
+    msgs::TrajectoryPoint& q = trajectory.points[k];
+    // From the ego's speed down to the cap at max_decel, then the cap.
+    const double s = static_cast<double>(k) * trajectory.spacing;
+    const double reachable =
+        std::sqrt(std::max(0.0, ego_speed * ego_speed - 2.0 * params.max_decel * s));
+    const double limit = std::max(cap, std::min(ego_speed, reachable));
+    if (limit < q.speed) {
+      q.speed = limit;
+      q.acceleration = std::min(q.acceleration, limit > cap ? -params.max_decel : 0.0);
+    }
+  }
 }
 
 }  // namespace slipstream

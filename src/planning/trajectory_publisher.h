@@ -48,6 +48,11 @@ struct PathShift {
 /// (gap − standstill_gap − time_gap v_lead), at least 0.
 double GapSpeedLimit(const LeadVehicle& lead, const TrajectoryPublisherParams& params);
 
+/// Caps `trajectory`'s speeds (points `spacing` apart from the ego) behind `lead`: from the ego's
+/// speed down to GapSpeedLimit at max_decel, then that limit (no change without a lead).
+void CapBehindLead(msgs::Trajectory& trajectory, double ego_speed, const LeadVehicle& lead,
+                   const TrajectoryPublisherParams& params);
+
 /// The shift `distance` metres ahead of the ego along the ramp: the ego covers ego_speed /
 /// lateral_rate metres per metre of shift (at least 5 m/s, so that a slow car does not get a
 /// step).

@@ -97,14 +97,14 @@ TEST(RaceConfigTest, BadKeysTypesAndRangesAreOneLineNamingWhereAndThePath) {
             "empty_at_most, pause_scans, clear_scans_for_optimized, optimized_gate)");
   EXPECT_EQ(text("planning:\n  pause_scans: 3\n"),
             "c.yaml:2: unknown key 'planning.pause_scans' (allowed here: strategy, lines, "
-            "selector, nudge, publisher); did you mean planning.selector.pause_scans?");
+            "selector, nudge, publisher, predictive); did you mean planning.selector.pause_scans?");
   EXPECT_EQ(text("planning:\n  selector:\n    pause_scans: ten\n"),
             "c.yaml:3: planning.selector.pause_scans: must be an integer, got 'ten'");
   EXPECT_EQ(text("control:\n  rate: .nan\n"), "c.yaml:2: control.rate: must be finite, got '.nan'");
   EXPECT_EQ(text("planning:\n  nudge:\n    enabled: yes\n"),
             "c.yaml:3: planning.nudge.enabled: must be true or false, got 'yes'");
   EXPECT_EQ(text("planning:\n  strategy: fastest\n"),
-            "c.yaml:2: planning.strategy: must be paper or lanes, got 'fastest'");
+            "c.yaml:2: planning.strategy: must be paper, lanes or predictive, got 'fastest'");
   EXPECT_EQ(text("planning:\n\n  selector:\n    pause_scans: -1\n"),
             "c.yaml:4: planning.selector.pause_scans: must be 0..10000 scans");
   EXPECT_EQ(text("lidar: kinect\n"),

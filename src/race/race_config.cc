@@ -40,6 +40,14 @@ StackParams StackParamsOf(const RaceConfig& c, const VehicleParams& vehicle) {
   p.perception = c.perception;
   p.planner = c.planning.planner;
   p.planner.selector.use_optimized = c.planning.strategy == Strategy::kPaper;
+  p.planner.predictive.enabled = c.planning.strategy == Strategy::kPredictive;
+  if (p.planner.predictive.enabled) {
+    // It plans on the tracked cars: perception tracks whatever lanes.method says, and the lane
+    // counts it logs are the tracks' (the selector and the nudge are the paper planner's).
+    p.perception.lanes.method = LaneMethod::kTracks;
+  }
+  p.planner.predictive.rollout.ego_length = vehicle.length;
+  p.planner.predictive.rollout.ego_width = vehicle.width;
   p.controller = c.control.controller;
   p.control_rate = c.control.rate;
   p.mpc = c.control.mpc;

@@ -17,9 +17,13 @@ namespace slipstream {
 enum class Strategy {
   kPaper,  ///< the three lanes and the optimized line (the winning entry)
   kLanes,  ///< the three lanes only
+  /// Plans through the predicted traffic (planning/predictive_planner.h) on the tracked cars:
+  /// perception runs lanes.method tracks with it; the selector and nudge keys are unused.
+  kPredictive,
 };
-inline constexpr EnumNames<Strategy, 2> kStrategyNames{
-    {{Strategy::kPaper, "paper"}, {Strategy::kLanes, "lanes"}}};
+inline constexpr EnumNames<Strategy, 3> kStrategyNames{{{Strategy::kPaper, "paper"},
+                                                        {Strategy::kLanes, "lanes"},
+                                                        {Strategy::kPredictive, "predictive"}}};
 
 /// When perception's output reaches the planner.
 struct LatencyConfig {

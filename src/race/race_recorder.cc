@@ -91,7 +91,7 @@ RaceRecorder::RaceRecorder(const Track& track, const Scenario& scenario, const R
       "lateral_error\n";
   scan_rows_ =
       "stamp,delivered,outer,center,inner,selected,effective,reason,lead_present,lead_gap,"
-      "lead_speed,compute_time,nudge,nudge_offset\n";
+      "lead_speed,compute_time,nudge,nudge_offset,candidate,feasible,candidates\n";
   nlohmann::json names = {"ego"}, lengths = {scenario.vehicle.length},
                  widths = {scenario.vehicle.width};
   for (const Npc& npc : scenario.npcs) {
@@ -377,16 +377,21 @@ void RaceRecorder::BuildTrackedCars(const PerceptionPipeline& pipeline) {
 void RaceRecorder::OnPlan(const ScanRecord& r) {
   const std::string selected = ToString(r.selected), effective = ToString(r.effective),
                     reason = ToString(r.reason);
-  scan_rows_ += fmt::format("{:.3f},{:.3f},{},{},{},{},{},{},{},{:.3f},{:.3f},{:.6f},{},{:.3f}\n",
-                            r.stamp, r.delivered, r.counts[0], r.counts[1], r.counts[2], selected,
-                            effective, reason, r.lead_present ? 1 : 0,
-                            r.lead_present ? r.lead_gap : 0.0, r.lead_present ? r.lead_speed : 0.0,
-                            r.compute_time, ToString(r.nudge), r.nudge_offset);
-  if (!paths_.report.empty()) AddReportScan(r, reason);
+  // In the MCAP and the report the predictive strategy's reason names the candidate it chose:
+  // "switch: inner 171 m", "paused: keep".
+  const std::string decision =
+      r.candidate.empty() || r.candidate == reason ? reason : reason + ": " + r.candidate;
+  scan_rows_ +=
+      fmt::format("{:.3f},{:.3f},{},{},{},{},{},{},{},{:.3f},{:.3f},{:.6f},{},{:.3f},{},{},{}\n",
+                  r.stamp, r.delivered, r.counts[0], r.counts[1], r.counts[2], selected, effective,
+                  reason, r.lead_present ? 1 : 0, r.lead_present ? r.lead_gap : 0.0,
+                  r.lead_present ? r.lead_speed : 0.0, r.compute_time, ToString(r.nudge),
+                  r.nudge_offset, r.candidate, r.feasible, r.candidates);
+  if (!paths_.report.empty()) AddReportScan(r, decision);
   if (!mcap_) return;
   ros2::EncodeLaneOccupancy(cdr_, r.stamp, r.counts, r.compute_time);
   WriteMcap(ch_.occupancy, r.delivered);
-  ros2::EncodeLaneDecision(cdr_, r.stamp, selected, effective, reason, r.lead_present, r.lead_gap,
+  ros2::EncodeLaneDecision(cdr_, r.stamp, selected, effective, decision, r.lead_present, r.lead_gap,
                            r.lead_speed);
   WriteMcap(ch_.decision, r.delivered);
 }

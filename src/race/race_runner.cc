@@ -154,10 +154,13 @@ RaceSummary RunRaceWithFreeLap(const LoadedScenario& loaded, const RaceConfig& c
     keys = CacheKeysOf(loaded, options.scenario, unfaulted);
   }
   std::optional<RaceLines> cached_lines = cache ? cache->ReadLines(keys.lines) : std::nullopt;
-  const RaceLines lines = cached_lines ? std::move(*cached_lines)
-                                       : BuildRaceLines(loaded.track, SpeedProfileParamsOf(vehicle),
-                                                        vehicle.width, config.planning.lines);
+  RaceLines lines = cached_lines ? std::move(*cached_lines)
+                                 : BuildRaceLines(loaded.track, SpeedProfileParamsOf(vehicle),
+                                                  vehicle.width, config.planning.lines);
   if (cache && !cached_lines) cache->WriteLines(keys.lines, lines);
+  // The cache keeps the paths; the limits they were made with are the car's and the config's.
+  lines.profile = LineLimits(SpeedProfileParamsOf(vehicle), config.planning.lines);
+  lines.speed_scale = config.planning.lines.speed_scale;
 
   Scenario alone = loaded.scenario;
   alone.npcs.clear();

@@ -16,6 +16,9 @@ double Since(std::chrono::steady_clock::time_point t0) {
 std::string Validate(const StackParams& p) {
   if (std::string e = Validate(p.perception); !e.empty()) return "perception." + e;
   if (std::string e = Validate(p.planner); !e.empty()) return "planner." + e;
+  if (p.planner.predictive.enabled && p.perception.lanes.method != LaneMethod::kTracks) {
+    return "planner.predictive: plans on the tracked cars: needs perception.lanes.method tracks";
+  }
   if (std::string e = Validate(p.mpc); !e.empty()) return "mpc." + e;
   if (std::string e = Validate(p.degraded); !e.empty()) return "degraded." + e;
   if (!std::isfinite(p.perception_latency) || p.perception_latency > 10.0) {
@@ -33,7 +36,11 @@ Agent::Agent(const Track& track, const RaceLines& lines, const StackParams& para
       perception_(track, lines.layout, params.perception),
       frenet_(track.frame()),
       planner_(track, lines, params.planner),
-      mpc_(params.mpc) {}
+      mpc_(params.mpc) {
+  if (params.planner.predictive.enabled) {
+    predictive_.emplace(track, lines, params.planner.predictive, params.planner.publisher);
+  }
+}
 
 void Agent::OnPointCloud(const msgs::PointCloud& cloud) {
   if (!have_odometry_) return;
@@ -51,10 +58,11 @@ void Agent::OnPointCloud(const msgs::PointCloud& cloud) {
   const Pose2 ego = *pose;
   // The speed of the odometry the pose came from: seeds new tracks (lanes.method tracks).
   const PerceptionResult result =
-      perception_.Process(cloud, ego, CropLane(planner_.selected_line()), odometry_.linear_x);
+      perception_.Process(cloud, ego, CropLane(selected_lane()), odometry_.linear_x);
   PerceivedScan scan;
   const LateralNudgeParams& nudge = params_.planner.nudge;
-  DescribeScan(perception_, ego, *track_, frenet_, nudge.enabled ? &nudge : nullptr, scan);
+  DescribeScan(perception_, ego, *track_, frenet_, nudge.enabled && !predictive_ ? &nudge : nullptr,
+               scan);
   scan.stamp = cloud.stamp;
   scan.compute_time = Since(t0);
   if (observer_ != nullptr) observer_->OnPerception(cloud, ego, perception_);
@@ -64,6 +72,15 @@ void Agent::OnPointCloud(const msgs::PointCloud& cloud) {
     scan.nearest_ahead = result.nearest_track_ahead;
   const double latency =
       params_.perception_latency >= 0.0 ? params_.perception_latency : scan.compute_time;
+  if (predictive_) {
+    // Each tracked car's path over the planning horizon from when the planner gets the scan.
+    PredictionParams prediction = params_.perception.prediction;
+    prediction.horizon =
+        std::max(prediction.horizon, params_.planner.predictive.rollout.horizon + latency);
+    for (const TrackedObject& t : perception_.tracked()) {
+      scan.objects.push_back(PredictObject(t, *track_, params_.perception.tracker, prediction));
+    }
+  }
   scan.delivered = cloud.stamp + latency;
   pending_.Push(scan.delivered, std::move(scan));
 }
@@ -133,7 +150,8 @@ msgs::ControlCommand Agent::Step(double stamp, bool dead_reckoned) {
   while (history_.front().stamp < stamp - 1.0) history_.pop_front();
   PerceivedScan due;
   while (pending_.PopDue(stamp, due)) {
-    scans_.push_back(planner_.Plan(due, odometry_));
+    scans_.push_back(predictive_ ? predictive_->Plan(due, odometry_)
+                                 : planner_.Plan(due, odometry_));
     last_plan_ = stamp;
     if (observer_ != nullptr) observer_->OnPlan(scans_.back());
   }
@@ -142,7 +160,8 @@ msgs::ControlCommand Agent::Step(double stamp, bool dead_reckoned) {
 
   const auto t0 = std::chrono::steady_clock::now();
   const msgs::Odometry& odometry = odometry_;
-  const msgs::Trajectory trajectory = planner_.Trajectory(odometry);
+  const msgs::Trajectory trajectory =
+      predictive_ ? predictive_->Trajectory(odometry) : planner_.Trajectory(odometry);
   ControlRecord record;
   record.stamp = stamp;
   const double last_steering = command_.steering_angle;

@@ -16,6 +16,7 @@
 #include "perception/pipeline.h"
 #include "planning/perceived_scan.h"
 #include "planning/planner.h"
+#include "planning/predictive_planner.h"
 #include "planning/race_lines.h"
 #include "stack/degraded_mode.h"
 #include "stack/delay_queue.h"
@@ -96,7 +97,11 @@ class Agent {
 
   const std::vector<ScanRecord>& scans() const { return scans_; }
   const std::vector<ControlRecord>& controls() const { return controls_; }
-  EgoLane selected_lane() const { return planner_.selected_line(); }
+  EgoLane selected_lane() const {
+    return predictive_ ? predictive_->selected_line() : planner_.selected_line();
+  }
+  /// The predictive strategy's planner (null with the paper's rules).
+  const PredictivePlanner* predictive() const { return predictive_ ? &*predictive_ : nullptr; }
   const msgs::ControlCommand& last_command() const { return command_; }
   const DegradedModeCounts& degraded() const { return degraded_; }
   /// Not owned; null (the default) for none.
@@ -116,6 +121,7 @@ class Agent {
   PerceptionPipeline perception_;
   SampledFrenet frenet_;  // the obstacle points onto the track, for the nudge
   Planner planner_;
+  std::optional<PredictivePlanner> predictive_;  // planner.predictive.enabled
   MpcController mpc_;
   PurePursuitState pure_pursuit_state_;
   DelayQueue<PerceivedScan> pending_;

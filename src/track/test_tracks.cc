@@ -1,5 +1,6 @@
 #include "track/test_tracks.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "geometry/angles.h"
@@ -24,12 +25,15 @@ Track OvalTrack(const OvalSpec& spec) {
   CenterlineSource source;
   source.name = "oval";
   const double l = spec.half_straight, r = spec.radius;
+  // 90 points a half circle, at most 4 m apart on a large one (the builder's closure check
+  // compares spacings with the straights' 2 m).
+  const int arc = std::max(90, static_cast<int>(std::ceil(kPi * r / 4.0)));
   for (double x = -l; x < l; x += 2) source.points.push_back({x, -r});
-  for (int k = 0; k < 90; ++k)
-    source.points.push_back({l + r * std::sin(kPi * k / 90), -r * std::cos(kPi * k / 90)});
+  for (int k = 0; k < arc; ++k)
+    source.points.push_back({l + r * std::sin(kPi * k / arc), -r * std::cos(kPi * k / arc)});
   for (double x = l; x > -l; x -= 2) source.points.push_back({x, r});
-  for (int k = 0; k < 90; ++k)
-    source.points.push_back({-l - r * std::sin(kPi * k / 90), r * std::cos(kPi * k / 90)});
+  for (int k = 0; k < arc; ++k)
+    source.points.push_back({-l - r * std::sin(kPi * k / arc), r * std::cos(kPi * k / arc)});
   source.width_left.assign(source.points.size(), spec.width);
   source.width_right.assign(source.points.size(), spec.width);
   return BuildTrack(source, {.centerline_tolerance = 0.0});

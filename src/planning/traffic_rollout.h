@@ -1,0 +1,132 @@
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "common/enum_names.h"
+#include "planning/lateral_plan.h"
+#include "planning/line_table.h"
+#include "planning/trajectory_publisher.h"
+
+namespace slipstream {
+
+/// A predicted car at the rollout's steps (k = 0 … steps, at k · step s after the planning time),
+/// on the track: what the space-time check compares the ego with.
+struct ObjectTimeline {
+  std::uint32_t id = 0;
+  double length = 4.9, width = 1.9;      ///< m, its box
+  std::vector<double> s, d;              ///< m, centreline s (wrapped) and offset at each step
+  std::vector<double> v_s;               ///< m/s, its centreline rate
+  std::vector<double> sigma_s, sigma_d;  ///< m, the prediction's σ along and across
+};
+
+/// How the ego is driven along a plan over the horizon and what counts as too close. Distances
+/// between cars are in the track's frame: Δs along the centreline between box centres, Δd across.
+struct RolloutParams {
+  double horizon = 5.0;    ///< s
+  double step = 0.1;       ///< s
+  double max_accel = 3.0;  ///< m/s², the car's forward acceleration in the rollout
+  double max_decel = 6.0;  ///< m/s², its braking (the gap keeping's and the profile's)
+  double ego_length = 4.9, ego_width = 1.9;  ///< m (the vehicle file's footprint)
+  /// The car ahead in the plan's corridor is followed (the trajectory publisher's gap keeping)
+  /// when its offset is within the two half widths plus this of the plan's at its s.
+  double follow_margin = 0.5;  ///< m
+  /// Too close: the boxes come within these margins of each other along and across the track.
+  /// Along, the margin grows with the closing speed (it takes that long to react) and both grow
+  /// with the prediction's σ (weighted, capped: the tracker's σ is for association, not a bound).
+  double long_margin = 1.5;   ///< m
+  double lat_margin = 0.5;    ///< m
+  double closing_time = 0.3;  ///< s: margin per m/s of closing speed
+  double sigma_weight = 0.3;
+  double max_sigma_margin = 1.5;  ///< m
+  /// A plan never puts the ego into a car's corridor in front of it closer than this time gap
+  /// (at that car's speed): the NPCs do not brake for a car that cuts in.
+  double cut_in_time_gap = 0.4;  ///< s
+  /// m the box keeps inside the track limits.
+  double limit_margin = 0.3;
+  /// s over which the ego's error beside the plan at the start decays to zero (the controller
+  /// closes it).
+  double error_settle_time = 1.0;
+
+  template <typename Archive>
+  void Serialize(Archive& a) {
+    a.Visit("horizon", horizon);
+    a.Visit("step", step);
+    a.Visit("max_accel", max_accel);
+    a.Visit("max_decel", max_decel);
+    // ego_length and ego_width are the vehicle file's.
+    a.Visit("follow_margin", follow_margin);
+    a.Visit("long_margin", long_margin);
+    a.Visit("lat_margin", lat_margin);
+    a.Visit("closing_time", closing_time);
+    a.Visit("sigma_weight", sigma_weight);
+    a.Visit("max_sigma_margin", max_sigma_margin);
+    a.Visit("cut_in_time_gap", cut_in_time_gap);
+    a.Visit("limit_margin", limit_margin);
+    a.Visit("error_settle_time", error_settle_time);
+  }
+};
+
+std::string Validate(const RolloutParams& params);
+
+/// Why a rollout is infeasible.
+enum class RolloutViolation {
+  kNone,
+  kCollision,   ///< within the margins of a car
+  kCutIn,       ///< into a car's corridor in front of it, closer than the time gap
+  kTrackLimit,  ///< the plan's box beyond the track limits
+};
+inline constexpr EnumNames<RolloutViolation, 4> kRolloutViolationNames{
+    {{RolloutViolation::kNone, "none"},
+     {RolloutViolation::kCollision, "collision"},
+     {RolloutViolation::kCutIn, "cut-in"},
+     {RolloutViolation::kTrackLimit, "track-limit"}}};
+
+/// Where the ego is when the plan starts.
+struct RolloutStart {
+  double s = 0.0;      ///< m, centreline
+  double speed = 0.0;  ///< m/s
+  /// m, the car's offset minus the plan's at s (decays over error_settle_time).
+  double lateral_error = 0.0;
+};
+
+struct RolloutResult {
+  RolloutViolation violation = RolloutViolation::kNone;
+  std::uint32_t object = 0;     ///< the car of a collision or cut-in
+  double violation_time = 0.0;  ///< s after the start
+  double progress = 0.0;        ///< m of centreline covered over the horizon
+  double end_speed = 0.0;       ///< m/s
+  /// m: the smallest separation of the boxes over the horizon, max(|Δs| − lengths/2,
+  /// |Δd| − widths/2) over every car and step (+inf: no car).
+  double min_clearance = INFINITY;
+  bool lead_present = false;                ///< a car was followed at the start
+  double lead_gap = 0.0, lead_speed = 0.0;  ///< then: ego centre to its tail, m; its m/s
+  bool feasible() const { return violation == RolloutViolation::kNone; }
+};
+
+/// Reused between rollouts.
+struct RolloutScratch {
+  std::vector<double> speed;  ///< the plan's speed limit every table spacing ahead of the ego
+  std::vector<double> start_lateral;  ///< |Δd| to each car at the start
+};
+
+/// Whether a car ahead (at s, offset d, v m/s over the ground, `ahead` m of centreline in front
+/// of the ego at ego_d and ego_speed) is in the plan's corridor — within `half_width` of the
+/// ego's offset now (straight ahead of it), or of the plan's where the ego would reach it (at
+/// the closing speed, within `horizon` s; a moving car has moved on by then, and a plan that
+/// changes lanes is elsewhere there than beside the car now).
+bool InCorridor(const LateralPlan& plan, const LineTable& table, double s, double d, double v,
+                double ahead, double ego_d, double ego_speed, double half_width, double horizon);
+
+/// Drives the ego along `plan` for the horizon: at each step it aims at the plan's speed (braked
+/// ahead of where it drops, at max_decel) capped by the gap keeping behind the nearest car in the
+/// plan's corridor (InCorridor; GapSpeedLimit, the same rule the published trajectory gets), at
+/// most max_accel / max_decel away from its speed; and checks each step against every car (too
+/// close, cut in) and the plan against the track limits, ending at the first violation.
+RolloutResult Rollout(const LateralPlan& plan, const LineTable& table, const RolloutStart& ego,
+                      std::span<const ObjectTimeline> objects, const RolloutParams& params,
+                      const TrajectoryPublisherParams& publisher, RolloutScratch& scratch);
+
+}  // namespace slipstream

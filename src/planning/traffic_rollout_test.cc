@@ -1,0 +1,152 @@
+#include "planning/traffic_rollout.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "planning/test_line_table.h"
+
+namespace slipstream {
+namespace {
+
+// Scripted traffic on a straight: cars at constant speed on constant offsets, and the ego on a
+// plan, checked by the rules one at a time.
+class RolloutTest : public ::testing::Test {
+ protected:
+  RolloutTest() : table_(fixtures::StraightLineTable()) {}
+
+  // A car at s0 (at the planning time) driving at v on offset d.
+  ObjectTimeline Car(std::uint32_t id, double s0, double d, double v, double sigma = 0.0) const {
+    ObjectTimeline t;
+    t.id = id;
+    const auto steps = static_cast<std::size_t>(std::floor(params_.horizon / params_.step)) + 1;
+    for (std::size_t i = 0; i < steps; ++i) {
+      t.s.push_back(std::fmod(s0 + v * static_cast<double>(i) * params_.step, table_.length));
+      t.d.push_back(d);
+      t.v_s.push_back(v);
+      t.sigma_s.push_back(sigma);
+      t.sigma_d.push_back(sigma);
+    }
+    return t;
+  }
+
+  LateralPlan OnLine(EgoLane line) const {
+    LateralPlan plan;
+    plan.target = line;
+    return plan;
+  }
+
+  RolloutResult Run(const LateralPlan& plan, double s, double v,
+                    const std::vector<ObjectTimeline>& cars) {
+    return Rollout(plan, table_, {s, v, 0.0}, cars, params_, publisher_, scratch_);
+  }
+
+  LineTable table_;
+  RolloutParams params_;
+  TrajectoryPublisherParams publisher_;
+  RolloutScratch scratch_;
+};
+
+TEST_F(RolloutTest, OnAFreeTrackTheCarSpeedsUpToItsLine) {
+  const RolloutResult r = Run(OnLine(EgoLane::kOptimized), 100.0, 40.0, {});
+  EXPECT_TRUE(r.feasible());
+  // 40 → 48 m/s at 3 m/s² takes 2.67 s (117 m), then 2.33 s at 48 (112 m).
+  EXPECT_NEAR(r.end_speed, 48.0, 1e-9);
+  EXPECT_NEAR(r.progress, 117.3 + 112.0, 1.0);
+  EXPECT_TRUE(std::isinf(r.min_clearance));
+  EXPECT_FALSE(r.lead_present);
+}
+
+TEST_F(RolloutTest, ASlowerCarAheadInTheLineIsFollowedNotHit) {
+  // 40 m ahead at 35 m/s, the ego at 44 in the outer lane.
+  const RolloutResult r = Run(OnLine(EgoLane::kOuter), 100.0, 44.0, {Car(7, 140.0, -5.0, 35.0)});
+  EXPECT_TRUE(r.feasible()) << NameOf(kRolloutViolationNames, r.violation);
+  EXPECT_TRUE(r.lead_present);
+  EXPECT_NEAR(r.lead_gap, 40.0 - 2.45, 1e-9);
+  EXPECT_NEAR(r.lead_speed, 35.0, 1e-9);
+  EXPECT_LT(r.end_speed, 38.0);
+  EXPECT_GT(r.min_clearance, 3.0);  // it never came within the margins
+}
+
+TEST_F(RolloutTest, ACarTooCloseToBrakeForIsACollision) {
+  // Stopped 20 m ahead of the ego at 44 m/s: 161 m to stop at 6 m/s².
+  const RolloutResult r = Run(OnLine(EgoLane::kOuter), 100.0, 44.0, {Car(3, 120.0, -5.0, 0.0)});
+  EXPECT_EQ(r.violation, RolloutViolation::kCollision);
+  EXPECT_EQ(r.object, 3u);
+  EXPECT_LT(r.violation_time, 1.0);
+}
+
+TEST_F(RolloutTest, AFasterCarBehindInTheLineRunsIntoTheEgo) {
+  // The NPCs do not brake: one 15 m behind at 48 m/s catches the ego held at 44 m/s.
+  const RolloutResult r = Run(OnLine(EgoLane::kOuter), 100.0, 44.0, {Car(4, 85.0, -5.0, 48.0)});
+  EXPECT_EQ(r.violation, RolloutViolation::kCollision);
+  EXPECT_EQ(r.object, 4u);
+  // The same car in the next lane passes by.
+  EXPECT_TRUE(Run(OnLine(EgoLane::kOuter), 100.0, 44.0, {Car(4, 85.0, 0.0, 48.0)}).feasible());
+}
+
+TEST_F(RolloutTest, MovingInFrontOfACarCloserThanTheTimeGapIsACutIn) {
+  // The ego moves from the center lane to the outer lane where a car runs 12 m behind at its
+  // speed: 12 − 4.9 = 7.1 m is 0.16 s at 45 m/s, under the 0.4 s gap.
+  const LateralPlan move =
+      MakeTransition(table_, 100.0, {0.0, 0.0, 0.0}, EgoLane::kOuter, 120.0, 0);
+  const RolloutResult near = Run(move, 100.0, 45.0, {Car(5, 88.0, -5.0, 45.0)});
+  EXPECT_EQ(near.violation, RolloutViolation::kCutIn);
+  EXPECT_EQ(near.object, 5u);
+  // 30 m behind: 25.1 m is 0.56 s — a clean move.
+  EXPECT_TRUE(Run(move, 100.0, 45.0, {Car(5, 70.0, -5.0, 45.0)}).feasible());
+  // Already in the car's lane ahead of it, staying is no cut-in.
+  EXPECT_TRUE(Run(OnLine(EgoLane::kOuter), 100.0, 45.0, {Car(5, 88.0, -5.0, 45.0)}).feasible());
+}
+
+TEST_F(RolloutTest, PassingAlongsideNeedsTheLateralMargin) {
+  // A car on the ego's left at the same speed: 2.6 m apart leaves 0.7 m between the boxes.
+  EXPECT_TRUE(Run(OnLine(EgoLane::kCenter), 100.0, 40.0, {Car(1, 100.0, 2.6, 40.0)}).feasible());
+  // 2.3 m apart leaves 0.4 m, under the 0.5 m margin.
+  const RolloutResult tight =
+      Run(OnLine(EgoLane::kCenter), 100.0, 40.0, {Car(1, 100.0, 2.3, 40.0)});
+  EXPECT_EQ(tight.violation, RolloutViolation::kCollision);
+  // And the prediction's σ widens it: 2.6 m with σ 2 m (0.6 m of margin) is too close.
+  EXPECT_FALSE(
+      Run(OnLine(EgoLane::kCenter), 100.0, 40.0, {Car(1, 100.0, 2.6, 40.0, 2.0)}).feasible());
+}
+
+TEST_F(RolloutTest, TheLongitudinalMarginGrowsWithTheClosingSpeed) {
+  // 7.3 m between centres (2.4 m between the boxes), the ego closing at 3 m/s and braking at its
+  // 6 m/s²: it ends 6.5 m behind, outside the 6.4 m of boxes and margin — but while it closes
+  // the margin is 0.3 s of closing speed more, and it is inside that.
+  const std::vector<ObjectTimeline> ahead{Car(6, 107.3, -5.0, 42.0)};
+  EXPECT_EQ(Run(OnLine(EgoLane::kOuter), 100.0, 45.0, ahead).violation,
+            RolloutViolation::kCollision);
+  params_.closing_time = 0.0;
+  EXPECT_TRUE(Run(OnLine(EgoLane::kOuter), 100.0, 45.0, ahead).feasible());
+}
+
+TEST_F(RolloutTest, APlanBeyondTheTrackLimitsIsRejected) {
+  fixtures::StraightTableSpec spec;
+  spec.offsets[0] = -7.5;  // the outer lane's box reaches 8.45 m: beyond the 8 m limit
+  const LineTable narrow = fixtures::StraightLineTable(spec);
+  const LateralPlan move =
+      MakeTransition(narrow, 100.0, {0.0, 0.0, 0.0}, EgoLane::kOuter, 100.0, 0);
+  const RolloutResult r =
+      Rollout(move, narrow, {100.0, 40.0, 0.0}, {}, params_, publisher_, scratch_);
+  EXPECT_EQ(r.violation, RolloutViolation::kTrackLimit);
+  EXPECT_GT(r.violation_time, 0.5);  // reached partway through the move
+  const LateralPlan stay =
+      MakeTransition(narrow, 100.0, {0.0, 0.0, 0.0}, EgoLane::kCenter, 100.0, 0);
+  EXPECT_TRUE(
+      Rollout(stay, narrow, {100.0, 40.0, 0.0}, {}, params_, publisher_, scratch_).feasible());
+}
+
+TEST(RolloutParamsTest, ValidateNamesTheField) {
+  RolloutParams p;
+  EXPECT_EQ(Validate(p), "");
+  p.cut_in_time_gap = -1.0;
+  EXPECT_EQ(Validate(p), "cut_in_time_gap: must be in [0, 10] s");
+  p = {};
+  p.step = 0.0;
+  EXPECT_EQ(Validate(p), "step: must be in (0, horizon] s");
+}
+
+}  // namespace
+}  // namespace slipstream
