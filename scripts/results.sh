@@ -1,16 +1,18 @@
 #!/usr/bin/env bash
 # Writes docs/results.md: every figure the docs quote, measured by this script, each table with
 # the command that made it, the date and the commit. Rerun it when a change moves the figures
-# (expect ~30 minutes on 2 cores with the defaults).
+# (expect ~40 minutes on 2 cores with the defaults).
 # Usage: scripts/results.sh [PATH/TO/slipstream] [SEEDS] [OUT.md]
 #   SEEDS: generated scenarios 1..SEEDS for the sweep (default 20); TRACK_SEEDS=K (default 10)
-#   those for the tracking table.
+#   those for the tracking table; PREDICTIVE_SEEDS=K (default 100) those of the race-craft sweep
+#   (400 races, ~12 minutes on 2 cores).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=$(realpath "${1:-build/slipstream}")
 seeds=${2:-20}
 out=${3:-docs/results.md}
 track_seeds=${TRACK_SEEDS:-10}  # generated scenarios for the tracking table
+predictive_seeds=${PREDICTIVE_SEEDS:-100}  # generated scenarios for the race-craft sweep
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 for tool in node sqlite3; do
@@ -93,6 +95,67 @@ echo
 echo "\`sweep report\` of the same database:"
 echo
 "$bin" sweep report --db "$db" | tail -n +3
+echo
+
+# --- Race craft: the predictive strategy against the paper's, one sweep ------------------------------
+progress "predictive sweep of seeds 1..$predictive_seeds (2 strategies x 2 latencies)"
+pdb="$tmp/predictive.sqlite"
+"$bin" sweep --generate "$predictive_seeds" --seed 1 --jobs "$(nproc)" --db "$pdb" --strategy paper,predictive \
+  --set preset=slipstream,latency.perception=0.02 --set preset=slipstream,latency.perception=0.7 >"$tmp/predictive.out" 2>/dev/null
+echo "## Race craft: the predictive strategy against the paper's, in one sweep"
+echo
+echo "\`slipstream sweep --generate $predictive_seeds --seed 1 --strategy paper,predictive --set preset=slipstream,latency.perception=0.02 --set preset=slipstream,latency.perception=0.7 --db DB\`"
+echo "(seeds 1–$predictive_seeds): both planners on the same car, controller and perception (\`preset=slipstream\`'s"
+echo "dynamic MPC at grip scale 0.9; the predictive one on perception's tracks). Clean: no contact and no"
+echo "time off the track; the bar: clean and within 3 % of the free lap."
+stamp
+echo
+echo "| strategy | latency | races | finished | clean | contacts | with contact | with time off the track | time / free lap p50 | mean | meet the bar | cars passed |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
+for strategy in paper predictive; do
+  for latency in 0.02 0.7; do
+    where="strategy = '$strategy' AND params = 'latency.perception=$latency,preset=slipstream'"
+    p50=$(sqlite3 "$pdb" "SELECT time_over_free_lap FROM races WHERE $where AND has_finished ORDER BY time_over_free_lap" |
+      awk '{ v[NR] = $1 } END { if (NR == 0) print "-"; else if (NR % 2) printf "%.4f", v[(NR + 1) / 2]; else printf "%.4f", (v[NR / 2] + v[NR / 2 + 1]) / 2 }')
+    sqlite3 -separator ' ' "$pdb" "SELECT COUNT(*), SUM(has_finished), SUM(contacts = 0 AND track_limit_penalty = 0), SUM(contacts),
+        SUM(contacts > 0), SUM(track_limit_penalty > 0), AVG(CASE WHEN has_finished THEN time_over_free_lap END),
+        SUM(has_finished AND contacts = 0 AND track_limit_penalty = 0 AND time_over_free_lap <= 1.03), SUM(overtakes), SUM(npcs)
+      FROM races WHERE $where" |
+      while read -r n fin clean contacts touched off mean bar passed npcs; do
+        printf '| %s | %s s | %d | %d | %d (%.0f %%) | %d | %d | %d | %s | %.4f | %d | %d/%d |\n' "$strategy" "$latency" "$n" "$fin" \
+          "$clean" "$(awk -v a="$clean" -v b="$n" 'BEGIN { print 100 * a / b }')" "$contacts" "$touched" "$off" "$p50" "$mean" "$bar" "$passed" "$npcs"
+      done
+  done
+done
+echo
+echo "Per seed, the predictive strategy against the paper's on the same scenario and latency:"
+echo
+echo "| latency | predictive faster | slower | predictive clean, paper not | paper clean, predictive not |"
+echo "|---|---|---|---|---|"
+for latency in 0.02 0.7; do
+  sqlite3 -separator ' | ' "$pdb" "SELECT '$latency s', SUM(p.time_over_free_lap < a.time_over_free_lap), SUM(p.time_over_free_lap > a.time_over_free_lap),
+      SUM(p.contacts = 0 AND p.track_limit_penalty = 0 AND NOT (a.contacts = 0 AND a.track_limit_penalty = 0)),
+      SUM(a.contacts = 0 AND a.track_limit_penalty = 0 AND NOT (p.contacts = 0 AND p.track_limit_penalty = 0))
+    FROM races p JOIN races a ON p.seed = a.seed AND p.params = a.params
+    WHERE p.strategy = 'predictive' AND a.strategy = 'paper' AND p.params = 'latency.perception=$latency,preset=slipstream'" |
+    sed 's/^/| /; s/$/ |/'
+done
+echo
+echo "The races of the predictive strategy that were not clean (seed, latency, contacts, time off the track):"
+echo
+sqlite3 "$pdb" "SELECT group_concat(seed || ' at ' || replace(replace(params, 'latency.perception=', ''), ',preset=slipstream', '') || ' s (' || contacts || ', ' || printf('%.2f', track_limit_penalty) || ' s)', '; ')
+  FROM races WHERE strategy = 'predictive' AND (contacts > 0 OR track_limit_penalty > 0)"
+echo
+echo "The reference races with the predictive strategy (\`race --preset slipstream --set planning.strategy=predictive --scenario S --perception-latency L --json\`):"
+echo
+echo "| scenario | latency | finished | contacts | overtakes | time | off track | free lap | time / free lap |"
+echo "|---|---|---|---|---|---|---|---|---|"
+for scenario in aichallenge2021-train blind-zone; do
+  for latency in 0.02 0.7; do
+    "$bin" race --preset slipstream --set planning.strategy=predictive --scenario $scenario --perception-latency $latency --json >"$tmp/r.json"
+    json "$tmp/r.json" "\`| $scenario | $latency s | \${j.hasFinished ? 'yes' : 'no'} | \${j.contacts} | \${j.overtakes}/\${j.npcs} | \${j.time.toFixed(3)} s | \${j.trackLimitPenalty.toFixed(2)} s | \${j.freeLapTime.toFixed(3)} s | \${j.timeOverFreeLap.toFixed(4)} |\`"
+  done
+done
 echo
 
 # --- Faults ----------------------------------------------------------------------------------------
@@ -267,7 +330,7 @@ json "$tmp/bench.json" "j.benchmarks.map(b => {
   const t = b.median >= 1e-3 ? (1e3 * b.median).toFixed(2) + ' ms' : (1e6 * b.median).toFixed(2) + ' µs';
   const skip = new Set(['name', 'median', 'unit', 'min', 'max', 'repetitions', 'iterations', 'baseline', 'ratio']);
   const extra = Object.entries(b).filter(([k]) => !skip.has(k)).map(([k, v]) => k + ' ' + (Math.abs(v) >= 100 ? v.toFixed(0) : v.toPrecision(3))).join(', ');
-  return '| \`' + b.name + '\` | ' + t + ' | ' + (b.baseline ? '\`' + b.baseline + '\`' : '') + ' | ' + (b.ratio ? b.ratio.toFixed(1) + '×' : '') + ' | ' + extra + ' |';
+  return '| \`' + b.name + '\` | ' + t + ' | ' + (b.baseline ? '\`' + b.baseline + '\`' : '') + ' | ' + (b.ratio ? (b.ratio >= 0.1 ? b.ratio.toFixed(1) : b.ratio.toPrecision(2)) + '×' : '') + ' | ' + extra + ' |';
 }).join('\n')"
 echo
 

@@ -118,8 +118,14 @@ const PredictiveDecision& PredictivePlanner::Decide(std::span<const PredictedObj
   s_hint_ = ego.s;
   const double v = std::max(0.0, odometry.linear_x);
   // The car is planned from the plan it follows (its offset, slope and curvature there), so that
-  // a new plan continues the old one; from where it is on the first cycle, or when it is far off.
-  LateralSample from{ego.d, 0.0, 0.0};
+  // a new plan continues the old one; from where it is and where it is heading (its velocity's
+  // direction against the track's) on the first cycle, or when it is off its plan — braking in a
+  // turn, it can lag a transition by metres, and a new plan from the old one's state would then
+  // ask it for a step.
+  const double course =
+      odometry.yaw + std::atan2(odometry.linear_y, std::max(odometry.linear_x, 1.0));
+  const double slope = std::tan(std::clamp(WrapAngle(course - table_.HeadingAt(ego.s)), -1.0, 1.0));
+  LateralSample from{ego.d, slope, 0.0};
   bool replan = !have_plan_;
   if (have_plan_) {
     const LateralSample on_plan = PlanOffsetAt(plan_, table_, ego.s);

@@ -53,8 +53,9 @@ struct PredictiveParams {
   /// cars near a choice move from scan to scan; without it the plan flips between near-equal
   /// candidates).
   double min_commit_time = 1.0;
-  /// m: a car this far beside its plan (a crash, a spin) is replanned from where it is.
-  double replan_error = 3.0;
+  /// m: a car this far beside its plan (lagging it under braking, pushed off it) is replanned
+  /// from where it is and where it is heading.
+  double replan_error = 1.0;
 
   template <typename Archive>
   void Serialize(Archive& a) {

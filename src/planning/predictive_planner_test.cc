@@ -88,10 +88,13 @@ Track* PredictivePlannerTest::track_ = nullptr;
 RaceLines* PredictivePlannerTest::lines_ = nullptr;
 
 TEST_F(PredictivePlannerTest, OnAFreeTrackItTakesTheFastestLineAndKeepsIt) {
+  // Weighing the lines' lap times over 500 m (not 150): the optimized line's gain over the outer
+  // lane, 0.58 s, is then more than the switch penalty.
+  params_.terminal_distance = 500.0;
   PredictivePlanner planner(*track_, *lines_, params_, publisher_);
   ASSERT_LT(lines_->paths[3].lap_time, lines_->paths[0].lap_time);
   const PredictiveDecision& first = planner.Decide({}, Car(1.0, 50.0, Lane(EgoLane::kOuter), 40.0));
-  EXPECT_EQ(first.reason, LaneDecisionReason::kSwitch);
+  EXPECT_EQ(first.reason, LaneDecisionReason::kSwitch) << Describe(first);
   EXPECT_EQ(planner.plan().target, EgoLane::kOptimized);
   // Every candidate within the track limits passes the check.
   for (const PlanCandidate& c : first.candidates) {
@@ -107,6 +110,7 @@ TEST_F(PredictivePlannerTest, OnAFreeTrackItTakesTheFastestLineAndKeepsIt) {
 
 TEST_F(PredictivePlannerTest, TheTrajectoryIsThePlanFromWhereTheCarIs) {
   publisher_.points = 300;
+  params_.terminal_distance = 500.0;  // to the optimized line, as above
   PredictivePlanner planner(*track_, *lines_, params_, publisher_);
   const msgs::Odometry car = Car(1.0, 50.0, Lane(EgoLane::kOuter), 40.0);
   planner.Decide({}, car);
@@ -133,7 +137,9 @@ TEST_F(PredictivePlannerTest, ASlowerCarAheadOnItsLineIsPassedInAnotherLine) {
   planner.Decide({}, Car(1.0, 20.0, Optimized(planner, 20.0), 40.0));
   planner.Decide({}, Car(5.0, 300.0, Optimized(planner, 300.0), 46.0));
   ASSERT_EQ(planner.plan().target, EgoLane::kOptimized);
-  ASSERT_FALSE(InTransition(planner.plan(), planner.table(), 300.0));
+  for (double s = 300.0; s < 400.0; s += 10.0) {
+    ASSERT_NEAR(PlanD(planner.plan(), planner.table(), s), Optimized(planner, s), 0.05) << s;
+  }
   // A car 40 m ahead on the line at 30 m/s.
   const std::vector<PredictedObject> traffic{Npc(9, 5.1, 344.0, Optimized(planner, 344.0), 30.0)};
   const PredictiveDecision& d =

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "geometry/angles.h"
+#include "raceline/speed_profile.h"
 
 namespace slipstream {
 
@@ -148,7 +149,17 @@ RolloutResult Rollout(const LateralPlan& plan, const LineTable& table, const Rol
     if (std::isfinite(lead_gap)) {
       v_cmd = std::min(v_cmd, GapSpeedLimit({true, lead_gap, lead_speed}, publisher));
     }
-    const double v_next = v + std::clamp(v_cmd - v, -p.max_decel * p.step, p.max_accel * p.step);
+    // What the tires leave for braking and driving after cornering on the plan's line here (the
+    // lines' limits): at the limit in a turn the car brakes at ~1 m/s², not max_decel.
+    LinePoint here;
+    here.ds = table.spacing;
+    here.curvature = table.At(table.line_curvature[static_cast<std::size_t>(plan.target)], s_e);
+    here.banking = table.At(table.banking, s_e);
+    here.grade = table.At(table.grade, s_e);
+    const double v2 = v * v;
+    const double decel = std::clamp(DecelerationLimit(here, v2, table.profile), 0.0, p.max_decel);
+    const double accel = std::clamp(AccelerationLimit(here, v2, table.profile), 0.0, p.max_accel);
+    const double v_next = v + std::clamp(v_cmd - v, -decel * p.step, accel * p.step);
     ahead += 0.5 * (v + v_next) * p.step / std::max(along, 0.1);
     v = std::max(0.0, v_next);
   }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "planning/test_line_table.h"
@@ -13,7 +14,15 @@ namespace {
 // plan, checked by the rules one at a time.
 class RolloutTest : public ::testing::Test {
  protected:
-  RolloutTest() : table_(fixtures::StraightLineTable()) {}
+  // The car's limits generous enough that max_accel and max_decel bind (the test of the tires'
+  // limits sets its own).
+  RolloutTest() : table_(fixtures::StraightLineTable()) {
+    table_.profile.friction = 3.0;
+    table_.profile.drag_coefficient = 0.0;
+    table_.profile.max_power = 1e7;
+    table_.profile.max_drive_force = 1e5;
+    table_.profile.max_brake_force = 1e5;
+  }
 
   // A car at s0 (at the planning time) driving at v on offset d.
   ObjectTimeline Car(std::uint32_t id, double s0, double d, double v, double sigma = 0.0) const {
@@ -136,6 +145,33 @@ TEST_F(RolloutTest, APlanBeyondTheTrackLimitsIsRejected) {
       MakeTransition(narrow, 100.0, {0.0, 0.0, 0.0}, EgoLane::kCenter, 100.0, 0);
   EXPECT_TRUE(
       Rollout(stay, narrow, {100.0, 40.0, 0.0}, {}, params_, publisher_, scratch_).feasible());
+}
+
+// In a turn at the limit the tires leave little for braking: a car ahead the ego stops behind on
+// a straight is hit on a line that corners at 44 m/s on a 300 m radius.
+TEST(RolloutLimitsTest, CorneringAtTheLimitLeavesLittleBraking) {
+  RolloutParams params;
+  TrajectoryPublisherParams publisher;
+  RolloutScratch scratch;
+  LineTable table = fixtures::StraightLineTable();  // the simulator's μ = 0.5, with downforce
+  LateralPlan plan;
+  plan.target = EgoLane::kOuter;
+  ObjectTimeline car;
+  car.id = 1;
+  for (int i = 0; i <= 50; ++i) {
+    car.s.push_back(118.0 + 35.0 * 0.1 * i);
+    car.d.push_back(-5.0);
+    car.v_s.push_back(35.0);
+    car.sigma_s.push_back(0.0);
+    car.sigma_d.push_back(0.0);
+  }
+  const std::vector<ObjectTimeline> ahead{car};
+  EXPECT_TRUE(
+      Rollout(plan, table, {100.0, 44.0, 0.0}, ahead, params, publisher, scratch).feasible());
+  std::fill(table.line_curvature[0].begin(), table.line_curvature[0].end(), 1.0 / 300.0);
+  const RolloutResult turn =
+      Rollout(plan, table, {100.0, 44.0, 0.0}, ahead, params, publisher, scratch);
+  EXPECT_EQ(turn.violation, RolloutViolation::kCollision);
 }
 
 TEST(RolloutParamsTest, ValidateNamesTheField) {
