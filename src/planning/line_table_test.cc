@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "track/test_tracks.h"
+#include "planning/test_planning.h"
 
 namespace slipstream {
 namespace {
@@ -12,20 +12,20 @@ namespace {
 class LineTableTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    track_ =
-        new Track(fixtures::OvalTrack({.half_straight = 300.0, .radius = 100.0, .width = 10.0}));
-    lines_ = new RaceLines(BuildRaceLines(*track_, SpeedProfileParams{}, 1.93, {}));
+    oval_ = fixtures::MakeOvalWithLines({.half_straight = 300.0, .radius = 100.0, .width = 10.0})
+                .release();
+    track_ = &oval_->track;
+    lines_ = &oval_->lines;
   }
-  static void TearDownTestSuite() {
-    delete lines_;
-    delete track_;
-  }
-  static Track* track_;
-  static RaceLines* lines_;
+  static void TearDownTestSuite() { delete oval_; }
+  static fixtures::OvalWithLines* oval_;
+  static const Track* track_;
+  static const RaceLines* lines_;
 };
 
-Track* LineTableTest::track_ = nullptr;
-RaceLines* LineTableTest::lines_ = nullptr;
+fixtures::OvalWithLines* LineTableTest::oval_ = nullptr;
+const Track* LineTableTest::track_ = nullptr;
+const RaceLines* LineTableTest::lines_ = nullptr;
 
 TEST_F(LineTableTest, TheLanesSitAtTheirOffsetsAndTheTrackIsTheTracks) {
   const LineTable t = BuildLineTable(*track_, *lines_);

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "track/test_tracks.h"
+#include "planning/test_planning.h"
 
 namespace slipstream {
 namespace {
@@ -15,25 +15,16 @@ namespace {
 class PlannerTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    track_ =
-        new Track(fixtures::OvalTrack({.half_straight = 300.0, .radius = 100.0, .width = 10.0}));
-    lines_ = new RaceLines(BuildRaceLines(*track_, SpeedProfileParams{}, 1.93, {}));
+    oval_ = fixtures::MakeOvalWithLines({.half_straight = 300.0, .radius = 100.0, .width = 10.0})
+                .release();
+    track_ = &oval_->track;
+    lines_ = &oval_->lines;
   }
-  static void TearDownTestSuite() {
-    delete lines_;
-    delete track_;
-  }
+  static void TearDownTestSuite() { delete oval_; }
 
   // The car at (s, d) on the track, heading along it at `speed`.
   static msgs::Odometry Car(double stamp, double s, double d, double speed) {
-    msgs::Odometry o;
-    o.stamp = stamp;
-    const Vec2 p = track_->ToMap(s, d);
-    o.x = p.x;
-    o.y = p.y;
-    o.yaw = track_->Heading(s);
-    o.linear_x = speed;
-    return o;
+    return fixtures::CarOnTrack(*track_, stamp, s, d, speed);
   }
 
   // A scan taken at `odometry` with these lane counts and nearest points ahead (LaneId order).
@@ -67,12 +58,14 @@ class PlannerTest : public ::testing::Test {
 
   static double Lane(LaneId lane) { return lines_->layout.offsets[static_cast<std::size_t>(lane)]; }
 
-  static Track* track_;
-  static RaceLines* lines_;
+  static fixtures::OvalWithLines* oval_;
+  static const Track* track_;
+  static const RaceLines* lines_;
 };
 
-Track* PlannerTest::track_ = nullptr;
-RaceLines* PlannerTest::lines_ = nullptr;
+fixtures::OvalWithLines* PlannerTest::oval_ = nullptr;
+const Track* PlannerTest::track_ = nullptr;
+const RaceLines* PlannerTest::lines_ = nullptr;
 
 // planning.lines.raceline_objective = min-time: the optimized line is the minimum-time one, faster
 // under its own (grip-scaled) profile than the lap-time blend's; the lanes are the same.

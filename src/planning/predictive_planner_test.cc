@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "track/test_tracks.h"
+#include "planning/test_planning.h"
 
 namespace slipstream {
 namespace {
@@ -18,24 +18,15 @@ namespace {
 class PredictivePlannerTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    track_ =
-        new Track(fixtures::OvalTrack({.half_straight = 400.0, .radius = 300.0, .width = 10.0}));
-    lines_ = new RaceLines(BuildRaceLines(*track_, SpeedProfileParams{}, 1.93, {}));
+    oval_ = fixtures::MakeOvalWithLines({.half_straight = 400.0, .radius = 300.0, .width = 10.0})
+                .release();
+    track_ = &oval_->track;
+    lines_ = &oval_->lines;
   }
-  static void TearDownTestSuite() {
-    delete lines_;
-    delete track_;
-  }
+  static void TearDownTestSuite() { delete oval_; }
 
   static msgs::Odometry Car(double stamp, double s, double d, double speed) {
-    msgs::Odometry o;
-    o.stamp = stamp;
-    const Vec2 p = track_->ToMap(s, d);
-    o.x = p.x;
-    o.y = p.y;
-    o.yaw = track_->Heading(s);
-    o.linear_x = speed;
-    return o;
+    return fixtures::CarOnTrack(*track_, stamp, s, d, speed);
   }
 
   // A car at (s, d) at `stamp` driving at v along its offset, predicted 6 s ahead.
@@ -65,8 +56,9 @@ class PredictivePlannerTest : public ::testing::Test {
     return LineOffsetAt(p.table(), EgoLane::kOptimized, s).d;
   }
 
-  static Track* track_;
-  static RaceLines* lines_;
+  static fixtures::OvalWithLines* oval_;
+  static const Track* track_;
+  static const RaceLines* lines_;
   PredictiveParams params_;
   TrajectoryPublisherParams publisher_;
 };
@@ -84,8 +76,9 @@ std::string Describe(const PredictiveDecision& d) {
   return out;
 }
 
-Track* PredictivePlannerTest::track_ = nullptr;
-RaceLines* PredictivePlannerTest::lines_ = nullptr;
+fixtures::OvalWithLines* PredictivePlannerTest::oval_ = nullptr;
+const Track* PredictivePlannerTest::track_ = nullptr;
+const RaceLines* PredictivePlannerTest::lines_ = nullptr;
 
 TEST_F(PredictivePlannerTest, OnAFreeTrackItTakesTheFastestLineAndKeepsIt) {
   // Weighing the lines' lap times over 500 m (not 150): the optimized line's gain over the outer
