@@ -30,8 +30,9 @@ std::string Latency(const std::string& given) {
 }
 
 constexpr std::array kShorthands = {
-    ConfigShorthand{"--strategy", "paper|lanes", "planning.strategy",
-                    "paper: the three lanes and the optimized line; lanes: the lanes only"},
+    ConfigShorthand{"--strategy", "paper|lanes|predictive", "planning.strategy",
+                    "paper: the three lanes and the optimized line; lanes: the lanes only; "
+                    "predictive: plans through the tracked cars' predictions"},
     ConfigShorthand{"--controller", "mpc|pure-pursuit", "control.controller", "the controller"},
     ConfigShorthand{"--mpc-solver", "constrained|unconstrained", "control.mpc.solver",
                     "constrained: box on a, steering, steering rate, speed (ADMM); "
