@@ -148,7 +148,8 @@ const PredictiveDecision& PredictivePlanner::Decide(std::span<const PredictedObj
   BuildTimelines(objects, odometry.stamp, ego.s);
   objects_.assign(objects.begin(), objects.end());  // for the gap keeping until the next scan
 
-  // The candidates: the plan followed, then each line over a short and a long transition.
+  // The candidates: the plan followed, then each line, and each line shifted line_offset to
+  // either side, over a short and a long transition.
   PredictiveDecision& out = decision_;
   out.candidates.clear();
   out.candidates.push_back({plan_, true, {}, INFINITY});
