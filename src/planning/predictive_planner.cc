@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 #include "geometry/angles.h"
 
@@ -12,6 +13,18 @@ namespace {
 
 std::size_t Index(EgoLane line) { return static_cast<std::size_t>(line); }
 std::uint8_t Bit(EgoLane line) { return static_cast<std::uint8_t>(1U << Index(line)); }
+
+// The line among `lines` whose offset at the car's s is nearest the car's.
+EgoLane NearestLine(const LineTable& table, const FrenetPoint& car,
+                    std::initializer_list<EgoLane> lines) {
+  EgoLane nearest = *lines.begin();
+  double best = INFINITY;
+  for (EgoLane line : lines) {
+    const double gap = std::abs(LineOffsetAt(table, line, car.s).d - car.d);
+    if (gap < best) best = gap, nearest = line;
+  }
+  return nearest;
+}
 
 constexpr double kTimelineRange = 400.0;  // m of track either side of the ego a car is planned on
 
@@ -116,6 +129,7 @@ const PredictiveDecision& PredictivePlanner::Decide(std::span<const PredictedObj
   const FrenetPoint ego = s_hint_ < 0.0 ? track_->ToFrenet({odometry.x, odometry.y})
                                         : track_->ToFrenet({odometry.x, odometry.y}, s_hint_);
   s_hint_ = ego.s;
+  ego_ = ego;
   const double v = std::max(0.0, odometry.linear_x);
   // The car is planned from the plan it follows (its offset, slope and curvature there), so that
   // a new plan continues the old one; from where it is and where it is heading (its velocity's
@@ -134,14 +148,11 @@ const PredictiveDecision& PredictivePlanner::Decide(std::span<const PredictedObj
   }
   if (replan) {
     // To the line nearest the car, as the shortest transition.
-    EgoLane nearest = EgoLane::kOuter;
-    double best = INFINITY;
-    for (EgoLane line : {EgoLane::kOuter, EgoLane::kCenter, EgoLane::kInner, EgoLane::kOptimized}) {
-      const double gap = std::abs(LineOffsetAt(table_, line, ego.s).d - ego.d);
-      if (gap < best) best = gap, nearest = line;
-    }
+    const EgoLane nearest = NearestLine(
+        table_, ego, {EgoLane::kOuter, EgoLane::kCenter, EgoLane::kInner, EgoLane::kOptimized});
+    const double shift = LineOffsetAt(table_, nearest, ego.s).d - ego.d;
     const double length =
-        std::max(params_.min_transition, MinTransitionLength(best, v, params_.lateral_accel));
+        std::max(params_.min_transition, MinTransitionLength(shift, v, params_.lateral_accel));
     plan_ = MakeTransition(table_, ego.s, from, nearest, length, Bit(nearest));
     have_plan_ = true;
   }
@@ -239,14 +250,8 @@ ScanRecord PredictivePlanner::Plan(const PerceivedScan& scan, const msgs::Odomet
   record.counts = scan.counts;
   record.selected = plan_.target;
   // The lane the car is nearest, as the paper's rules would have judged.
-  const double d = track_->ToFrenet({odometry.x, odometry.y}, s_hint_).d;
-  EgoLane nearest = EgoLane::kOuter;
-  double best = INFINITY;
-  for (EgoLane lane : {EgoLane::kOuter, EgoLane::kCenter, EgoLane::kInner}) {
-    const double gap = std::abs(LineOffsetAt(table_, lane, s_hint_).d - d);
-    if (gap < best) best = gap, nearest = lane;
-  }
-  record.effective = nearest;
+  record.effective =
+      NearestLine(table_, ego_, {EgoLane::kOuter, EgoLane::kCenter, EgoLane::kInner});
   record.reason = decision.reason;
   record.lead_present = chosen.rollout.lead_present;
   record.lead_gap = chosen.rollout.lead_gap;

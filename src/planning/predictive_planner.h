@@ -136,6 +136,7 @@ class PredictivePlanner {
   LateralPlan plan_;
   double plan_since_ = -INFINITY;  // s, when plan_ was chosen
   double s_hint_ = -1.0;
+  FrenetPoint ego_;                       // the car on the track at the last Decide
   std::vector<PredictedObject> objects_;  // the last scan's, for the gap keeping
   std::vector<ObjectTimeline> timelines_;
   PredictiveDecision decision_;
