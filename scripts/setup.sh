@@ -25,6 +25,8 @@ packages=(
   libsqlite3-dev sqlite3            # `slipstream sweep` results (the CLI for its test)
   libopenmpi-dev openmpi-bin        # `mpirun -np K slipstream sweep`
   python3 python3-dev pybind11-dev python3-numpy  # python/: `import slipstream`
+  libfastrtps-dev libfastcdr-dev    # dds/: `race --ros2` (Fast-DDS 2.9)
+  cyclonedds-dev cyclonedds-tools   # tests/dds: an independent DDS (Cyclone, idlc) as the peer
 )
 if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
   packages+=(nodejs npm)  # web/: uPlot for the report, the log and report tests

@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Dependencies point one way (docs/architecture.md, DESIGN.md §2): every `#include "MODULE/..."` in
 # src/ names a module on a lower layer than the including file's, or its own. The layers, top first:
-#   cli python | bench | race | stack eval | io | sim planning control | perception raceline |
+#   cli python | bench | race dds | stack eval | io | sim planning control | perception raceline |
 #   track optim msgs | geometry data | common
 # Usage: layering_test.sh SOURCE_DIR
 set -u
 src=$1
 cd "$src" || exit 1
-layers=("cli python" "bench" "race" "stack eval" "io" "sim planning control" "perception raceline"
+layers=("cli python" "bench" "race dds" "stack eval" "io" "sim planning control" "perception raceline"
         "track optim msgs" "geometry data" "common")
 declare -A layer_of
 for i in "${!layers[@]}"; do

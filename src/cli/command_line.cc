@@ -22,7 +22,7 @@ int RunCommandLine(std::vector<std::string> argv) {
       AddTrackCommand(app),   AddScenarioCommand(app),       AddSimCommand(app),
       AddLidarCommand(app),   AddPerceptionEvalCommand(app), AddRacelineCommand(app),
       AddLaptimeCommand(app), AddRaceCommand(app),           AddSweepCommand(app),
-      AddBenchCommand(app),   AddSweepWorkerCommand(app)};
+      AddBenchCommand(app),   AddRos2IdlCommand(app),        AddSweepWorkerCommand(app)};
   std::vector<char*> c_argv;
   for (std::string& a : argv) c_argv.push_back(a.data());
   c_argv.push_back(nullptr);

@@ -21,6 +21,8 @@ Command AddRacelineCommand(CLI::App& app);
 Command AddLaptimeCommand(CLI::App& app);
 Command AddRaceCommand(CLI::App& app);
 Command AddSweepCommand(CLI::App& app);
+/// `ros2-idl`: the IDL of the ROS 2 types for plain-DDS peers.
+Command AddRos2IdlCommand(CLI::App& app);
 /// `sweep-worker`: a sweep's worker process (race/worker_pool.h), hidden from --help.
 Command AddSweepWorkerCommand(CLI::App& app);
 /// `sweep report`, a subcommand of `sweep`.

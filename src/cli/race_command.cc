@@ -12,6 +12,7 @@
 
 #include "cli/commands.h"
 #include "common/input_error.h"
+#include "dds/ros_participant.h"
 #include "race/config_loader.h"
 #include "race/config_shorthands.h"
 #include "race/race_runner.h"
@@ -37,6 +38,9 @@ struct RaceState {
   RaceOptions options;
   std::string out_dir;
   bool print_config = false, check = false, json = false;
+  bool ros2 = false;
+  double realtime = 0.0;
+  double ros2_wait = 0.0;
 };
 
 RaceConfig BuildConfig(const RaceState& state, const CLI::App& cmd) {
@@ -68,6 +72,17 @@ int Run(RaceState& state, const CLI::App& cmd) {
   const LoadedScenario loaded = LoadScenario(state.options.scenario);
   state.options.logs.compression = config.logging.mcap_compression;
   state.options.logs = ResolveLogPaths(state.out_dir, state.options.logs);
+  if (!state.ros2 && (cmd.count("--realtime") > 0 || cmd.count("--ros2-wait") > 0)) {
+    throw InputError("--realtime and --ros2-wait: only with --ros2");
+  }
+  std::unique_ptr<dds::RosParticipant> participant;
+  std::unique_ptr<dds::DdsSink> live;
+  if (state.ros2) {
+    participant = std::make_unique<dds::RosParticipant>(
+        dds::ParticipantOptions{dds::DomainIdFromEnvironment(), "slipstream_race"});
+    live = std::make_unique<dds::DdsSink>(*participant, state.realtime);
+    state.options.live = live.get();
+  }
   if (state.check) {
     fmt::print("ok: {} with the {} config\n", loaded.scenario.name, config.name);
     return 0;
@@ -76,9 +91,19 @@ int Run(RaceState& state, const CLI::App& cmd) {
   std::signal(SIGINT, RequestStop);
   std::signal(SIGTERM, RequestStop);
   state.options.stop_requested = [] { return g_stop_requested.load(std::memory_order_relaxed); };
+  if (live && state.ros2_wait > 0.0) {
+    std::cerr << fmt::format(
+        "slipstream race: waiting up to {:g} s for a ROS 2 subscriber "
+        "(domain {})\n",
+        state.ros2_wait, participant->domain_id());
+    if (!live->WaitForSubscriber(state.ros2_wait)) {
+      std::cerr << "slipstream race: no subscriber came; racing anyway\n";
+    }
+  }
   const RaceSummary summary = RunRaceWithFreeLap(loaded, config, state.options);
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
+  if (participant) participant->Flush(2.0);  // the score and last samples reach the readers
   if (summary.interrupted) {
     std::cerr << fmt::format("slipstream race: interrupted at t = {:.1f} s{}\n", summary.sim_time,
                              summary.files.empty() ? "" : "; the logs are complete up to there");
@@ -147,6 +172,18 @@ Command AddRaceCommand(CLI::App& app) {
                   "self-contained HTML report: replay, plots, score (opens offline)");
   cmd->add_option("--trace", state->options.logs.ego_csv,
                   "the ego per odometry tick as CSV (docs/formats.md)");
+  cmd->add_flag("--ros2", state->ros2,
+                "publish the race live on ROS 2 topics over DDS as the MCAP log records them "
+                "(domain ROS_DOMAIN_ID; topics, types and QoS in docs/ros2.md), and /clock");
+  cmd->add_option("--realtime", state->realtime,
+                  "with --ros2: pace the race at F x wall time (1: real time; default 0: as fast "
+                  "as it runs)")
+      ->check(CLI::Range(0.0, 1000.0))
+      ->type_name("F");
+  cmd->add_option("--ros2-wait", state->ros2_wait,
+                  "with --ros2: before racing, wait up to this long for a first subscriber (s)")
+      ->check(CLI::Range(0.0, 600.0))
+      ->type_name("SECONDS");
   cmd->add_flag("--print-config", state->print_config,
                 "print the effective config (every key, YAML) and race nothing");
   cmd->add_flag("--check", state->check,

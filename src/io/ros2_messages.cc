@@ -95,10 +95,9 @@ constexpr Dependency kHeaderDeps[] = {{"std_msgs/Header", kHeader},
                                       {"builtin_interfaces/Time", kTime}};
 
 void WriteTime(CdrWriter& w, double t) {
-  const double sec = std::floor(std::max(0.0, t));
-  w.Int32(static_cast<std::int32_t>(sec));
-  w.Uint32(static_cast<std::uint32_t>(
-      std::min(999999999.0, std::round((std::max(0.0, t) - sec) * 1e9))));
+  const RosTime time = ToRosTime(t);
+  w.Int32(time.sec);
+  w.Uint32(time.nanosec);
 }
 
 void WriteHeader(CdrWriter& w, double stamp, std::string_view frame_id) {
@@ -110,11 +109,11 @@ void WritePose(CdrWriter& w, const Pose& p) {
   w.Float64(p.x);
   w.Float64(p.y);
   w.Float64(p.z);
-  // A rotation by yaw about z: q = (0, 0, sin(ψ/2), cos(ψ/2)).
-  w.Float64(0.0);
-  w.Float64(0.0);
-  w.Float64(std::sin(0.5 * p.yaw));
-  w.Float64(std::cos(0.5 * p.yaw));
+  const Quaternion q = QuaternionOfYaw(p.yaw);
+  w.Float64(q.x);
+  w.Float64(q.y);
+  w.Float64(q.z);
+  w.Float64(q.w);
 }
 
 void WriteColor(CdrWriter& w, const Color& c) {
@@ -125,6 +124,27 @@ void WriteColor(CdrWriter& w, const Color& c) {
 }
 
 }  // namespace
+
+RosTime ToRosTime(double t) {
+  const double sec = std::floor(std::max(0.0, t));
+  return {static_cast<std::int32_t>(sec),
+          static_cast<std::uint32_t>(
+              std::min(999999999.0, std::round((std::max(0.0, t) - sec) * 1e9)))};
+}
+
+double FromRosTime(RosTime time) {
+  return static_cast<double>(time.sec) + 1e-9 * static_cast<double>(time.nanosec);
+}
+
+Quaternion QuaternionOfYaw(double yaw) {
+  // A rotation by yaw about z: q = (0, 0, sin(ψ/2), cos(ψ/2)).
+  return {0.0, 0.0, std::sin(0.5 * yaw), std::cos(0.5 * yaw)};
+}
+
+double YawOf(const Quaternion& q) {
+  // The z-y-x Euler yaw of a unit quaternion.
+  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+}
 
 MessageType PointCloud2Type() {
   return {"sensor_msgs/msg/PointCloud2",
@@ -326,6 +346,17 @@ MessageType PredictedObjectsType() {
                   true)};
 }
 
+MessageType ClockType() {
+  return {"rosgraph_msgs/msg/Clock",
+          Compose("builtin_interfaces/Time clock\n", {{"builtin_interfaces/Time", kTime}})};
+}
+
+std::vector<MessageType> AllMessageTypes() {
+  return {PointCloud2Type(),      OdometryType(),       TfMessageType(),        TrajectoryType(),
+          AckermannCommandType(), MarkerArrayType(),    LaneOccupancyType(),    LaneDecisionType(),
+          RaceScoreType(),        TrackedObjectsType(), PredictedObjectsType(), ClockType()};
+}
+
 namespace {
 
 // TrackedObjects and PredictedObjects differ only in the kinematics' tail: is_stationary, or the
@@ -455,6 +486,11 @@ void EncodeAckermannCommand(CdrWriter& w, const msgs::ControlCommand& c, double 
   w.Float32(static_cast<float>(speed));
   w.Float32(static_cast<float>(c.acceleration));
   w.Float32(0.0f);
+}
+
+void EncodeClock(CdrWriter& w, double stamp) {
+  w.Reset();
+  WriteTime(w, stamp);
 }
 
 void EncodeMarkerArray(CdrWriter& w, double stamp, std::string_view frame_id,

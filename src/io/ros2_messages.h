@@ -39,6 +39,10 @@ MessageType RaceScoreType();
 MessageType TrackedObjectsType();
 /// autoware_auto_perception_msgs/msg/PredictedObjects: the same objects with predicted paths.
 MessageType PredictedObjectsType();
+/// rosgraph_msgs/msg/Clock: the sim time, for `use_sim_time` nodes (live topics only).
+MessageType ClockType();
+/// Every type above, in the order declared (for the IDL of a DDS peer, io/ros2_idl.h).
+std::vector<MessageType> AllMessageTypes();
 
 /// One LiDAR return with its perception labels, as a PointCloud2 point of 20 bytes: x, y, z,
 /// intensity (FLOAT32), ring (UINT16), ground (UINT8: 1 = the ray-ground filter's ground) and lane
@@ -125,6 +129,23 @@ void EncodeTrackedObjects(CdrWriter& w, double stamp, std::string_view frame_id,
 /// The same with each car's path as its one PredictedPath (confidence 1; at most 100 poses).
 void EncodePredictedObjects(CdrWriter& w, double stamp, std::string_view frame_id,
                             const std::vector<TrackedCar>& cars);
+
+void EncodeClock(CdrWriter& w, double stamp);
+
+/// builtin_interfaces/Time of a stamp in seconds since the race's start (negative: 0), and back.
+struct RosTime {
+  std::int32_t sec = 0;
+  std::uint32_t nanosec = 0;
+};
+RosTime ToRosTime(double t);
+double FromRosTime(RosTime time);
+
+struct Quaternion {
+  double x = 0.0, y = 0.0, z = 0.0, w = 1.0;
+};
+/// The orientation of a planar pose as messages carry it, and the yaw of an orientation.
+Quaternion QuaternionOfYaw(double yaw);
+double YawOf(const Quaternion& q);
 
 /// Seconds → nanoseconds for MCAP log times (negative times clamp to 0).
 std::uint64_t Nanoseconds(double seconds);

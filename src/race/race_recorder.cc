@@ -56,33 +56,39 @@ RaceLogPaths ResolveLogPaths(const std::string& out_dir, RaceLogPaths paths) {
 }
 
 RaceRecorder::RaceRecorder(const Track& track, const Scenario& scenario, const RaceLines& lanes,
-                           const RaceLogPaths& paths)
-    : track_(&track), scenario_(&scenario), lanes_(&lanes), paths_(paths) {
+                           const RaceLogPaths& paths, MessageSink* live)
+    : track_(&track), scenario_(&scenario), lanes_(&lanes), paths_(paths), live_(live) {
   steps_per_sample_ =
       std::max<long long>(1, std::llround(scenario.physics_rate / scenario.odometry_rate));
   if (!paths_.mcap.empty()) {
     McapWriterOptions options;
     options.compression = paths_.compression;
     mcap_ = std::make_unique<McapWriter>(paths_.mcap, options);
-    auto channel = [&](std::string_view topic, const ros2::MessageType& type) {
-      const std::uint16_t schema = mcap_->AddSchema(type.name, "ros2msg", type.definition);
-      return mcap_->AddChannel(topic, schema, "cdr", {{"offered_qos_profiles", ""}});
-    };
-    ch_.points = channel("/sensing/lidar/points", ros2::PointCloud2Type());
-    ch_.odometry = channel("/localization/odometry", ros2::OdometryType());
-    ch_.tf = channel("/tf", ros2::TfMessageType());
-    ch_.occupancy = channel("/perception/lane_occupancy", ros2::LaneOccupancyType());
-    ch_.decision = channel("/planning/lane_decision", ros2::LaneDecisionType());
-    ch_.trajectory = channel("/planning/trajectory", ros2::TrajectoryType());
-    ch_.command = channel("/control/command", ros2::AckermannCommandType());
-    ch_.markers = channel("/markers", ros2::MarkerArrayType());
-    ch_.score = channel("/race/score", ros2::RaceScoreType());
+  }
+  if (Recording()) {
+    ch_.points =
+        AddChannel("/sensing/lidar/points", ros2::PointCloud2Type(), QosProfile::kSensorData);
+    ch_.odometry = AddChannel("/localization/odometry", ros2::OdometryType(), QosProfile::kDefault);
+    ch_.tf = AddChannel("/tf", ros2::TfMessageType(), QosProfile::kTf);
+    ch_.occupancy =
+        AddChannel("/perception/lane_occupancy", ros2::LaneOccupancyType(), QosProfile::kDefault);
+    ch_.decision =
+        AddChannel("/planning/lane_decision", ros2::LaneDecisionType(), QosProfile::kDefault);
+    ch_.trajectory =
+        AddChannel("/planning/trajectory", ros2::TrajectoryType(), QosProfile::kDefault);
+    ch_.command =
+        AddChannel("/control/command", ros2::AckermannCommandType(), QosProfile::kDefault);
+    ch_.markers = AddChannel("/markers", ros2::MarkerArrayType(), QosProfile::kDefault);
+    ch_.track_markers = {ch_.markers.mcap, -1};
+    if (live_) {
+      ch_.track_markers.live =
+          live_->Advertise("/markers/track", ros2::MarkerArrayType(), QosProfile::kTfStatic);
+    }
+    ch_.score = AddChannel("/race/score", ros2::RaceScoreType(), QosProfile::kDefault);
     // Every NPC's odometry: one schema, a channel each.
-    const ros2::MessageType odometry = ros2::OdometryType();
-    const std::uint16_t schema = mcap_->AddSchema(odometry.name, "ros2msg", odometry.definition);
     for (const Npc& npc : scenario.npcs) {
-      ch_.npc_odometry.push_back(mcap_->AddChannel(fmt::format("/npc/{}/odometry", npc.name),
-                                                   schema, "cdr", {{"offered_qos_profiles", ""}}));
+      ch_.npc_odometry.push_back(AddChannel(fmt::format("/npc/{}/odometry", npc.name),
+                                            ros2::OdometryType(), QosProfile::kDefault));
     }
     WriteStaticMarkers();
   }
@@ -116,8 +122,22 @@ RaceRecorder::RaceRecorder(const Track& track, const Scenario& scenario, const R
 
 RaceRecorder::~RaceRecorder() = default;
 
-void RaceRecorder::WriteMcap(std::uint16_t channel, double t) {
-  mcap_->Write(channel, ros2::Nanoseconds(t), cdr_.buffer());
+RaceRecorder::Channel RaceRecorder::AddChannel(std::string_view topic,
+                                               const ros2::MessageType& type, QosProfile qos) {
+  Channel channel;
+  if (mcap_) {
+    auto [it, added] = schemas_.try_emplace(std::string(type.name), 0);
+    if (added) it->second = mcap_->AddSchema(type.name, "ros2msg", type.definition);
+    const std::uint16_t schema = it->second;
+    channel.mcap = mcap_->AddChannel(topic, schema, "cdr", {{"offered_qos_profiles", ""}});
+  }
+  if (live_) channel.live = live_->Advertise(topic, type, qos);
+  return channel;
+}
+
+void RaceRecorder::Emit(const Channel& channel, double t) {
+  if (mcap_) mcap_->Write(channel.mcap, ros2::Nanoseconds(t), cdr_.buffer());
+  if (live_ && channel.live >= 0) live_->Publish(channel.live, t, cdr_.buffer());
 }
 
 void RaceRecorder::WriteStaticMarkers() {
@@ -148,7 +168,7 @@ void RaceRecorder::WriteStaticMarkers() {
           i == 3 ? 0.4 : 0.15);
   }
   ros2::EncodeMarkerArray(cdr_, 0.0, "map", markers);
-  WriteMcap(ch_.markers, 0.0);
+  Emit(ch_.track_markers, 0.0);
 }
 
 void RaceRecorder::OnStep(const World& world) {
@@ -198,7 +218,7 @@ void RaceRecorder::OnStep(const World& world) {
     ego_["planned"].push_back(Round(planned_speed_, 0.001));
     ego_["latErr"].push_back(Round(lateral_error_, 0.001));
   }
-  if (!mcap_) return;
+  if (!Recording()) return;
   msgs::Odometry odometry;
   odometry.stamp = t;
   odometry.x = base.x;
@@ -208,7 +228,7 @@ void RaceRecorder::OnStep(const World& world) {
   odometry.linear_y = e.vy;
   odometry.angular_z = e.yaw_rate;
   ros2::EncodeOdometry(cdr_, odometry, "map", "base_link");
-  WriteMcap(ch_.odometry, t);
+  Emit(ch_.odometry, t);
   std::vector<ros2::Transform> transforms;
   transforms.push_back({t, "map", "base_link", {base.x, base.y, 0.0, e.yaw}});
   for (std::size_t i = 0; i < world.NumNpcs(); ++i) {
@@ -223,10 +243,10 @@ void RaceRecorder::OnStep(const World& world) {
     o.yaw = npc.pose.yaw;
     o.linear_x = npc.speed;
     ros2::EncodeOdometry(cdr_, o, "map", name);
-    WriteMcap(ch_.npc_odometry[i], t);
+    Emit(ch_.npc_odometry[i], t);
   }
   ros2::EncodeTfMessage(cdr_, transforms);
-  WriteMcap(ch_.tf, t);
+  Emit(ch_.tf, t);
   if (report_sample) {
     std::vector<ros2::Marker> cars;
     auto box = [&](int id, double x, double y, double yaw, double length, double width,
@@ -249,7 +269,7 @@ void RaceRecorder::OnStep(const World& world) {
           scenario_->npcs[i].width, {0.24f, 0.25f, 0.26f, 0.9f});
     }
     ros2::EncodeMarkerArray(cdr_, t, "map", cars);
-    WriteMcap(ch_.markers, t);
+    Emit(ch_.markers, t);
   }
 }
 
@@ -291,13 +311,13 @@ void RaceRecorder::OnPerception(const msgs::PointCloud& cloud, const Pose2& ego,
                             {"y", Round(ego.y, 0.01)},
                             {"p", Base64(in_box.data(), 2 * in_box.size())}});
   }
-  if (mcap_) {
+  if (Recording()) {
     ros2::EncodePointCloud2(cdr_, cloud.stamp, "base_link", points_);
-    WriteMcap(ch_.points, cloud.stamp);
+    Emit(ch_.points, cloud.stamp);
   }
-  if (pipeline.params().lanes.method == LaneMethod::kTracks && (mcap_ || report)) {
+  if (pipeline.params().lanes.method == LaneMethod::kTracks && (Recording() || report)) {
     BuildTrackedCars(pipeline);
-    if (mcap_) WriteObjects(cloud.stamp);
+    if (Recording()) WriteObjects(cloud.stamp);
     if (report) AddReportTracks(cloud.stamp);
   }
 }
@@ -326,20 +346,16 @@ void RaceRecorder::AddReportTracks(double stamp) {
 void RaceRecorder::WriteObjects(double stamp) {
   if (!ch_.objects) {
     // Autoware's topic names (perception/object_recognition); only a race that tracks has them.
-    auto channel = [&](std::string_view topic, const ros2::MessageType& type) {
-      const std::uint16_t schema = mcap_->AddSchema(type.name, "ros2msg", type.definition);
-      return mcap_->AddChannel(topic, schema, "cdr", {{"offered_qos_profiles", ""}});
-    };
-    ch_.tracked_objects =
-        channel("/perception/object_recognition/tracking/objects", ros2::TrackedObjectsType());
-    ch_.predicted_objects =
-        channel("/perception/object_recognition/objects", ros2::PredictedObjectsType());
+    ch_.tracked_objects = AddChannel("/perception/object_recognition/tracking/objects",
+                                     ros2::TrackedObjectsType(), QosProfile::kDefault);
+    ch_.predicted_objects = AddChannel("/perception/object_recognition/objects",
+                                       ros2::PredictedObjectsType(), QosProfile::kDefault);
     ch_.objects = true;
   }
   ros2::EncodeTrackedObjects(cdr_, stamp, "map", cars_tracked_);
-  WriteMcap(ch_.tracked_objects, stamp);
+  Emit(ch_.tracked_objects, stamp);
   ros2::EncodePredictedObjects(cdr_, stamp, "map", cars_tracked_);
-  WriteMcap(ch_.predicted_objects, stamp);
+  Emit(ch_.predicted_objects, stamp);
 }
 
 void RaceRecorder::BuildTrackedCars(const PerceptionPipeline& pipeline) {
@@ -388,12 +404,12 @@ void RaceRecorder::OnPlan(const ScanRecord& r) {
                   r.lead_present ? r.lead_speed : 0.0, r.compute_time, ToString(r.nudge),
                   r.nudge_offset, r.candidate, r.feasible, r.candidates);
   if (!paths_.report.empty()) AddReportScan(r, decision);
-  if (!mcap_) return;
+  if (!Recording()) return;
   ros2::EncodeLaneOccupancy(cdr_, r.stamp, r.counts, r.compute_time);
-  WriteMcap(ch_.occupancy, r.delivered);
+  Emit(ch_.occupancy, r.delivered);
   ros2::EncodeLaneDecision(cdr_, r.stamp, selected, effective, decision, r.lead_present, r.lead_gap,
                            r.lead_speed);
-  WriteMcap(ch_.decision, r.delivered);
+  Emit(ch_.decision, r.delivered);
 }
 
 void RaceRecorder::AddReportScan(const ScanRecord& r, const std::string& reason) {
@@ -431,27 +447,29 @@ void RaceRecorder::OnControl(const msgs::Odometry& odometry, const msgs::Traject
     control_["t"].push_back(Round(record.stamp, 0.001));
     control_["computeUs"].push_back(Round(1e6 * record.compute_time, 0.1));
   }
-  if (!mcap_) return;
+  if (!Recording()) return;
   ros2::EncodeAckermannCommand(cdr_, command, 0.0, speed);
-  WriteMcap(ch_.command, record.stamp);
+  Emit(ch_.command, record.stamp);
   if (record.stamp + 1e-9 >= next_trajectory_) {
     next_trajectory_ = record.stamp + 1.0 / kSampleRate;
     msgs::Trajectory stamped = trajectory;
     stamped.stamp = record.stamp;
     ros2::EncodeTrajectory(cdr_, stamped, "map");
-    WriteMcap(ch_.trajectory, record.stamp);
+    Emit(ch_.trajectory, record.stamp);
   }
 }
 
 void RaceRecorder::Finish(const SimulationResult& result, const nlohmann::ordered_json& meta,
                           const nlohmann::ordered_json& summary) {
   const RaceScore& s = result.score;
-  if (mcap_) {
+  if (Recording()) {
     ros2::Score score{s.time,         s.raw_time,   s.contact_penalty, s.track_limit_penalty,
                       s.has_finished, s.contacts,   s.overtakes,       s.npcs,
                       s.avg_speed,    s.peak_speed, s.distance};
     ros2::EncodeRaceScore(cdr_, result.sim_time, score);
-    WriteMcap(ch_.score, result.sim_time);
+    Emit(ch_.score, result.sim_time);
+  }
+  if (mcap_) {
     const McapStatistics stats = mcap_->Close();
     written_.emplace_back("log", paths_.mcap, stats.bytes);
   }

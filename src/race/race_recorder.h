@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -7,6 +8,7 @@
 
 #include "io/cdr_writer.h"
 #include "io/mcap_writer.h"
+#include "io/message_sink.h"
 #include "io/ros2_messages.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"
@@ -37,10 +39,13 @@ RaceLogPaths ResolveLogPaths(const std::string& out_dir, RaceLogPaths given);
 /// truth, sampled at the odometry rate) and the agent's perception, plans and commands — into an
 /// MCAP log, CSV tables and the data of the HTML report. The MCAP file is written as the race
 /// runs (chunk by chunk), so an interrupted race still leaves a valid log once Finish runs.
+/// With a `live` sink every message of the log also goes there as it is made (`race --ros2`),
+/// the same bytes on the same topics; the log's static track markers go live on a latched topic
+/// of their own, /markers/track.
 class RaceRecorder : public AgentObserver {
  public:
   RaceRecorder(const Track& track, const Scenario& scenario, const RaceLines& lanes,
-               const RaceLogPaths& paths);
+               const RaceLogPaths& paths, MessageSink* live = nullptr);
   ~RaceRecorder() override;
 
   /// RunOptions::observer.
@@ -62,7 +67,15 @@ class RaceRecorder : public AgentObserver {
   }
 
  private:
-  void WriteMcap(std::uint16_t channel, double t);
+  // A topic in the log (mcap: its channel id) and live (live: the sink's id, -1 for none).
+  struct Channel {
+    std::uint16_t mcap = 0;
+    int live = -1;
+  };
+  Channel AddChannel(std::string_view topic, const ros2::MessageType& type, QosProfile qos);
+  /// Writes the message in cdr_ to the channel's log and live topic.
+  void Emit(const Channel& channel, double t);
+  bool Recording() const { return mcap_ || live_; }
   void AddReportScan(const ScanRecord& record, const std::string& reason);
   void WriteStaticMarkers();
 
@@ -71,12 +84,15 @@ class RaceRecorder : public AgentObserver {
   const RaceLines* lanes_;
   RaceLogPaths paths_;
   std::unique_ptr<McapWriter> mcap_;
+  std::map<std::string, std::uint16_t, std::less<>> schemas_;  // the log's, by type name
+  MessageSink* live_ = nullptr;
   CdrWriter cdr_;
   struct Channels {
-    std::uint16_t points, odometry, tf, occupancy, decision, trajectory, command, markers, score;
-    std::vector<std::uint16_t> npc_odometry;
-    // Created on the first scan perceived with lanes.method tracks: 0 until then.
-    std::uint16_t tracked_objects = 0, predicted_objects = 0;
+    Channel points, odometry, tf, occupancy, decision, trajectory, command, markers, score;
+    Channel track_markers;  // the log's /markers at t = 0; live: /markers/track, latched
+    std::vector<Channel> npc_odometry;
+    // Created on the first scan perceived with lanes.method tracks.
+    Channel tracked_objects, predicted_objects;
     bool objects = false;
   } ch_{};
   std::vector<ros2::TrackedCar> cars_tracked_;  // the last scan's confirmed tracks

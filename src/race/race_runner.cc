@@ -168,8 +168,9 @@ RaceSummary RunRaceWithFreeLap(const LoadedScenario& loaded, const RaceConfig& c
   // fail before minutes of racing.
   const Scenario& logged = options.no_npcs ? alone : loaded.scenario;
   std::unique_ptr<RaceRecorder> recorder;
-  if (options.logs.Any()) {
-    recorder = std::make_unique<RaceRecorder>(loaded.track, logged, lines, options.logs);
+  if (options.logs.Any() || options.live != nullptr) {
+    recorder =
+        std::make_unique<RaceRecorder>(loaded.track, logged, lines, options.logs, options.live);
   }
   const auto hooks = [&](bool logged_run) {
     StackRunHooks h;

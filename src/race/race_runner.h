@@ -51,6 +51,8 @@ struct RaceOptions {
   /// free lap with no_npcs (it is the run, with its logs) or a measured latency (not repeatable).
   std::string cache_dir;
   RaceLogPaths logs;
+  /// Where the logged run's messages also go as they are made (`race --ros2`); none when null.
+  MessageSink* live = nullptr;
   std::function<bool()> stop_requested;
 };
 
