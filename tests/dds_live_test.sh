@@ -13,21 +13,7 @@ fails=0
 ok() { :; }
 bad() { echo "FAIL: $*"; fails=$((fails + 1)); }
 
-# On a host with only a loopback, which has no MULTICAST flag, Cyclone would wait for its
-# periodic unicast discovery (ros2-dds-interop.md §5): tell it lo can multicast. Elsewhere
-# both sides use the host's interface, as ROS 2 nodes would.
-up=0
-for state in /sys/class/net/*/operstate; do
-  case $state in */lo/operstate) ;; *) [ "$(cat "$state")" = up ] && up=1 ;; esac
-done
-if [ $up -eq 0 ]; then
-  cat >"$tmp/cyclone.xml" <<'XML'
-<CycloneDDS><Domain><General><Interfaces>
-  <NetworkInterface name="lo" multicast="true"/>
-</Interfaces></General></Domain></CycloneDDS>
-XML
-  export CYCLONEDDS_URI="file://$tmp/cyclone.xml"
-fi
+. "$src/tests/dds/cyclone_env.sh"
 domain=$((100 + RANDOM % 100))
 
 # 1. The training race, live on domain $domain; the subscriber is up first (--ros2-wait). A

@@ -23,6 +23,8 @@ Command AddRaceCommand(CLI::App& app);
 Command AddSweepCommand(CLI::App& app);
 /// `ros2-idl`: the IDL of the ROS 2 types for plain-DDS peers.
 Command AddRos2IdlCommand(CLI::App& app);
+/// `stack --ros2`: the stack as a ROS 2 node.
+Command AddStackCommand(CLI::App& app);
 /// `sweep-worker`: a sweep's worker process (race/worker_pool.h), hidden from --help.
 Command AddSweepWorkerCommand(CLI::App& app);
 /// `sweep report`, a subcommand of `sweep`.

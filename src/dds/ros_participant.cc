@@ -12,6 +12,10 @@
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
@@ -39,9 +43,11 @@ int DomainIdFromEnvironment() {
 namespace {
 
 // A sample is the message's CDR bytes, encapsulation header included, exactly as the recorder
-// encoded them: serializing is a copy. ROS types are keyless.
+// encoded them: serializing and deserializing are copies. Written samples point at the caller's
+// bytes; read ones own theirs. ROS types are keyless.
 struct CdrSample {
   const std::vector<std::uint8_t>* cdr = nullptr;
+  std::vector<std::uint8_t> received;
 };
 
 class CdrType : public fdds::TopicDataType {
@@ -63,7 +69,11 @@ class CdrType : public fdds::TopicDataType {
     payload->encapsulation = CDR_LE;
     return true;
   }
-  bool deserialize(rtps::SerializedPayload_t*, void*) override { return false; }
+  bool deserialize(rtps::SerializedPayload_t* payload, void* data) override {
+    auto* sample = static_cast<CdrSample*>(data);
+    sample->received.assign(payload->data, payload->data + payload->length);
+    return true;
+  }
   std::function<std::uint32_t()> getSerializedSizeProvider(void* data) override {
     const std::size_t size = static_cast<CdrSample*>(data)->cdr->size();
     return [size] { return static_cast<std::uint32_t>(size); };
@@ -82,8 +92,18 @@ class MatchCounter : public fdds::DataWriterListener {
   std::atomic<int> matched{0};
 };
 
-fdds::DataWriterQos WriterQos(const fdds::Publisher& publisher, QosProfile profile) {
-  fdds::DataWriterQos qos = publisher.get_default_datawriter_qos();
+class ReaderMatchCounter : public fdds::DataReaderListener {
+ public:
+  void on_subscription_matched(fdds::DataReader*,
+                               const fdds::SubscriptionMatchedStatus& status) override {
+    matched.store(status.current_count);
+  }
+  std::atomic<int> matched{0};
+};
+
+// The policies of a ROS profile, on a writer's or a reader's QoS.
+template <typename Qos>
+void SetProfile(Qos& qos, QosProfile profile) {
   // Every policy set: Fast-DDS's own writer default is transient local, ROS's is volatile.
   qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
   qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
@@ -109,8 +129,20 @@ fdds::DataWriterQos WriterQos(const fdds::Publisher& publisher, QosProfile profi
       break;
   }
   qos.data_sharing().off();
+}
+
+fdds::DataWriterQos WriterQos(const fdds::Publisher& publisher, QosProfile profile) {
+  fdds::DataWriterQos qos = publisher.get_default_datawriter_qos();
+  SetProfile(qos, profile);
   // A PointCloud2 is ~100 kB to a few MB: grow the preallocated payloads as needed, and send
   // fragments from the writer's thread-free flow (synchronous publishing fragments in 2.9).
+  qos.endpoint().history_memory_policy = rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  return qos;
+}
+
+fdds::DataReaderQos ReaderQos(const fdds::Subscriber& subscriber, QosProfile profile) {
+  fdds::DataReaderQos qos = subscriber.get_default_datareader_qos();
+  SetProfile(qos, profile);
   qos.endpoint().history_memory_policy = rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
   return qos;
 }
@@ -128,6 +160,14 @@ struct RosParticipant::Impl {
     bool reliable = true;
   };
   std::vector<Writer> writers;
+  fdds::Subscriber* subscriber = nullptr;
+  struct Reader {
+    fdds::DataReader* reader = nullptr;
+    std::unique_ptr<ReaderMatchCounter> listener;
+    CdrSample sample;
+  };
+  std::vector<Reader> readers;
+  fdds::Topic* TopicFor(std::string_view ros_topic, const ros2::MessageType& type);
   std::map<std::string, fdds::Topic*, std::less<>> topics;
   std::map<std::string, fdds::TypeSupport, std::less<>> types;
 };
@@ -168,26 +208,31 @@ RosParticipant::~RosParticipant() {
   fdds::DomainParticipantFactory::get_instance()->delete_participant(impl_->participant);
 }
 
-int RosParticipant::AddWriter(std::string_view ros_topic, const ros2::MessageType& type,
-                              QosProfile qos) {
+fdds::Topic* RosParticipant::Impl::TopicFor(std::string_view ros_topic,
+                                            const ros2::MessageType& type) {
   const std::string topic_name = ros2::DdsTopicName(ros_topic, "ros2 topic");
   const std::string type_name = ros2::DdsTypeName(type.name);
-  if (impl_->types.find(type_name) == impl_->types.end()) {
+  if (types.find(type_name) == types.end()) {
     fdds::TypeSupport support(new CdrType(type_name));
-    support.register_type(impl_->participant);
-    impl_->types.emplace(type_name, support);
+    support.register_type(participant);
+    types.emplace(type_name, support);
   }
-  fdds::Topic* topic = nullptr;
-  if (const auto it = impl_->topics.find(topic_name); it != impl_->topics.end()) {
-    topic = it->second;
-    if (topic->get_type_name() != type_name) {
+  if (const auto it = topics.find(topic_name); it != topics.end()) {
+    if (it->second->get_type_name() != type_name) {
       throw InputError(fmt::format("ros2: topic '{}' is {}, not {}", ros_topic,
-                                   topic->get_type_name(), type_name));
+                                   it->second->get_type_name(), type_name));
     }
-  } else {
-    topic = impl_->participant->create_topic(topic_name, type_name, fdds::TOPIC_QOS_DEFAULT);
-    impl_->topics.emplace(topic_name, topic);
+    return it->second;
   }
+  fdds::Topic* topic = participant->create_topic(topic_name, type_name, fdds::TOPIC_QOS_DEFAULT);
+  topics.emplace(topic_name, topic);
+  return topic;
+}
+
+int RosParticipant::AddWriter(std::string_view ros_topic, const ros2::MessageType& type,
+                              QosProfile qos) {
+  fdds::Topic* topic = impl_->TopicFor(ros_topic, type);
+  const std::string type_name = ros2::DdsTypeName(type.name);
   Impl::Writer w;
   w.type = type_name;
   w.topic = topic;
@@ -202,8 +247,56 @@ int RosParticipant::AddWriter(std::string_view ros_topic, const ros2::MessageTyp
   return static_cast<int>(impl_->writers.size()) - 1;
 }
 
+int RosParticipant::AddReader(std::string_view ros_topic, const ros2::MessageType& type,
+                              QosProfile qos) {
+  fdds::Topic* topic = impl_->TopicFor(ros_topic, type);
+  if (impl_->subscriber == nullptr) {
+    impl_->subscriber = impl_->participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  }
+  Impl::Reader r;
+  r.listener = std::make_unique<ReaderMatchCounter>();
+  r.reader = impl_->subscriber->create_datareader(topic, ReaderQos(*impl_->subscriber, qos),
+                                                  r.listener.get());
+  if (r.reader == nullptr) {
+    throw InputError(fmt::format("ros2: no DDS reader for topic '{}'", ros_topic));
+  }
+  impl_->readers.push_back(std::move(r));
+  return static_cast<int>(impl_->readers.size()) - 1;
+}
+
+std::optional<std::vector<std::uint8_t>> RosParticipant::Take(int reader, double timeout) {
+  Impl::Reader& r = impl_->readers.at(static_cast<std::size_t>(reader));
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
+  for (;;) {
+    fdds::SampleInfo info;
+    while (r.reader->take_next_sample(&r.sample, &info) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) return std::move(r.sample.received);
+    }
+    const double left =
+        std::chrono::duration<double>(until - std::chrono::steady_clock::now()).count();
+    if (left <= 0.0) return std::nullopt;
+    const auto whole = static_cast<std::int32_t>(left);
+    r.reader->wait_for_unread_message(
+        eprosima::fastrtps::Duration_t(whole, static_cast<std::uint32_t>((left - whole) * 1e9)));
+  }
+}
+
+bool RosParticipant::WaitAcknowledged(int writer, double timeout) {
+  const Impl::Writer& w = impl_->writers.at(static_cast<std::size_t>(writer));
+  const auto whole = static_cast<std::int32_t>(timeout);
+  return w.writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
+             whole, static_cast<std::uint32_t>((timeout - whole) * 1e9))) ==
+         eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+}
+
+int RosParticipant::MatchedWriters(int reader) const {
+  return impl_->readers.at(static_cast<std::size_t>(reader)).listener->matched.load();
+}
+
 bool RosParticipant::Write(int writer, const std::vector<std::uint8_t>& cdr) {
-  CdrSample sample{&cdr};
+  CdrSample sample;
+  sample.cdr = &cdr;
   return impl_->writers.at(static_cast<std::size_t>(writer)).writer->write(&sample);
 }
 

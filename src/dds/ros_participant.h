@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -29,7 +30,7 @@ struct ParticipantOptions {
 /// rmw_fastrtps and rmw_cyclonedds match by name), the QoS of each ROS profile set policy by
 /// policy, UDPv4 only (no shared memory or data sharing, which break across containers and
 /// versions), and an initial peer on 127.0.0.1 besides the multicast group so that discovery
-/// is immediate on a host whose loopback has no multicast. Publishing only; Write copies.
+/// is immediate on a host whose loopback has no multicast. Write copies; Take copies out.
 class RosParticipant {
  public:
   /// Throws InputError when the participant cannot be created (a domain in use by too many).
@@ -43,6 +44,15 @@ class RosParticipant {
   int AddWriter(std::string_view ros_topic, const ros2::MessageType& type, QosProfile qos);
   /// `cdr` with its encapsulation header. False when DDS refused the sample.
   bool Write(int writer, const std::vector<std::uint8_t>& cdr);
+  /// A reader of `type` on `ros_topic`, with the profile's QoS (reliability, durability, depth).
+  int AddReader(std::string_view ros_topic, const ros2::MessageType& type, QosProfile qos);
+  /// The next sample of `reader` (its CDR), waiting up to `timeout` s; nullopt when none came.
+  std::optional<std::vector<std::uint8_t>> Take(int reader, double timeout);
+  /// Waits up to `timeout` s until every matched reliable reader has acknowledged what `writer`
+  /// wrote; false on timeout.
+  bool WaitAcknowledged(int writer, double timeout);
+  /// Writers matched to `reader` now.
+  int MatchedWriters(int reader) const;
   /// Readers matched to `writer` now, and to any writer.
   int MatchedReaders(int writer) const;
   int MatchedReadersTotal() const;

@@ -7,7 +7,9 @@
 #include <mutex>
 #include <optional>
 
+#include "common/input_error.h"
 #include "io/config_yaml.h"
+#include "io/ros2_decode.h"
 #include "race/race_cache.h"
 #include "race/vehicle_limits.h"
 #include "sim/lidar.h"
@@ -15,11 +17,24 @@
 namespace slipstream {
 namespace {
 
-// The simulator's side of the boundary: messages in, through the faults, one command out.
+// The simulator's side of the boundary: messages in, through the faults, one command out. The
+// stack gets each message as it would be once through ROS 2 (io/ros2_decode.h OverTheWire:
+// nanosecond stamps, the yaw through its quaternion, float32 commands), so that the same stack
+// across ROS 2 (`stack --ros2` + `race --driver ros2`) races the same race bit for bit.
 class StackDriver : public EgoDriver {
  public:
   StackDriver(Agent& agent, FaultInjector& faults) : agent_(&agent), faults_(&faults) {}
-  msgs::ControlCommand Drive(const msgs::Odometry& odometry) override {
+  msgs::ControlCommand Drive(const msgs::Odometry& sent) override {
+    return ros2::OverTheWire(Step(ros2::OverTheWire(sent)));
+  }
+  void OnPointCloud(const msgs::PointCloud& sent) override {
+    msgs::PointCloud cloud = sent;
+    cloud.stamp = ros2::OverTheWire(sent.stamp);
+    Receive(cloud);
+  }
+
+ private:
+  msgs::ControlCommand Step(const msgs::Odometry& odometry) {
     // Late scans arrive before the odometry of their instant, as on time ones do.
     while (!late_.empty() && late_.front().first <= odometry.stamp) {
       agent_->OnPointCloud(late_.front().second);
@@ -28,7 +43,7 @@ class StackDriver : public EgoDriver {
     const std::optional<msgs::Odometry> received = faults_->Odometry(odometry);
     return received ? agent_->OnOdometry(*received) : agent_->OnClock(odometry.stamp);
   }
-  void OnPointCloud(const msgs::PointCloud& cloud) override {
+  void Receive(const msgs::PointCloud& cloud) {
     if (faults_->LoseScan()) return;
     const double delay = faults_->ScanDelay();
     if (faults_->config().lidar_dropout <= 0.0 && delay <= 0.0) {
@@ -48,7 +63,6 @@ class StackDriver : public EgoDriver {
     }
   }
 
- private:
   Agent* agent_;
   FaultInjector* faults_;
   std::deque<std::pair<double, msgs::PointCloud>> late_;  // (arrival, scan)
@@ -137,8 +151,33 @@ StackRun RunStack(const Track& track, const Scenario& scenario, const RaceLines&
   return run;
 }
 
+StackRun RunDriver(const Track& track, const Scenario& scenario, EgoDriver& driver,
+                   LidarSimulator& lidar, const StackRunHooks& hooks) {
+  RunOptions options;
+  options.lidar = &lidar;
+  options.stop_requested = hooks.stop_requested;
+  options.observer = hooks.on_step;
+  StackRun run;
+  const auto t0 = std::chrono::steady_clock::now();
+  run.result = RunRace(track, scenario, driver, options);
+  run.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return run;
+}
+
+RaceLines RaceLinesFor(const LoadedScenario& loaded, const RaceConfig& config) {
+  const VehicleParams& vehicle = loaded.scenario.vehicle;
+  RaceLines lines = BuildRaceLines(loaded.track, SpeedProfileParamsOf(vehicle), vehicle.width,
+                                   config.planning.lines);
+  lines.profile = LineLimits(SpeedProfileParamsOf(vehicle), config.planning.lines);
+  lines.speed_scale = config.planning.lines.speed_scale;
+  return lines;
+}
+
 RaceSummary RunRaceWithFreeLap(const LoadedScenario& loaded, const RaceConfig& config,
                                const RaceOptions& options) {
+  if (options.driver != nullptr && AnyFault(config.faults)) {
+    throw InputError("faults: not with another driver (they are injected at the stack's side)");
+  }
   const VehicleParams& vehicle = loaded.scenario.vehicle;
   const StackParams params = StackParamsOf(config, vehicle);
   // The free lap is the stack without faults (but for no_npcs: then it is the run).
@@ -154,9 +193,7 @@ RaceSummary RunRaceWithFreeLap(const LoadedScenario& loaded, const RaceConfig& c
     keys = CacheKeysOf(loaded, options.scenario, unfaulted);
   }
   std::optional<RaceLines> cached_lines = cache ? cache->ReadLines(keys.lines) : std::nullopt;
-  RaceLines lines = cached_lines ? std::move(*cached_lines)
-                                 : BuildRaceLines(loaded.track, SpeedProfileParamsOf(vehicle),
-                                                  vehicle.width, config.planning.lines);
+  RaceLines lines = cached_lines ? std::move(*cached_lines) : RaceLinesFor(loaded, config);
   if (cache && !cached_lines) cache->WriteLines(keys.lines, lines);
   // The cache keeps the paths; the limits they were made with are the car's and the config's.
   lines.profile = LineLimits(SpeedProfileParamsOf(vehicle), config.planning.lines);
@@ -204,8 +241,10 @@ RaceSummary RunRaceWithFreeLap(const LoadedScenario& loaded, const RaceConfig& c
       free_lap.result.sim_time = cached->sim_time;
       return;
     }
-    free_lap = RunStack(loaded.track, alone, lines, StackParamsOf(free_lap_config, vehicle), lidar,
-                        hooks(options.no_npcs), free_lap_config.faults);
+    free_lap = options.no_npcs && options.driver != nullptr
+                   ? RunDriver(loaded.track, alone, *options.driver, lidar, hooks(true))
+                   : RunStack(loaded.track, alone, lines, StackParamsOf(free_lap_config, vehicle),
+                              lidar, hooks(options.no_npcs), free_lap_config.faults);
     if (cache_free_lap && !free_lap.result.interrupted) {
       cache->WriteFreeLap(keys.free_lap,
                           {free_lap.result.score.time, free_lap.result.score.has_finished,
@@ -213,6 +252,9 @@ RaceSummary RunRaceWithFreeLap(const LoadedScenario& loaded, const RaceConfig& c
     }
   };
   const auto run_race = [&] {
+    if (options.driver != nullptr) {
+      return RunDriver(loaded.track, loaded.scenario, *options.driver, lidar, hooks(true));
+    }
     return RunStack(loaded.track, loaded.scenario, lines, params, lidar, hooks(true),
                     config.faults);
   };

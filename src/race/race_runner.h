@@ -42,6 +42,15 @@ StackRun RunStack(const Track& track, const Scenario& scenario, const RaceLines&
                   const StackParams& params, LidarSimulator& lidar, const StackRunHooks& hooks = {},
                   const FaultConfig& faults = {});
 
+/// Races `scenario` with `driver` (not the stack) driving the ego: an external stack
+/// (`race --driver ros2`). The result and wall time only; the hooks' on_step and stop as above.
+StackRun RunDriver(const Track& track, const Scenario& scenario, EgoDriver& driver,
+                   LidarSimulator& lidar, const StackRunHooks& hooks = {});
+
+/// The stack's lines for a race with `config` (as RunRaceWithFreeLap makes them without a
+/// cache): what `stack --ros2` plans on, so that it drives as the in-process stack does.
+RaceLines RaceLinesFor(const LoadedScenario& loaded, const RaceConfig& config);
+
 /// How `slipstream race` runs a race beside its free lap.
 struct RaceOptions {
   /// The scenario: a built-in name or a file (its references resolve beside it).
@@ -53,6 +62,9 @@ struct RaceOptions {
   RaceLogPaths logs;
   /// Where the logged run's messages also go as they are made (`race --ros2`); none when null.
   MessageSink* live = nullptr;
+  /// Drives the race (with no_npcs: the free lap, which is then the run) instead of the stack;
+  /// the free lap beside a race stays the configured stack's. Faults are not injected into it.
+  EgoDriver* driver = nullptr;
   std::function<bool()> stop_requested;
 };
 

@@ -16,3 +16,10 @@ add_test(NAME dds_live_test COMMAND ${PROJECT_SOURCE_DIR}/tests/dds_live_test.sh
                                     $<TARGET_FILE:slipstream> $<TARGET_FILE:ros2_echo>
                                     ${PROJECT_SOURCE_DIR})
 set_tests_properties(dds_live_test PROPERTIES TIMEOUT 600)
+add_executable(ros2_test_driver ros2_test_driver.c)
+target_compile_options(ros2_test_driver PRIVATE -Wall -Wextra -Werror)
+target_link_libraries(ros2_test_driver PRIVATE slipstream_ros2_idl CycloneDDS::ddsc m)
+add_test(NAME dds_driver_test COMMAND ${PROJECT_SOURCE_DIR}/tests/dds_driver_test.sh
+                                      $<TARGET_FILE:slipstream> $<TARGET_FILE:ros2_test_driver>
+                                      ${PROJECT_SOURCE_DIR})
+set_tests_properties(dds_driver_test PROPERTIES TIMEOUT 600)
