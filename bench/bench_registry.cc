@@ -42,6 +42,7 @@ std::vector<BenchmarkCase> AllBenchmarks() {
   RegisterRacelineBenchmarks(cases);
   RegisterMpcBenchmarks(cases);
   RegisterPlannerBenchmarks(cases);
+  RegisterDdsBenchmarks(cases);
   return cases;
 }
 

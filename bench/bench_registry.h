@@ -28,6 +28,7 @@ void RegisterPerceptionBenchmarks(std::vector<BenchmarkCase>& cases);
 void RegisterRacelineBenchmarks(std::vector<BenchmarkCase>& cases);
 void RegisterMpcBenchmarks(std::vector<BenchmarkCase>& cases);
 void RegisterPlannerBenchmarks(std::vector<BenchmarkCase>& cases);
+void RegisterDdsBenchmarks(std::vector<BenchmarkCase>& cases);
 
 struct BenchOptions {
   std::vector<std::string> filters;  ///< name prefixes; empty = all
