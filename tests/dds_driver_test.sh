@@ -15,6 +15,9 @@ trap 'kill $(jobs -p) 2>/dev/null; rm -rf "$tmp"' EXIT
 fails=0
 bad() { echo "FAIL: $*"; fails=$((fails + 1)); }
 . "$src/tests/dds/cyclone_env.sh"
+# Under AddressSanitizer (.ci/run): Debian's Fast-DDS 2.9 deletes its statistics writer through a
+# base pointer of another size when a participant goes (RTPSWriter::~RTPSWriter); not ours.
+export ASAN_OPTIONS="${ASAN_OPTIONS:-}${ASAN_OPTIONS:+:}new_delete_type_mismatch=0"
 export ROS_DOMAIN_ID=$((100 + RANDOM % 100))
 "$bin" track export --out "$tmp/ims.csv" >/dev/null 2>&1 || bad "track export"
 

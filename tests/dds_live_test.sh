@@ -14,6 +14,9 @@ ok() { :; }
 bad() { echo "FAIL: $*"; fails=$((fails + 1)); }
 
 . "$src/tests/dds/cyclone_env.sh"
+# Under AddressSanitizer (.ci/run): Debian's Fast-DDS 2.9 deletes its statistics writer through a
+# base pointer of another size when a participant goes (RTPSWriter::~RTPSWriter); not ours.
+export ASAN_OPTIONS="${ASAN_OPTIONS:-}${ASAN_OPTIONS:+:}new_delete_type_mismatch=0"
 domain=$((100 + RANDOM % 100))
 
 # 1. The training race, live on domain $domain; the subscriber is up first (--ros2-wait). A
