@@ -19,13 +19,14 @@ bad() { echo "FAIL: $*"; fails=$((fails + 1)); }
 export ASAN_OPTIONS="${ASAN_OPTIONS:-}${ASAN_OPTIONS:+:}new_delete_type_mismatch=0"
 domain=$((100 + RANDOM % 100))
 
-# 1. The training race, live on domain $domain; the subscriber is up first (--ros2-wait). A
+# 1. The training race with the tracker (so that the tracked and predicted objects go out too),
+# live on domain $domain; the subscriber is up first (--ros2-wait). A
 # second subscriber on the next domain must see nothing of it (domains keep races apart).
 "$echo_bin" "$domain" 300 1 >"$tmp/echo.json" 2>"$tmp/echo.err" &
 echo_pid=$!
 "$echo_bin" $((domain + 1)) 15 0 >"$tmp/other.json" 2>/dev/null &
 other_pid=$!
-if ROS_DOMAIN_ID=$domain "$bin" race --ros2 --ros2-wait 30 --json >"$tmp/race.json" 2>"$tmp/race.err"; then
+if ROS_DOMAIN_ID=$domain "$bin" race --ros2 --ros2-wait 30 --set perception.lanes.method=tracks --json >"$tmp/race.json" 2>"$tmp/race.err"; then
   ok
 else
   bad "race --ros2: $(tail -2 "$tmp/race.err")"
@@ -57,6 +58,8 @@ check(echo["clock"]["backwards"] == 0 and echo["clock"]["last"] > 60, f"clock {e
 check(echo["tf"] == 1 + score["npcs"], f"tf transforms {echo['tf']}")  # ego + NPCs
 check(echo["trajectoryPoints"] > 10, "trajectory points")
 check(0 < echo["steeringMax"] < 0.6, f"steering {echo['steeringMax']}")
+check(1 <= echo["trackedMax"] <= 5, f"tracked objects {echo['trackedMax']}")
+check(echo["predictedPathMax"] > 10, f"predicted path poses {echo['predictedPathMax']}")
 check(echo["decision"] in ("outer", "center", "inner", "optimized"), f"decision {echo['decision']}")
 for f in failed: print("FAIL:", f)
 sys.exit(1 if failed else 0)

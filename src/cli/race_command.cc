@@ -94,7 +94,7 @@ int Run(RaceState& state, const CLI::App& cmd) {
         dds::ParticipantOptions{dds::DomainIdFromEnvironment(), "slipstream_race"});
   }
   if (state.ros2) {
-    live = std::make_unique<dds::DdsSink>(*participant, state.realtime);
+    live = std::make_unique<dds::DdsSink>(*participant, state.realtime, !ros2_driver);
     state.options.live = live.get();
   }
   if (ros2_driver) {

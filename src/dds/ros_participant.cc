@@ -320,9 +320,9 @@ void RosParticipant::Flush(double timeout) {
   }
 }
 
-DdsSink::DdsSink(RosParticipant& participant, double realtime)
+DdsSink::DdsSink(RosParticipant& participant, double realtime, bool clock)
     : participant_(&participant), realtime_(realtime) {
-  clock_ = participant_->AddWriter("/clock", ros2::ClockType(), QosProfile::kClock);
+  if (clock) clock_ = participant_->AddWriter("/clock", ros2::ClockType(), QosProfile::kClock);
 }
 
 int DdsSink::Advertise(std::string_view topic, const ros2::MessageType& type, QosProfile qos) {
@@ -344,7 +344,7 @@ void DdsSink::Publish(int topic, double stamp, const std::vector<std::uint8_t>& 
     const std::int64_t wait = due - now_ns();
     if (wait > 0) std::this_thread::sleep_for(std::chrono::nanoseconds(wait));
   }
-  if (stamp > clock_stamp_) {
+  if (clock_ >= 0 && stamp > clock_stamp_) {
     clock_stamp_ = stamp;
     ros2::EncodeClock(clock_cdr_, stamp);
     participant_->Write(clock_, clock_cdr_.buffer());

@@ -69,11 +69,12 @@ class RosParticipant {
 };
 
 /// `race --ros2`: the recorder's messages published live on a RosParticipant, paced to the
-/// sim time at `realtime` × wall time (0: as fast as the race runs). Also publishes /clock
-/// whenever a stamp moves the sim time on, for nodes with use_sim_time.
+/// sim time at `realtime` × wall time (0: as fast as the race runs). With `clock` it also
+/// publishes /clock whenever a stamp moves the sim time on, for nodes with use_sim_time (not when
+/// a Ros2Driver on the same participant publishes it already).
 class DdsSink : public MessageSink {
  public:
-  DdsSink(RosParticipant& participant, double realtime);
+  DdsSink(RosParticipant& participant, double realtime, bool clock = true);
   int Advertise(std::string_view topic, const ros2::MessageType& type, QosProfile qos) override;
   void Publish(int topic, double stamp, const std::vector<std::uint8_t>& cdr) override;
   /// Waits up to `timeout` s for a first subscriber of any topic; false when none came.

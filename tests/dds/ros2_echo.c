@@ -58,6 +58,10 @@ int main(int argc, char** argv) {
       {"rt/markers", &visualization_msgs_msg_dds__MarkerArray__desc, kDefault, 0, 0},
       {"rt/markers/track", &visualization_msgs_msg_dds__MarkerArray__desc, kLatched, 0, 0},
       {"rt/race/score", &slipstream_msgs_msg_dds__RaceScore__desc, kDefault, 0, 0},
+      {"rt/perception/object_recognition/tracking/objects",
+       &autoware_auto_perception_msgs_msg_dds__TrackedObjects__desc, kDefault, 0, 0},
+      {"rt/perception/object_recognition/objects",
+       &autoware_auto_perception_msgs_msg_dds__PredictedObjects__desc, kDefault, 0, 0},
       {"rt/npc/npc1/odometry", &nav_msgs_msg_dds__Odometry__desc, kDefault, 0, 0},
   };
   const int n = (int)(sizeof topics / sizeof topics[0]) - (npcs > 0 ? 0 : 1);
@@ -90,6 +94,7 @@ int main(int argc, char** argv) {
   long traj_points = -1;
   double steer_max = 0.0;
   long track_markers = -1;
+  long tracked_max = 0, predicted_path_max = 0;
   double score_time = -1.0;
   int score_finished = -1, score_contacts = -1, score_npcs = -1;
   char decision_selected[64] = "";
@@ -147,6 +152,19 @@ int main(int argc, char** argv) {
           if (a > steer_max) steer_max = a;
         } else if (strcmp(name, "rt/markers/track") == 0) {
           track_markers = ((const visualization_msgs_msg_dds__MarkerArray_*)s)->markers._length;
+        } else if (strcmp(name, "rt/perception/object_recognition/tracking/objects") == 0) {
+          const long n_objects =
+              ((const autoware_auto_perception_msgs_msg_dds__TrackedObjects_*)s)->objects._length;
+          if (n_objects > tracked_max) tracked_max = n_objects;
+        } else if (strcmp(name, "rt/perception/object_recognition/objects") == 0) {
+          const autoware_auto_perception_msgs_msg_dds__PredictedObjects_* p = s;
+          for (uint32_t o = 0; o < p->objects._length; ++o) {
+            const long poses =
+                p->objects._buffer[o].kinematics.predicted_paths._length > 0
+                    ? (long)p->objects._buffer[o].kinematics.predicted_paths._buffer[0].path._length
+                    : 0;
+            if (poses > predicted_path_max) predicted_path_max = poses;
+          }
         } else if (strcmp(name, "rt/planning/lane_decision") == 0) {
           snprintf(decision_selected, sizeof decision_selected, "%s",
                    ((const slipstream_msgs_msg_dds__LaneDecision_*)s)->selected_lane);
@@ -177,7 +195,8 @@ int main(int argc, char** argv) {
       odom_t, odom_x, odom_y, odom_qz, odom_qw, odom_frame, odom_child);
   printf(" \"tf\": %ld, \"trajectoryPoints\": %ld, \"steeringMax\": %.6f, \"trackMarkers\": %ld,\n",
          tf_transforms, traj_points, steer_max, track_markers);
-  printf(" \"decision\": \"%s\",\n", decision_selected);
+  printf(" \"decision\": \"%s\", \"trackedMax\": %ld, \"predictedPathMax\": %ld,\n",
+         decision_selected, tracked_max, predicted_path_max);
   printf(" \"score\": {\"time\": %.6f, \"finished\": %d, \"contacts\": %d, \"npcs\": %d}}\n",
          score_time, score_finished, score_contacts, score_npcs);
   dds_delete(participant);
