@@ -119,14 +119,7 @@ StackRun RunStack(const Track& track, const Scenario& scenario, const RaceLines&
         [&faults](msgs::ControlCommand& c) { faults.CorruptControllerOutput(c); });
   }
   StackDriver driver(agent, faults);
-  RunOptions options;
-  options.lidar = &lidar;
-  options.stop_requested = hooks.stop_requested;
-  options.observer = hooks.on_step;
-  StackRun run;
-  const auto t0 = std::chrono::steady_clock::now();
-  run.result = RunRace(track, scenario, driver, options);
-  run.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  StackRun run = RunDriver(track, scenario, driver, lidar, hooks);
   std::vector<double> perception, control;
   EgoLane last = EgoLane::kOuter;
   for (const ScanRecord& s : agent.scans()) {
