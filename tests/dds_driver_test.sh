@@ -78,4 +78,12 @@ fi
 rc=$?
 [ $rc -eq 2 ] && grep -q -- "--ros2-timeout: only with --driver ros2" "$tmp/err" || bad "--ros2-timeout alone: rc $rc"
 
+# 6. A topic that is not a ROS 2 name, for either side.
+for cmd in "race --driver ros2 --check" "stack --ros2 --idle-timeout 0.1"; do
+  $bin $cmd --command-topic control/cmd >/dev/null 2>"$tmp/err"
+  rc=$?
+  [ $rc -eq 2 ] && grep -q -- "--command-topic: topic 'control/cmd' must be absolute (start with '/')" "$tmp/err" ||
+    bad "$cmd --command-topic control/cmd: rc $rc, $(cat "$tmp/err")"
+done
+
 [ $fails -eq 0 ] && echo "dds_driver_test: ok" || { echo "dds_driver_test: $fails failed"; exit 1; }

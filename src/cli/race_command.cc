@@ -14,6 +14,7 @@
 #include "common/input_error.h"
 #include "dds/ros2_driver.h"
 #include "dds/ros_participant.h"
+#include "io/ros2_names.h"
 #include "race/config_loader.h"
 #include "race/config_shorthands.h"
 #include "race/race_runner.h"
@@ -85,6 +86,12 @@ int Run(RaceState& state, const CLI::App& cmd) {
     if (!ros2_driver && cmd.count(option) > 0) {
       throw InputError(fmt::format("{}: only with --driver ros2", option));
     }
+  }
+  if (ros2_driver) {
+    const dds::DriverTopics& t = state.driver_options.topics;
+    ros2::DdsTopicName(t.command, "--command-topic");
+    ros2::DdsTopicName(t.odometry, "--odometry-topic");
+    ros2::DdsTopicName(t.points, "--points-topic");
   }
   std::unique_ptr<dds::RosParticipant> participant;
   std::unique_ptr<dds::DdsSink> live;

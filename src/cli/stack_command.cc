@@ -15,6 +15,7 @@
 #include "io/cdr_reader.h"
 #include "io/ros2_decode.h"
 #include "io/ros2_messages.h"
+#include "io/ros2_names.h"
 #include "io/scenario_yaml.h"
 #include "race/config_loader.h"
 #include "race/race_runner.h"
@@ -40,6 +41,9 @@ struct StackState {
 
 int Run(const StackState& state) {
   if (!state.ros2) throw InputError("stack: --ros2 is the only way to run it (for now)");
+  ros2::DdsTopicName(state.topics.command, "--command-topic");
+  ros2::DdsTopicName(state.topics.odometry, "--odometry-topic");
+  ros2::DdsTopicName(state.topics.points, "--points-topic");
   RaceConfigBuilder builder;
   if (!state.preset.empty()) builder.ApplyFile("builtin:" + state.preset);
   if (!state.config.empty()) builder.ApplyFile(state.config);
