@@ -24,6 +24,14 @@ stamp() { echo "Measured $(date -u +%Y-%m-%d) with \`$version\` (commit $commit)
 # json FILE EXPR: a value of the JSON file (EXPR in JavaScript, the object is j).
 json() { node -e "const j = JSON.parse(require('fs').readFileSync('$1', 'utf8')); console.log($2)"; }
 progress() { echo "results.sh: $*" >&2; }
+# sweep_failed DB ERR: a sweep that stored a failed race stops the script saying which race and
+# why (the end of the sweep's stderr, the database's error rows), not silently.
+sweep_failed() {
+  echo "results.sh: a sweep failed ($1); the end of its output and its error rows:" >&2
+  tail -5 "$2" >&2
+  sqlite3 "$1" "SELECT * FROM errors" >&2 || true
+  exit 1
+}
 
 {
 echo "# Results"
@@ -62,7 +70,8 @@ progress "sweep of seeds 1..$seeds (4 sets)"
 db="$tmp/sweep.sqlite"
 "$bin" sweep --generate "$seeds" --seed 1 --jobs "$(nproc)" --db "$db" \
   --set latency.perception=0.02 --set preset=slipstream,latency.perception=0.02 \
-  --set latency.perception=0.7 --set preset=slipstream,latency.perception=0.7 >"$tmp/sweep.out" 2>/dev/null
+  --set latency.perception=0.7 --set preset=slipstream,latency.perception=0.7 >"$tmp/sweep.out" 2>"$tmp/sweep.err" ||
+  sweep_failed "$db" "$tmp/sweep.err"
 echo "## Generated scenarios: the paper's stack and slipstream's, in one sweep"
 echo
 echo "\`slipstream sweep --generate $seeds --seed 1 --set latency.perception=0.02 --set preset=slipstream,latency.perception=0.02 --set latency.perception=0.7 --set preset=slipstream,latency.perception=0.7 --db DB\`"
@@ -101,7 +110,8 @@ echo
 progress "predictive sweep of seeds 1..$predictive_seeds (2 strategies x 2 latencies)"
 pdb="$tmp/predictive.sqlite"
 "$bin" sweep --generate "$predictive_seeds" --seed 1 --jobs "$(nproc)" --db "$pdb" --strategy paper,predictive \
-  --set preset=slipstream,latency.perception=0.02 --set preset=slipstream,latency.perception=0.7 >"$tmp/predictive.out" 2>/dev/null
+  --set preset=slipstream,latency.perception=0.02 --set preset=slipstream,latency.perception=0.7 >"$tmp/predictive.out" 2>"$tmp/predictive.err" ||
+  sweep_failed "$pdb" "$tmp/predictive.err"
 echo "## Race craft: the predictive strategy against the paper's, in one sweep"
 echo
 echo "\`slipstream sweep --generate $predictive_seeds --seed 1 --strategy paper,predictive --set preset=slipstream,latency.perception=0.02 --set preset=slipstream,latency.perception=0.7 --db DB\`"
@@ -167,7 +177,8 @@ progress "fault sweep of seeds 1..$seeds (${#faults[@]} sets)"
 fdb="$tmp/faults.sqlite"
 fault_sets=()
 for f in "${faults[@]}"; do fault_sets+=(--set "$f"); done
-"$bin" sweep --generate "$seeds" --seed 1 --jobs "$(nproc)" --db "$fdb" "${fault_sets[@]}" >"$tmp/faults.out" 2>/dev/null
+"$bin" sweep --generate "$seeds" --seed 1 --jobs "$(nproc)" --db "$fdb" "${fault_sets[@]}" >"$tmp/faults.out" 2>"$tmp/faults.err" ||
+  sweep_failed "$fdb" "$tmp/faults.err"
 echo "## Faults: what each costs"
 echo
 echo "\`slipstream sweep --generate $seeds --seed 1 $(printf -- '--set %s ' "${faults[@]}")--db DB\`"
