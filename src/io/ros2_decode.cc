@@ -21,39 +21,14 @@ double ReadTime(CdrReader& r) {
   return FromRosTime(t);
 }
 
-void WriteTime(CdrWriter& w, double t) {
-  const RosTime time = ToRosTime(t);
-  w.Int32(time.sec);
-  w.Uint32(time.nanosec);
-}
-
 }  // namespace
 
 void EncodeSensorPointCloud2(CdrWriter& w, const msgs::PointCloud& cloud) {
   constexpr std::uint32_t kStep = 24;
-  w.Reset();
-  WriteTime(w, cloud.stamp);
-  w.String(cloud.frame_id);
-  w.Uint32(1);
-  w.Uint32(static_cast<std::uint32_t>(cloud.points.size()));
-  struct Field {
-    std::string_view name;
-    std::uint32_t offset;
-    std::uint8_t datatype;
-  };
-  constexpr Field kFields[] = {{"x", 0, kFloat32},     {"y", 4, kFloat32},
-                               {"z", 8, kFloat32},     {"intensity", 12, kFloat32},
-                               {"time", 16, kFloat32}, {"ring", 20, kUint16}};
-  w.SequenceLength(std::size(kFields));
-  for (const Field& f : kFields) {
-    w.String(f.name);
-    w.Uint32(f.offset);
-    w.Uint8(f.datatype);
-    w.Uint32(1);
-  }
-  w.Bool(false);
-  w.Uint32(kStep);
-  w.Uint32(static_cast<std::uint32_t>(kStep * cloud.points.size()));
+  constexpr PointFieldSpec kFields[] = {{"x", 0, kFloat32},     {"y", 4, kFloat32},
+                                        {"z", 8, kFloat32},     {"intensity", 12, kFloat32},
+                                        {"time", 16, kFloat32}, {"ring", 20, kUint16}};
+  WritePointCloud2Head(w, cloud.stamp, cloud.frame_id, cloud.points.size(), kFields, kStep);
   std::vector<std::uint8_t> data(kStep * cloud.points.size(), 0);
   for (std::size_t i = 0; i < cloud.points.size(); ++i) {
     const msgs::LidarPoint& p = cloud.points[i];

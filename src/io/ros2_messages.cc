@@ -395,32 +395,32 @@ void EncodePredictedObjects(CdrWriter& w, double stamp, std::string_view frame_i
   EncodeObjects(w, stamp, frame_id, cars, true);
 }
 
-void EncodePointCloud2(CdrWriter& w, double stamp, std::string_view frame_id,
-                       const std::vector<LabeledPoint>& points) {
-  constexpr std::uint32_t kStep = 20;
-  static_assert(sizeof(LabeledPoint) == kStep);
+void WritePointCloud2Head(CdrWriter& w, double stamp, std::string_view frame_id, std::size_t points,
+                          std::span<const PointFieldSpec> fields, std::uint32_t step) {
   w.Reset();
   WriteHeader(w, stamp, frame_id);
   w.Uint32(1);
-  w.Uint32(static_cast<std::uint32_t>(points.size()));
-  struct Field {
-    std::string_view name;
-    std::uint32_t offset;
-    std::uint8_t datatype;
-  };
-  constexpr Field kFields[] = {{"x", 0, 7},          {"y", 4, 7},     {"z", 8, 7},
-                               {"intensity", 12, 7}, {"ring", 16, 4}, {"ground", 18, 2},
-                               {"lane", 19, 2}};
-  w.SequenceLength(std::size(kFields));
-  for (const Field& f : kFields) {
+  w.Uint32(static_cast<std::uint32_t>(points));
+  w.SequenceLength(fields.size());
+  for (const PointFieldSpec& f : fields) {
     w.String(f.name);
     w.Uint32(f.offset);
     w.Uint8(f.datatype);
     w.Uint32(1);
   }
   w.Bool(false);
-  w.Uint32(kStep);
-  w.Uint32(static_cast<std::uint32_t>(kStep * points.size()));
+  w.Uint32(step);
+  w.Uint32(static_cast<std::uint32_t>(step * points));
+}
+
+void EncodePointCloud2(CdrWriter& w, double stamp, std::string_view frame_id,
+                       const std::vector<LabeledPoint>& points) {
+  constexpr std::uint32_t kStep = 20;
+  static_assert(sizeof(LabeledPoint) == kStep);
+  constexpr PointFieldSpec kFields[] = {{"x", 0, 7},          {"y", 4, 7},     {"z", 8, 7},
+                                        {"intensity", 12, 7}, {"ring", 16, 4}, {"ground", 18, 2},
+                                        {"lane", 19, 2}};
+  WritePointCloud2Head(w, stamp, frame_id, points.size(), kFields, kStep);
   // LabeledPoint's layout is the point layout (little endian, no padding).
   w.Bytes(reinterpret_cast<const std::uint8_t*>(points.data()), kStep * points.size());
   w.Bool(true);

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -131,6 +132,19 @@ void EncodePredictedObjects(CdrWriter& w, double stamp, std::string_view frame_i
                             const std::vector<TrackedCar>& cars);
 
 void EncodeClock(CdrWriter& w, double stamp);
+
+/// One sensor_msgs/PointField (count 1); datatype as PointField's constants (2 UINT8, 4 UINT16,
+/// 7 FLOAT32).
+struct PointFieldSpec {
+  std::string_view name;
+  std::uint32_t offset = 0;
+  std::uint8_t datatype = 0;
+};
+/// Resets `w` and writes a PointCloud2 up to its data: the header, height 1 and width `points`,
+/// the fields, little endian, `step` bytes a point and the row's size. The caller writes the data
+/// (Bytes) and is_dense.
+void WritePointCloud2Head(CdrWriter& w, double stamp, std::string_view frame_id, std::size_t points,
+                          std::span<const PointFieldSpec> fields, std::uint32_t step);
 
 /// builtin_interfaces/Time of a stamp in seconds since the race's start (negative: 0), and back.
 struct RosTime {
