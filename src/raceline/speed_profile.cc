@@ -48,10 +48,46 @@ PointForces Forces(const LinePoint& point, double speed_squared, const SpeedProf
   return f;
 }
 
+// The envelope's view of a point: its bank toward the turn's inside and the lateral ratio.
+struct EnvelopePoint {
+  double speed = 0.0;
+  double bank = 0.0;
+  double ratio = 0.0;
+  double gravity_along = 0.0;  // m/s², g sin(grade)
+};
+
+EnvelopePoint OnEnvelope(const LinePoint& point, double speed_squared,
+                         const SpeedProfileParams& p) {
+  EnvelopePoint e;
+  e.speed = std::sqrt(std::max(speed_squared, 0.0));
+  // TUM's banking < 0 lowers the left side, the inside of a left turn (curvature > 0).
+  const double banking = p.use_banking ? point.banking : 0.0;
+  e.bank = point.curvature >= 0.0 ? -banking : banking;
+  const double limit = p.envelope_fraction * p.envelope->LateralMax(e.speed, e.bank);
+  const double lateral = std::abs(point.curvature) * speed_squared;
+  e.ratio = limit > 0.0 ? std::min(lateral / limit, 1.0) : 1.0;
+  e.gravity_along = p.gravity * point.grade / std::sqrt(1.0 + point.grade * point.grade);
+  return e;
+}
+
 }  // namespace
+
+SpeedProfileParams ScaleGrip(const SpeedProfileParams& params, double scale) {
+  SpeedProfileParams scaled = params;
+  if (scaled.envelope) {
+    scaled.envelope_fraction *= scale;
+  } else {
+    scaled.friction *= scale;
+  }
+  return scaled;
+}
 
 double AccelerationLimit(const LinePoint& point, double speed_squared,
                          const SpeedProfileParams& p) {
+  if (p.envelope) {
+    const EnvelopePoint e = OnEnvelope(point, speed_squared, p);
+    return p.envelope->Longitudinal(e.speed, e.bank, e.ratio).max - e.gravity_along;
+  }
   const PointForces f = Forces(point, speed_squared, p);
   const double speed = std::sqrt(speed_squared);
   const double machine =
@@ -61,6 +97,11 @@ double AccelerationLimit(const LinePoint& point, double speed_squared,
 
 double DecelerationLimit(const LinePoint& point, double speed_squared,
                          const SpeedProfileParams& p) {
+  if (p.envelope) {
+    const EnvelopePoint e = OnEnvelope(point, speed_squared, p);
+    return -p.envelope_fraction * p.envelope->Longitudinal(e.speed, e.bank, e.ratio).min +
+           e.gravity_along;
+  }
   const PointForces f = Forces(point, speed_squared, p);
   return std::min(f.tire_longitudinal, p.max_brake_force / p.mass) + f.resistance;
 }
@@ -99,10 +140,51 @@ std::string Validate(const SpeedProfileParams& p) {
   if (!share(p.drive_weight_share)) return "drive_weight_share: must be in [0, 1]";
   if (!share(p.drive_downforce_share)) return "drive_downforce_share: must be in [0, 1]";
   if (!positive(p.max_speed)) return "max_speed: must be a positive number";
+  if (!(p.envelope_fraction > 0.0 && p.envelope_fraction <= 1.5)) {
+    return "envelope_fraction: must be in (0, 1.5]";
+  }
+  if (p.envelope) {
+    const std::string envelope = Validate(*p.envelope);
+    if (!envelope.empty()) return "envelope: " + envelope;
+  }
   return {};
 }
 
+namespace {
+
+// The largest v ≤ v_max with |κ| v² ≤ fraction × lateral_max(v, bank): lateral_max is piecewise
+// linear in v between the envelope's speeds, so each cell's crossing is a quadratic's root. The
+// first cell (from standstill) where the need overtakes the limit holds the answer: the need
+// grows as v², the limit (downforce) no faster for any curvature the car can hold at speed.
+double EnvelopeSpeedLimit(const LinePoint& point, const SpeedProfileParams& p) {
+  const double banking = p.use_banking ? point.banking : 0.0;
+  const double bank = point.curvature >= 0.0 ? -banking : banking;
+  const double k = std::abs(point.curvature);
+  const GgvEnvelope& e = *p.envelope;
+  const auto limit = [&](double v) { return p.envelope_fraction * e.LateralMax(v, bank); };
+  if (limit(0.0) <= 0.0 && k > 0.0) return -1.0;
+  double lower = 0.0;
+  for (std::size_t i = 0; i <= e.speeds.size(); ++i) {
+    const double upper = i < e.speeds.size() ? std::min(e.speeds[i], p.max_speed) : p.max_speed;
+    if (upper <= lower) continue;
+    const double a_lower = limit(lower), a_upper = limit(upper);
+    if (k * upper * upper > a_upper) {
+      // On [lower, upper] the limit is a + b v: solve k v² = a + b v.
+      const double b = (a_upper - a_lower) / (upper - lower);
+      const double a = a_lower - b * lower;
+      return std::clamp((b + std::sqrt(std::max(b * b + 4.0 * k * a, 0.0))) / (2.0 * k), lower,
+                        upper);
+    }
+    lower = upper;
+    if (lower >= p.max_speed) break;
+  }
+  return p.max_speed;
+}
+
+}  // namespace
+
 double LateralSpeedLimit(const LinePoint& point, const SpeedProfileParams& p) {
+  if (p.envelope) return EnvelopeSpeedLimit(point, p);
   const double bank = p.use_banking ? point.banking : 0.0;
   const double c = std::cos(bank), s = std::sin(bank);
   const double k = point.curvature, mu = p.friction, g = p.gravity;

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "raceline/ggv_envelope.h"
+
 namespace slipstream {
 
 /// What limits a car's speed along a line: a point-mass model with a g-g(v) friction limit that
@@ -38,7 +40,20 @@ struct SpeedProfileParams {
   /// Use the road's bank angle (apparent gravity in the road plane); false reproduces tools that
   /// ignore banking, such as TUM's.
   bool use_banking = true;
+  /// The car's own g-g-v envelope. When set, it replaces the point mass above (friction, the
+  /// ellipse, downforce, drag, rolling resistance, drive and brakes) in every limit; gravity along
+  /// the grade, the governor and use_banking still apply.
+  std::shared_ptr<const GgvEnvelope> envelope;
+  /// With an envelope: plan at this fraction of it. A point at lateral acceleration a_y is limited
+  /// to envelope_fraction × lateral_max, and is given the longitudinal range the envelope has at
+  /// the lateral ratio a_y / (envelope_fraction × lateral_max), braking × envelope_fraction: full
+  /// power on the straights, the speed held at the scaled limit, braking with the same margin.
+  double envelope_fraction = 1.0;
 };
+
+/// The same limits with the tires' grip scaled: the friction of the point mass, or the fraction of
+/// the envelope.
+SpeedProfileParams ScaleGrip(const SpeedProfileParams& params, double scale);
 
 /// Empty when valid, else "FIELD: RULE" for the first field that breaks its rule.
 std::string Validate(const SpeedProfileParams& params);
