@@ -213,6 +213,23 @@ expect_error "--min-time-steps: Value 0 not in range 1 to 100000" raceline --out
 for cmd in "raceline" "laptime"; do
   if "$bin" $cmd --help | grep -q "Options:"; then ok; else bad "--help for '$cmd'"; fi
 done
+# The car's envelope: written, read back to the same lap, TUM's files read with TUM's model, and
+# broken files named.
+"$bin" ggv --out "$tmp/env.csv" --tum-dir "$tmp/tum" >"$tmp/ggv.txt" || bad "ggv: $(cat "$tmp/ggv.txt")"
+if grep -q "^   40.0 |" "$tmp/ggv.txt" && [ -s "$tmp/tum/ggv.csv" ] && [ -s "$tmp/tum/ax_max_machines.csv" ]; then ok; else bad "ggv output: $(head -5 "$tmp/ggv.txt")"; fi
+"$bin" laptime --line centerline --speed-model envelope --json >"$tmp/l1.json"
+"$bin" laptime --line centerline --envelope "$tmp/env.csv" --json >"$tmp/l2.json"
+"$bin" laptime --line centerline --json >"$tmp/l3.json"
+"$bin" laptime --line centerline --envelope "$tmp/tum/ggv.csv" --json >"$tmp/l4.json"
+own=$(lap "$tmp/l1.json"); from_file=$(lap "$tmp/l2.json"); point_mass=$(lap "$tmp/l3.json"); tum=$(lap "$tmp/l4.json")
+# The file is the vehicle's own envelope bit for bit; the point mass is optimistic about this car;
+# TUM's model of the same car, without the banking, slower still.
+if [ "$own" = "$from_file" ] && awk -v e="$own" -v p="$point_mass" -v t="$tum" 'BEGIN { exit !(p < e && e < t) }'; then ok
+else bad "laptime: envelope $own, from its file $from_file, point mass $point_mass, TUM's $tum"; fi
+sed '3s/^0,-0.1,0.25,/0,-0.1,0,/' "$tmp/env.csv" >"$tmp/badenv.csv"
+expect_error "badenv.csv:3: lateral_ratio must ascend within each speed and bank" laptime --line centerline --envelope "$tmp/badenv.csv"
+expect_error "--speed-model: bogus not in {point-mass,envelope}" laptime --line centerline --speed-model bogus
+expect_error "nope.yaml: cannot read" ggv --vehicle "$tmp/nope.yaml"
 printf '# x_m,y_m\n0,0\n1,oops\n2,2\n' >"$tmp/badline.csv"
 expect_error "badline.csv:3: column 2 is not a number: 'oops'" laptime --line "$tmp/badline.csv"
 sed -n '1,400p' "$shared/tracks/racelines/Monza.csv" >"$tmp/half.csv"
@@ -261,7 +278,7 @@ else bad "other race options reused a cached free lap or lines"; fi
 for f in "$tmp/flc"/*.json; do echo "not json" >"$f"; done
 expect_error "not a free-lap cache entry (not JSON); delete it" race --cache "$tmp/flc"
 for f in "$tmp/flc"/*.bin; do head -c 100 /dev/urandom >"$f"; done
-expect_error "not a lines cache entry (no SLLINES1 header); delete it" race --cache "$tmp/flc"
+expect_error "not a lines cache entry (no SLLINES2 header); delete it" race --cache "$tmp/flc"
 touch "$tmp/flc-file"
 expect_error "cache $tmp/flc-file: cannot create the directory" race --cache "$tmp/flc-file"
 

@@ -19,11 +19,11 @@ int RunCommandLine(std::vector<std::string> argv) {
   app.set_version_flag("--version", "slipstream " SLIPSTREAM_VERSION);
   app.require_subcommand(1);
   const std::vector<Command> commands = {
-      AddTrackCommand(app),      AddScenarioCommand(app),       AddSimCommand(app),
-      AddLidarCommand(app),      AddPerceptionEvalCommand(app), AddRacelineCommand(app),
-      AddLaptimeCommand(app),    AddRaceCommand(app),           AddSweepCommand(app),
-      AddBenchCommand(app),      AddRos2IdlCommand(app),        AddStackCommand(app),
-      AddSweepWorkerCommand(app)};
+      AddTrackCommand(app),   AddScenarioCommand(app),       AddSimCommand(app),
+      AddLidarCommand(app),   AddPerceptionEvalCommand(app), AddRacelineCommand(app),
+      AddLaptimeCommand(app), AddRaceCommand(app),           AddSweepCommand(app),
+      AddBenchCommand(app),   AddRos2IdlCommand(app),        AddGgvCommand(app),
+      AddStackCommand(app),   AddSweepWorkerCommand(app)};
   std::vector<char*> c_argv;
   for (std::string& a : argv) c_argv.push_back(a.data());
   c_argv.push_back(nullptr);

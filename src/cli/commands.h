@@ -21,6 +21,9 @@ Command AddRacelineCommand(CLI::App& app);
 Command AddLaptimeCommand(CLI::App& app);
 Command AddRaceCommand(CLI::App& app);
 Command AddSweepCommand(CLI::App& app);
+/// `ggv`: the car's g-g-v envelope from its vehicle file.
+Command AddGgvCommand(CLI::App& app);
+
 /// `ros2-idl`: the IDL of the ROS 2 types for plain-DDS peers.
 Command AddRos2IdlCommand(CLI::App& app);
 /// `stack --ros2`: the stack as a ROS 2 node.

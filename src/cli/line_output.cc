@@ -3,7 +3,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <memory>
 
+#include "common/input_error.h"
+#include "common/text_file.h"
+#include "io/ggv_csv.h"
 #include "race/vehicle_limits.h"
 
 namespace slipstream::cli {
@@ -26,16 +31,43 @@ void AddProfileOptions(CLI::App& app, ProfileOptions& options) {
   app.add_option("--friction-exponent", options.friction_exponent,
                  "exponent p of the friction ellipse (|ax|/a)^p + (|ay|/a)^p <= 1 (default 2)")
       ->check(CLI::Range(1.0, 10.0));
+  app.add_option("--speed-model", options.speed_model,
+                 "what the speed profile knows of the car: point-mass (a point mass on the "
+                 "friction ellipse, the default) or envelope (the car's own g-g-v envelope from "
+                 "its single-track model, `slipstream ggv`; --friction-exponent does not apply)")
+      ->check(CLI::IsMember({"point-mass", "envelope"}));
+  app.add_option("--envelope", options.envelope,
+                 "plan on this g-g-v envelope instead of the vehicle's own: the table `slipstream "
+                 "ggv --out` writes, or TUM's ggv.csv (with its ax_max_machines.csv beside it, "
+                 "read with TUM's model and --friction-exponent); implies --speed-model envelope");
+  app.add_option("--grip-scale", options.grip_scale,
+                 "point-mass: the tires' friction times this; envelope: plan at this fraction of "
+                 "it (default 1, the car's full grip; the stack's lines use "
+                 "planning.lines.grip_scale)")
+      ->check(CLI::Range(0.05, 1.5));
   app.add_option("--spacing", options.spacing,
                  "spacing of the evaluated (and written) points along the line, m (default 1)")
       ->check(CLI::Range(0.05, 50.0));
 }
 
 SpeedProfileParams ProfileParams(const ProfileOptions& options, const VehicleParams& vehicle) {
-  SpeedProfileParams p = SpeedProfileParamsOf(vehicle);
+  SpeedProfileParams p = SpeedProfileParamsOf(
+      vehicle, ValueOf(kSpeedModelNames, options.speed_model).value_or(SpeedModel::kPointMass));
+  if (!options.envelope.empty()) {
+    const std::string text = ReadTextFile(options.envelope);
+    if (text.find("v_mps") != std::string::npos && text.find("speed_mps") == std::string::npos) {
+      const std::string machines =
+          (std::filesystem::path(options.envelope).parent_path() / "ax_max_machines.csv").string();
+      p.envelope = std::make_shared<const GgvEnvelope>(
+          ParseTumGgv(text, options.envelope, ReadTextFile(machines), machines, vehicle,
+                      options.friction_exponent));
+    } else {
+      p.envelope = std::make_shared<const GgvEnvelope>(ParseEnvelopeCsv(text, options.envelope));
+    }
+  }
   p.use_banking = !options.ignore_banking;
   p.friction_exponent = options.friction_exponent;
-  return p;
+  return ScaleGrip(p, options.grip_scale);
 }
 
 nlohmann::ordered_json LineJson(const LineEvaluation& line, double solve_time, int iterations) {

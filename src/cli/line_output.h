@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "planning/race_lines.h"
 #include "raceline/line_evaluation.h"
 #include "raceline/speed_profile.h"
 #include "sim/vehicle_params.h"
@@ -16,6 +17,9 @@ struct ProfileOptions {
   bool ignore_banking = false;
   double friction_exponent = 2.0;
   double spacing = 1.0;
+  std::string speed_model = "point-mass";
+  std::string envelope;  ///< a g-g-v file to use instead of the vehicle's own envelope
+  double grip_scale = 1.0;
 };
 
 void AddProfileOptions(CLI::App& app, ProfileOptions& options);
