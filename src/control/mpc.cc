@@ -167,6 +167,7 @@ bool MpcController::SampleReference(const msgs::Odometry& odom, const msgs::Traj
   }
   const double s_end = static_cast<double>(pts.size() - 1) * traj.spacing;
   // Linear interpolation along the polyline; heading unwrapped against the previous sample.
+  double banking = 0.0;  // the last sample's
   const auto sample = [&](double at, double yaw_near, BicycleState& out, double& curvature,
                           double& speed) {
     at = std::clamp(at, 0.0, s_end);
@@ -179,6 +180,7 @@ bool MpcController::SampleReference(const msgs::Odometry& odom, const msgs::Traj
     const double yaw = p.yaw + t * WrapAngle(q.yaw - p.yaw);
     out.yaw = yaw_near + WrapAngle(yaw - yaw_near);
     curvature = p.curvature + t * (q.curvature - p.curvature);
+    banking = p.banking + t * (q.banking - p.banking);
     speed = p.speed + t * (q.speed - p.speed);
   };
   const int n = params_.horizon;
@@ -200,7 +202,9 @@ bool MpcController::SampleReference(const msgs::Odometry& odom, const msgs::Traj
     reference_input_[ku].steering = model_steering + understeer_ * v * v * curvature;
     double low = params_.min_acceleration, high = params_.max_acceleration;
     if (params_.use_grip_limits) {
-      const LinePoint here{1.0, curvature, 0.0, 0.0};
+      // The point mass's limits on a flat road: headroom for a model that does not know grip
+      // (a banked turn holds more). The envelope is the car's own limit: on the road's bank.
+      const LinePoint here{1.0, curvature, params_.limits.envelope ? banking : 0.0, 0.0};
       high = std::min(high, std::max(0.0, AccelerationLimit(here, v * v, params_.limits)));
       low = std::max(low, -DecelerationLimit(here, v * v, params_.limits));
     }

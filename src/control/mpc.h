@@ -76,8 +76,9 @@ struct MpcParams {
   double max_steering_rate = 0.58;  ///< rad/s
   double max_speed = 48.0;          ///< m/s
   /// Bound each step's acceleration by what the tires leave after cornering at the reference's
-  /// curvature and speed (the speed profile's point-mass limits, on a flat road): a kinematic
-  /// model does not know grip, and a car asked for full throttle in a corner slides.
+  /// curvature and speed: a kinematic model does not know grip, and a car asked for full throttle
+  /// in a corner slides. With the point mass on a flat road (headroom: a banked turn holds more);
+  /// with `limits.envelope`, the car's own envelope on the road's bank (TrajectoryPoint::banking).
   bool use_grip_limits = true;
   SpeedProfileParams limits;
   /// The steering may deviate from the reference's (its curvature feedforward, which the speed

@@ -12,6 +12,10 @@ struct TrajectoryPoint {
   double curvature = 0.0;     ///< 1/m, > 0 turning left
   double speed = 0.0;         ///< m/s, longitudinal_velocity_mps
   double acceleration = 0.0;  ///< m/s², acceleration_mps2
+  /// rad, the road's bank under the point (raceline/speed_profile.h LinePoint's sign). Not in
+  /// Autoware's message: the planner hands it to the controller in-process, whose grip bounds on a
+  /// banked turn need it.
+  double banking = 0.0;
 };
 
 /// autoware_auto_planning_msgs/Trajectory: points 1 m apart ahead of the ego, the first one at

@@ -11,8 +11,7 @@ namespace slipstream {
 
 LanePath MakeLanePath(const Track& track, std::string name, std::span<const Vec2> points,
                       const SpeedProfileParams& profile, const LanePathOptions& options) {
-  SpeedProfileParams scaled = profile;
-  scaled.friction *= options.grip_scale;
+  const SpeedProfileParams scaled = ScaleGrip(profile, options.grip_scale);
   const LineEvaluation line = EvaluateLine(track, points, scaled);
   if (line.status != LineEvaluationStatus::kOk) {
     throw InputError(fmt::format("lane '{}': {}", name, line.message));
@@ -30,6 +29,7 @@ LanePath MakeLanePath(const Track& track, std::string name, std::span<const Vec2
     q.y = line.position[i].y;
     q.yaw = line.heading[i];
     q.curvature = line.curvature[i];
+    q.banking = line.banking[i];
     q.speed = options.speed_scale * line.speed[i];
     q.acceleration = options.speed_scale * options.speed_scale * line.acceleration[i];
   }

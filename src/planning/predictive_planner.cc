@@ -317,6 +317,7 @@ msgs::Trajectory PredictivePlanner::Trajectory(const msgs::Odometry& odometry) {
     q.y = xy.y;
     q.yaw = WrapAngle(heading + std::atan2(p.d1, along));
     q.speed = PlanSpeedAt(plan_, table_, s);
+    q.banking = table_.At(table_.banking, s);
     s += 1.0 / std::max(std::hypot(along, p.d1), 0.1);
   }
   // Curvature from the headings (central differences), braking ahead of each drop in speed, and

@@ -17,9 +17,7 @@ std::string Validate(const RaceLinesParams& p) {
 }
 
 SpeedProfileParams LineLimits(const SpeedProfileParams& limits, const RaceLinesParams& params) {
-  SpeedProfileParams scaled = limits;
-  scaled.friction *= params.grip_scale;
-  return scaled;
+  return ScaleGrip(limits, params.grip_scale);
 }
 
 RaceLines BuildRaceLines(const Track& track, const SpeedProfileParams& limits, double vehicle_width,

@@ -19,11 +19,21 @@ enum class RacelineObjective {
 inline constexpr EnumNames<RacelineObjective, 2> kRacelineObjectiveNames{
     {{RacelineObjective::kLapTime, "lap-time"}, {RacelineObjective::kMinTime, "min-time"}}};
 
+/// What a line's speed profile knows of the car.
+enum class SpeedModel {
+  kPointMass,  ///< a point mass on the friction ellipse (raceline/speed_profile.h)
+  kEnvelope,   ///< the car's own g-g-v envelope, from its single-track model (sim/steady_state.h)
+};
+inline constexpr EnumNames<SpeedModel, 2> kSpeedModelNames{
+    {{SpeedModel::kPointMass, "point-mass"}, {SpeedModel::kEnvelope, "envelope"}}};
+
 /// How the planner's four lines are made from the track and the car.
 struct RaceLinesParams {
-  /// Each line's speed profile uses the tires' friction times this: cornering headroom for what
-  /// the point-mass profile does not know (load transfer, per-axle saturation, the controller's
-  /// tracking error) while the straights still reach the top speed.
+  SpeedModel speed_model = SpeedModel::kPointMass;
+  /// Each line's speed profile uses the tires' grip times this: with the point mass its friction,
+  /// cornering headroom for what the point mass does not know (per-axle saturation, the side
+  /// slip's drag, the controller's tracking error); with the envelope the fraction of it the plan
+  /// uses (SpeedProfileParams::envelope_fraction). The straights still reach the top speed.
   double grip_scale = 0.8;
   /// The planned speed is each line's profile times this.
   double speed_scale = 1.0;
@@ -33,6 +43,7 @@ struct RaceLinesParams {
 
   template <typename Archive>
   void Serialize(Archive& a) {
+    a.Visit("speed_model", speed_model, kSpeedModelNames);
     a.Visit("grip_scale", grip_scale);
     a.Visit("speed_scale", speed_scale);
     a.Visit("raceline_margin", raceline_margin);

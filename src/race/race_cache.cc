@@ -52,7 +52,7 @@ std::string FileHashes(const ScenarioSpec& spec, const std::string& scenario) {
   return text;
 }
 
-constexpr char kLinesMagic[8] = {'S', 'L', 'L', 'I', 'N', 'E', 'S', '1'};
+constexpr char kLinesMagic[8] = {'S', 'L', 'L', 'I', 'N', 'E', 'S', '2'};
 
 // Plain little-endian doubles and counts: the cache is this machine's, for this build.
 class BinaryOut {
@@ -261,7 +261,7 @@ std::optional<RaceLines> RaceCache::ReadLines(const std::string& key) const {
   BinaryIn in(data, path.string());
   char magic[sizeof(kLinesMagic)];
   in.Bytes(magic, sizeof(magic));
-  if (std::memcmp(magic, kLinesMagic, sizeof(magic)) != 0) in.Fail("no SLLINES1 header");
+  if (std::memcmp(magic, kLinesMagic, sizeof(magic)) != 0) in.Fail("no SLLINES2 header");
   if (in.Text() != key) in.Fail("its key does not match its name");
   RaceLines lines;
   lines.raceline_solve_time = in.Number();

@@ -51,7 +51,7 @@ StackParams StackParamsOf(const RaceConfig& c, const VehicleParams& vehicle) {
   p.controller = c.control.controller;
   p.control_rate = c.control.rate;
   p.mpc = c.control.mpc;
-  ApplyVehicle(vehicle, p.mpc);
+  ApplyVehicle(vehicle, c.planning.lines.speed_model, p.mpc);
   p.pure_pursuit = c.control.pure_pursuit;
   p.pure_pursuit.wheelbase = vehicle.Wheelbase();
   p.pure_pursuit.max_steering = vehicle.max_steering_angle;

@@ -438,7 +438,7 @@ void RaceRecorder::AddReportScan(const ScanRecord& r, const std::string& reason)
 
 void RaceRecorder::OnControl(const msgs::Odometry& odometry, const msgs::Trajectory& trajectory,
                              const msgs::ControlCommand& command, const ControlRecord& record) {
-  const auto [error, speed] = TrackingErrorOf(trajectory, {odometry.x, odometry.y});
+  const auto [error, speed, yaw] = TrackingErrorOf(trajectory, {odometry.x, odometry.y});
   lateral_error_ = error;
   planned_speed_ = speed;
   command_steering_ = command.steering_angle;

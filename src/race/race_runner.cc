@@ -8,6 +8,8 @@
 #include <optional>
 
 #include "common/input_error.h"
+#include "control/tracking_error.h"
+#include "geometry/angles.h"
 #include "io/config_yaml.h"
 #include "io/ros2_decode.h"
 #include "race/race_cache.h"
@@ -119,7 +121,29 @@ StackRun RunStack(const Track& track, const Scenario& scenario, const RaceLines&
         [&faults](msgs::ControlCommand& c) { faults.CorruptControllerOutput(c); });
   }
   StackDriver driver(agent, faults);
-  StackRun run = RunDriver(track, scenario, driver, lidar, hooks);
+  // After each control step, the true car against the trajectory that step published, from the
+  // first time the car reaches kTrackingFrom: the launch from a grid slot beside the line is not
+  // tracking.
+  constexpr double kTrackingFrom = 10.0;  // m/s
+  std::vector<double> lateral_errors, heading_errors;
+  std::size_t controls_seen = 0;
+  bool launched = false;
+  StackRunHooks measured = hooks;
+  measured.on_step = [&](const World& world) {
+    if (hooks.on_step) hooks.on_step(world);
+    if (agent.controls().size() == controls_seen) return;
+    controls_seen = agent.controls().size();
+    launched = launched || world.EgoSpeed() >= kTrackingFrom;
+    if (!launched) return;
+    const msgs::Trajectory& trajectory = agent.last_trajectory();
+    if (trajectory.points.size() < 2) return;
+    const TrackingError e = TrackingErrorOf(trajectory, world.EgoBaseLink());
+    lateral_errors.push_back(e.lateral);
+    heading_errors.push_back(WrapAngle(world.Ego().yaw - e.planned_yaw));
+  };
+  StackRun run = RunDriver(track, scenario, driver, lidar, measured);
+  run.lateral_error = SummarizeAbsolute(std::move(lateral_errors));
+  run.heading_error = SummarizeAbsolute(std::move(heading_errors));
   std::vector<double> perception, control;
   EgoLane last = EgoLane::kOuter;
   for (const ScanRecord& s : agent.scans()) {
@@ -159,9 +183,11 @@ StackRun RunDriver(const Track& track, const Scenario& scenario, EgoDriver& driv
 
 RaceLines RaceLinesFor(const LoadedScenario& loaded, const RaceConfig& config) {
   const VehicleParams& vehicle = loaded.scenario.vehicle;
-  RaceLines lines = BuildRaceLines(loaded.track, SpeedProfileParamsOf(vehicle), vehicle.width,
-                                   config.planning.lines);
-  lines.profile = LineLimits(SpeedProfileParamsOf(vehicle), config.planning.lines);
+  RaceLines lines =
+      BuildRaceLines(loaded.track, SpeedProfileParamsOf(vehicle, config.planning.lines.speed_model),
+                     vehicle.width, config.planning.lines);
+  lines.profile = LineLimits(SpeedProfileParamsOf(vehicle, config.planning.lines.speed_model),
+                             config.planning.lines);
   lines.speed_scale = config.planning.lines.speed_scale;
   return lines;
 }
@@ -189,7 +215,8 @@ RaceSummary RunRaceWithFreeLap(const LoadedScenario& loaded, const RaceConfig& c
   RaceLines lines = cached_lines ? std::move(*cached_lines) : RaceLinesFor(loaded, config);
   if (cache && !cached_lines) cache->WriteLines(keys.lines, lines);
   // The cache keeps the paths; the limits they were made with are the car's and the config's.
-  lines.profile = LineLimits(SpeedProfileParamsOf(vehicle), config.planning.lines);
+  lines.profile = LineLimits(SpeedProfileParamsOf(vehicle, config.planning.lines.speed_model),
+                             config.planning.lines);
   lines.speed_scale = config.planning.lines.speed_scale;
 
   Scenario alone = loaded.scenario;
@@ -291,6 +318,8 @@ RaceSummary RunRaceWithFreeLap(const LoadedScenario& loaded, const RaceConfig& c
   s.control_latency = race.control;
   s.mean_qp_iterations = race.mean_qp_iterations;
   s.qp_not_converged = race.qp_not_converged;
+  s.lateral_error = race.lateral_error;
+  s.heading_error = race.heading_error;
   s.faults_injected = race.injected;
   s.faults_handled = race.degraded;
   s.raceline_solve_time = cached_lines ? 0.0 : lines.raceline_solve_time;

@@ -22,9 +22,10 @@ struct StackRun {
   int blocked_scans = 0;
   int qp_not_converged = 0;
   double mean_qp_iterations = 0.0;
-  FaultCounts injected;         ///< the faults the run had
-  DegradedModeCounts degraded;  ///< what the stack did about them
-  double wall = 0.0;            ///< s
+  ErrorStats lateral_error, heading_error;  ///< the true car against its published trajectory
+  FaultCounts injected;                     ///< the faults the run had
+  DegradedModeCounts degraded;              ///< what the stack did about them
+  double wall = 0.0;                        ///< s
 };
 
 /// What may watch a run: the agent's side (the recorder, a benchmark's recorder), the world after

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "common/input_error.h"
 #include "race/score_json.h"
@@ -22,11 +23,30 @@ LatencyStats Summarize(std::vector<double> values) {
   return l;
 }
 
+ErrorStats SummarizeAbsolute(std::vector<double> values) {
+  ErrorStats e;
+  if (values.empty()) return e;
+  double sum = 0.0;
+  for (double& v : values) {
+    v = std::abs(v);
+    sum += v;
+  }
+  std::sort(values.begin(), values.end());
+  e.mean = sum / static_cast<double>(values.size());
+  e.p95 = values[static_cast<std::size_t>(0.95 * static_cast<double>(values.size() - 1))];
+  e.max = values.back();
+  return e;
+}
+
 double RaceSummary::TimeOverFreeLap() const {
   return free_lap_finished ? score.time / free_lap_time : 0.0;
 }
 
 namespace {
+
+nlohmann::ordered_json ErrorJson(const ErrorStats& e) {
+  return {{"mean", e.mean}, {"p95", e.p95}, {"max", e.max}};
+}
 
 nlohmann::ordered_json LatencyJson(const LatencyStats& l) {
   return {{"mean", l.mean}, {"p99", l.p99}, {"max", l.max}, {"samples", l.samples}};
@@ -100,7 +120,9 @@ nlohmann::ordered_json ToJson(const RaceSummary& s) {
                   {"solver", s.solver},
                   {"latency", LatencyJson(s.control_latency)},
                   {"meanQpIterations", s.mean_qp_iterations},
-                  {"qpNotConverged", s.qp_not_converged}};
+                  {"qpNotConverged", s.qp_not_converged},
+                  {"lateralError", ErrorJson(s.lateral_error)},
+                  {"headingError", ErrorJson(s.heading_error)}};
   const FaultCounts& in = s.faults_injected;
   const DegradedModeCounts& out = s.faults_handled;
   j["faults"] = {{"injected",
@@ -163,6 +185,14 @@ RaceSummary RaceSummaryFromJson(const nlohmann::json& json) {
   s.control_latency = LatencyOf(control.Object("latency"));
   s.mean_qp_iterations = control.Number("meanQpIterations");
   s.qp_not_converged = control.Integer("qpNotConverged");
+  if (control.Has("lateralError")) {  // written since issue 21
+    const auto error = [&](const char* key) {
+      const Reader e = control.Object(key);
+      return ErrorStats{e.Number("mean"), e.Number("p95"), e.Number("max")};
+    };
+    s.lateral_error = error("lateralError");
+    s.heading_error = error("headingError");
+  }
   if (r.Has("faults")) {  // written since the faults came (issue 24)
     const Reader faults = r.Object("faults");
     const Reader in = faults.Object("injected");
@@ -213,6 +243,12 @@ void PrintRaceSummary(const RaceSummary& s) {
              s.controller == "mpc" ? fmt::format(", {:.1f} QP iterations, {} not converged",
                                                  s.mean_qp_iterations, s.qp_not_converged)
                                    : "");
+  fmt::print(
+      "tracking     lateral error mean {:.2f} m, p95 {:.2f} m, max {:.2f} m; heading error p95 "
+      "{:.1f} deg, max {:.1f} deg (the car against its published trajectory)\n",
+      s.lateral_error.mean, s.lateral_error.p95, s.lateral_error.max,
+      s.heading_error.p95 * 180.0 / 3.14159265358979323846,
+      s.heading_error.max * 180.0 / 3.14159265358979323846);
   const FaultCounts& in = s.faults_injected;
   const DegradedModeCounts& out = s.faults_handled;
   if (in.points_dropped + in.scans_lost + in.scans_delayed + in.odometry_jumps + in.odometry_lost +

@@ -20,6 +20,13 @@ struct LatencyStats {
 /// The mean, 99th percentile (nearest rank below) and maximum of `values`.
 LatencyStats Summarize(std::vector<double> values);
 
+/// How far the car was from what it was asked to drive over a race: the mean, 95th percentile
+/// (nearest rank below) and maximum of the absolute values, one per control step.
+struct ErrorStats {
+  double mean = 0.0, p95 = 0.0, max = 0.0;
+};
+ErrorStats SummarizeAbsolute(std::vector<double> values);
+
 /// What a race gave: the competition's score, the free lap of the same car and stack alone, what
 /// it was raced with and how its parts did. `race --json` prints it (ToJson), `sweep` reads it
 /// back from its children (RaceSummaryFromJson), `race` prints it as a table (PrintRaceSummary).
@@ -47,6 +54,11 @@ struct RaceSummary {
   LatencyStats control_latency;
   double mean_qp_iterations = 0.0;
   int qp_not_converged = 0;
+  /// The true car (the simulator's base link and heading) against the trajectory the stack had
+  /// last published, at every control step of the race once the car first reached 10 m/s (the
+  /// launch from a grid slot beside the line is not tracking): m from its path, rad from its
+  /// heading.
+  ErrorStats lateral_error, heading_error;
 
   // Faults (race/faults.h): what was injected into the race and what the stack did about it.
   FaultCounts faults_injected;

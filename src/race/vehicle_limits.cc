@@ -1,5 +1,11 @@
 #include "race/vehicle_limits.h"
 
+#include <map>
+#include <mutex>
+
+#include "io/vehicle_yaml.h"
+#include "sim/steady_state.h"
+
 namespace slipstream {
 
 SpeedProfileParams SpeedProfileParamsOf(const VehicleParams& v) {
@@ -34,12 +40,28 @@ DynamicBicycleParams DynamicBicycleParamsOf(const VehicleParams& v) {
   return p;
 }
 
-void ApplyVehicle(const VehicleParams& v, MpcParams& mpc) {
+SpeedProfileParams SpeedProfileParamsOf(const VehicleParams& vehicle, SpeedModel model) {
+  SpeedProfileParams p = SpeedProfileParamsOf(vehicle);
+  if (model == SpeedModel::kEnvelope) {
+    // Keyed by the vehicle file's text (every field, full precision): a sweep's worker races many
+    // scenarios with one car.
+    static std::mutex mutex;
+    static std::map<std::string, std::shared_ptr<const GgvEnvelope>> envelopes;
+    const std::string key = FormatVehicleYaml(vehicle);
+    const std::lock_guard<std::mutex> lock(mutex);
+    std::shared_ptr<const GgvEnvelope>& envelope = envelopes[key];
+    if (!envelope) envelope = std::make_shared<const GgvEnvelope>(ComputeGgvEnvelope(vehicle));
+    p.envelope = envelope;
+  }
+  return p;
+}
+
+void ApplyVehicle(const VehicleParams& v, SpeedModel model, MpcParams& mpc) {
   mpc.model.wheelbase = v.Wheelbase();
   mpc.max_steering = v.max_steering_angle;
   mpc.max_steering_rate = v.max_steering_rate;
   mpc.max_speed = v.max_speed;
-  mpc.limits = SpeedProfileParamsOf(v);
+  mpc.limits = SpeedProfileParamsOf(v, model);
   mpc.dynamic = DynamicBicycleParamsOf(v);
 }
 

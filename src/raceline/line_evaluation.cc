@@ -89,10 +89,11 @@ LineEvaluation EvaluateLine(const Track& track, std::span<const Vec2> points,
 
   const double ds = curve.KnotSpacing();
   std::vector<LinePoint> line(n);
+  out.banking.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     line[i].ds = ds;
     line[i].curvature = out.curvature[i];
-    line[i].banking = track.Banking(out.track_s[i]);
+    line[i].banking = out.banking[i] = track.Banking(out.track_s[i]);
     line[i].grade = (height[(i + 1) % n] - height[i]) / ds;
   }
   SpeedProfile profile = ComputeSpeedProfile(line, params, options.start);

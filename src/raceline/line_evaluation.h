@@ -33,6 +33,7 @@ struct LineEvaluation {
   std::vector<Vec2> position;        ///< map frame
   std::vector<double> heading;       ///< ENU yaw, rad
   std::vector<double> curvature;     ///< 1/m
+  std::vector<double> banking;       ///< rad, the road's under each point (LinePoint's sign)
   std::vector<double> speed;         ///< m/s
   std::vector<double> acceleration;  ///< m/s²
   std::vector<double> track_s;       ///< m, the centerline arc length beside each point

@@ -160,8 +160,8 @@ msgs::ControlCommand Agent::Step(double stamp, bool dead_reckoned) {
 
   const auto t0 = std::chrono::steady_clock::now();
   const msgs::Odometry& odometry = odometry_;
-  const msgs::Trajectory trajectory =
-      predictive_ ? predictive_->Trajectory(odometry) : planner_.Trajectory(odometry);
+  trajectory_ = predictive_ ? predictive_->Trajectory(odometry) : planner_.Trajectory(odometry);
+  const msgs::Trajectory& trajectory = trajectory_;
   ControlRecord record;
   record.stamp = stamp;
   const double last_steering = command_.steering_angle;

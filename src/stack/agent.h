@@ -103,6 +103,8 @@ class Agent {
   /// The predictive strategy's planner (null with the paper's rules).
   const PredictivePlanner* predictive() const { return predictive_ ? &*predictive_ : nullptr; }
   const msgs::ControlCommand& last_command() const { return command_; }
+  /// The trajectory the last control step published (empty before the first).
+  const msgs::Trajectory& last_trajectory() const { return trajectory_; }
   const DegradedModeCounts& degraded() const { return degraded_; }
   /// Not owned; null (the default) for none.
   void set_observer(AgentObserver* observer) { observer_ = observer; }
@@ -136,6 +138,7 @@ class Agent {
   int nonfinite_in_row_ = 0;
   DegradedModeCounts degraded_;
   msgs::ControlCommand command_;
+  msgs::Trajectory trajectory_;
   double next_control_ = 0.0;
   std::vector<ScanRecord> scans_;
   std::vector<ControlRecord> controls_;
