@@ -65,6 +65,59 @@ for preset in paper slipstream; do
 done
 echo
 
+# --- The car's envelope: the plan against what the car drives ------------------------------------
+progress "vehicle envelope"
+echo "## The car's envelope: what it holds, and free laps against their plan"
+echo
+echo "\`slipstream ggv --json\`: the steady lateral limit of the simulator's single-track model (the"
+echo "AV-21, μ = 0.5) on a flat road and on IMS's 9.2° bank, and on the flat road as a fraction of the"
+echo "point mass the profiles used before (docs/vehicle-envelope.md)."
+stamp
+echo
+"$bin" ggv --json >"$tmp/ggv.json"
+echo "| speed | a_y,max flat | a_y,max 9.2° bank | flat / point mass | a_x max straight | a_x min straight |"
+echo "|---|---|---|---|---|---|"
+node -e "
+const j = JSON.parse(require('fs').readFileSync('$tmp/ggv.json', 'utf8'));
+for (const r of j.speeds) {
+  if (![10, 20, 30, 40, 46].includes(r.speed)) continue;
+  console.log('| ' + r.speed + ' m/s | ' + r.lateralMaxFlat.toFixed(3) + ' m/s² | ' + r.lateralMaxBanked.toFixed(3) +
+    ' m/s² | ' + (r.lateralMaxFlat / r.pointMassLateralFlat).toFixed(3) + ' | ' + r.accelMax.toFixed(3) + ' m/s² | ' +
+    r.accelMin.toFixed(3) + ' m/s² |');
+}"
+echo
+echo "Free laps (\`race --preset slipstream --no-npcs --json\` with the keys in the table set), the"
+echo "vehicle file's μ as shipped and ±10 % (the file changed, nothing else; the lines and profiles"
+echo "recomputed from it), against the same line's lap from the race's grid slot at rest on the full"
+echo "envelope (\`raceline --vehicle V --speed-model envelope --margin 1\`, then \`laptime --vehicle V"
+echo "--line L --speed-model envelope --standing-start --start-s S\`). Lateral and heading error: the"
+echo "true car against its published trajectory at every control step once it first reached 10 m/s."
+stamp
+echo
+echo "| μ | speed model | grip_scale | free lap | off track | standing start, full envelope | free / standing | lateral error p95 | max | heading error p95 |"
+echo "|---|---|---|---|---|---|---|---|---|---|"
+for mu in 0.45 0.5 0.55; do
+  sed "s/^friction: .*/friction: $mu/" data/vehicles/dallara_av21.yaml >"$tmp/av21-$mu.yaml"
+  rm -rf "$tmp/train-$mu"
+  cp -r data/scenarios/aichallenge2021-train "$tmp/train-$mu"
+  sed -i "s|^vehicle: .*|vehicle: $tmp/av21-$mu.yaml|" "$tmp/train-$mu/scenario.yaml"
+  scenario="$tmp/train-$mu/scenario.yaml"
+  "$bin" race --preset slipstream --scenario "$scenario" --no-npcs --trace "$tmp/trace.csv" --json >/dev/null
+  start_s=$(awk -F, 'NR == 2 {print $9}' "$tmp/trace.csv")
+  "$bin" raceline --vehicle "$tmp/av21-$mu.yaml" --speed-model envelope --margin 1 --out "$tmp/line.csv" --json >/dev/null
+  "$bin" laptime --vehicle "$tmp/av21-$mu.yaml" --line "$tmp/line.csv" --speed-model envelope --standing-start \
+    --start-s "$start_s" --json >"$tmp/standing.json"
+  standing=$(json "$tmp/standing.json" "j.lapTime")
+  for model_scale in point-mass:0.9 envelope:0.96 envelope:0.98 envelope:1.0; do
+    model=${model_scale%%:*}
+    scale=${model_scale##*:}
+    "$bin" race --preset slipstream --scenario "$scenario" --no-npcs --set planning.lines.speed_model=$model \
+      --set planning.lines.grip_scale=$scale --json >"$tmp/r.json"
+    json "$tmp/r.json" "\`| $mu | $model | $scale\${'$model' === 'envelope' && $scale === 0.98 ? ' (preset)' : ''} | \${j.time.toFixed(3)} s | \${j.trackLimitPenalty.toFixed(2)} s | $(printf %.3f "$standing") s | \${(j.time / $standing).toFixed(4)} | \${j.control.lateralError.p95.toFixed(2)} m | \${j.control.lateralError.max.toFixed(2)} m | \${(j.control.headingError.p95 * 180 / Math.PI).toFixed(1)}° |\`"
+  done
+done
+echo
+
 # --- Generated scenarios: both configs, both latencies, one sweep ---------------------------------
 progress "sweep of seeds 1..$seeds (4 sets)"
 db="$tmp/sweep.sqlite"

@@ -1,11 +1,13 @@
-# This project's stack: the paper's with the dynamic bicycle MPC, more of the tires' grip in the
-# speed profiles, the lateral nudge and a filtered odometry. Every other key is the paper stack's
-# (docs/config.md). Why each: docs/experiments/dynamic-mpc.md, docs/experiments/lateral-nudge.md and
+# This project's stack: the paper's with speed profiles from the car's own g-g-v envelope (98 % of
+# it), the dynamic bicycle MPC, the lateral nudge and a filtered odometry. Every other key is the
+# paper stack's (docs/config.md). Why each: docs/vehicle-envelope.md,
+# docs/experiments/dynamic-mpc.md, docs/experiments/lateral-nudge.md and
 # docs/experiments/odometry-filter.md.
 name: slipstream
 planning:
   lines:
-    grip_scale: 0.9
+    speed_model: envelope
+    grip_scale: 0.98
   nudge:
     enabled: true
 control:

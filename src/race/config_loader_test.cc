@@ -36,8 +36,8 @@ TEST(RaceConfigTest, TheSlipstreamPresetIsItsDifferences) {
   EXPECT_EQ(c.name, "slipstream");
   EXPECT_EQ(
       DifferencesFromDefaults(c),
-      "planning.lines.grip_scale=0.9, planning.nudge.enabled=true, control.mpc.model=dynamic, "
-      "degraded.odometry_filter_gain=0.3");
+      "planning.lines.speed_model=envelope, planning.lines.grip_scale=0.98, "
+      "planning.nudge.enabled=true, control.mpc.model=dynamic, degraded.odometry_filter_gain=0.3");
   EXPECT_EQ(BuiltinConfigNames(), (std::vector<std::string>{"paper", "slipstream"}));
 }
 
