@@ -54,6 +54,11 @@ GgvEnvelope ParseEnvelopeCsv(std::string_view text, const std::string& name) {
                     cr = Column(t, "lateral_ratio", name), cl = Column(t, "lateral_max_mps2", name),
                     cx = Column(t, "accel_max_mps2", name), cn = Column(t, "accel_min_mps2", name);
   if (t.rows.empty()) throw InputError(name + ": no rows");
+  if (t.rows.front().size() != t.header.size()) {
+    Fail(name, t.lines.front(),
+         fmt::format("{} values for the header's {} columns", t.rows.front().size(),
+                     t.header.size()));
+  }
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     for (double v : t.rows[i]) {
       if (!std::isfinite(v)) Fail(name, t.lines[i], "a value is not finite");
