@@ -108,4 +108,29 @@ void PrintLine(const std::string& title, const LineEvaluation& line, double solv
   }
 }
 
+nlohmann::ordered_json MinTimeJson(const MinTimeChoice& choice, double blend_lap_time) {
+  const MinTimeResult& optimized = choice.optimized;
+  return {{"status", optimized.status == MinTimeStatus::kConverged ? "converged" : "step-limit"},
+          {"steps", optimized.iterations},
+          {"accepted", optimized.accepted},
+          {"qpIterations", optimized.qp_iterations},
+          {"solveTime", optimized.solve_time},
+          {"modelLapTime",
+           {{"start", optimized.initial_grid_lap_time}, {"end", optimized.grid_lap_time}}},
+          {"corridorExcess", optimized.max_corridor_excess},
+          {"blendLapTime", blend_lap_time},
+          {"kept", choice.kept_reason}};
+}
+
+void PrintMinTime(const nlohmann::ordered_json& min_time) {
+  fmt::print(
+      "min-time       {} steps ({} accepted, {}), {:.0f} ms; model lap {:.3f} -> {:.3f} s; "
+      "blend {:.3f} s; kept: {}\n",
+      min_time["steps"].get<int>(), min_time["accepted"].get<int>(),
+      min_time["status"].get<std::string>(), 1e3 * min_time["solveTime"].get<double>(),
+      min_time["modelLapTime"]["start"].get<double>(),
+      min_time["modelLapTime"]["end"].get<double>(), min_time["blendLapTime"].get<double>(),
+      min_time["kept"].get<std::string>());
+}
+
 }  // namespace slipstream::cli

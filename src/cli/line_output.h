@@ -6,6 +6,7 @@
 
 #include "planning/race_lines.h"
 #include "raceline/line_evaluation.h"
+#include "raceline/min_time.h"
 #include "raceline/speed_profile.h"
 #include "sim/vehicle_params.h"
 
@@ -33,5 +34,10 @@ nlohmann::ordered_json LineJson(const LineEvaluation& line, double solve_time, i
 /// The same as a table under `title`.
 void PrintLine(const std::string& title, const LineEvaluation& line, double solve_time,
                int iterations);
+
+/// `raceline --objective min-time`'s JSON of the optimization from the blend (`minTime`), and its
+/// line in the text output.
+nlohmann::ordered_json MinTimeJson(const MinTimeChoice& choice, double blend_lap_time);
+void PrintMinTime(const nlohmann::ordered_json& min_time);
 
 }  // namespace slipstream::cli

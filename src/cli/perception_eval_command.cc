@@ -192,9 +192,7 @@ Command AddPerceptionEvalCommand(CLI::App& app) {
       "positionRmse, speedRmse, ade3s, fde1s, fde3s, truths, misses, falsePositives, "
       "predictions, racing.{ade3s, fde1s, fde3s, predictions, speedRmse} (from 10 s, after the "
       "launch), range90, rangeBins[{to, npcs, tracked, seen, seenTracked}]} against the "
-      "NPCs present in the "
-      "crop region and "
-      "tracking.seen (the same) against those seen");
+      "NPCs present in the crop region and tracking.seen (the same) against those seen");
   return {cmd, [state]() { return Run(*state); }};
 }
 

@@ -11,10 +11,8 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/race_ros2.h"
 #include "common/input_error.h"
-#include "dds/ros2_driver.h"
-#include "dds/ros_participant.h"
-#include "io/ros2_names.h"
 #include "race/config_loader.h"
 #include "race/config_shorthands.h"
 #include "race/race_runner.h"
@@ -40,11 +38,7 @@ struct RaceState {
   RaceOptions options;
   std::string out_dir;
   bool print_config = false, check = false, json = false;
-  bool ros2 = false;
-  std::string driver = "stack";
-  dds::DriverOptions driver_options;
-  double realtime = 0.0;
-  double ros2_wait = 0.0;
+  RaceRos2Options ros2;
 };
 
 RaceConfig BuildConfig(const RaceState& state, const CLI::App& cmd) {
@@ -76,39 +70,7 @@ int Run(RaceState& state, const CLI::App& cmd) {
   const LoadedScenario loaded = LoadScenario(state.options.scenario);
   state.options.logs.compression = config.logging.mcap_compression;
   state.options.logs = ResolveLogPaths(state.out_dir, state.options.logs);
-  const bool ros2_driver = state.driver == "ros2";
-  if (!state.ros2 && !ros2_driver &&
-      (cmd.count("--realtime") > 0 || cmd.count("--ros2-wait") > 0)) {
-    throw InputError("--realtime and --ros2-wait: only with --ros2 or --driver ros2");
-  }
-  for (const char* option :
-       {"--command-topic", "--odometry-topic", "--points-topic", "--ros2-timeout"}) {
-    if (!ros2_driver && cmd.count(option) > 0) {
-      throw InputError(fmt::format("{}: only with --driver ros2", option));
-    }
-  }
-  if (ros2_driver) {
-    const dds::DriverTopics& t = state.driver_options.topics;
-    ros2::DdsTopicName(t.command, "--command-topic");
-    ros2::DdsTopicName(t.odometry, "--odometry-topic");
-    ros2::DdsTopicName(t.points, "--points-topic");
-  }
-  std::unique_ptr<dds::RosParticipant> participant;
-  std::unique_ptr<dds::DdsSink> live;
-  std::unique_ptr<dds::Ros2Driver> driver;
-  if (state.ros2 || ros2_driver) {
-    participant = std::make_unique<dds::RosParticipant>(
-        dds::ParticipantOptions{dds::DomainIdFromEnvironment(), "slipstream_race"});
-  }
-  if (state.ros2) {
-    live = std::make_unique<dds::DdsSink>(*participant, state.realtime, !ros2_driver);
-    state.options.live = live.get();
-  }
-  if (ros2_driver) {
-    state.driver_options.realtime = state.realtime;
-    driver = std::make_unique<dds::Ros2Driver>(*participant, state.driver_options);
-    state.options.driver = driver.get();
-  }
+  RaceRos2 ros2(state.ros2, cmd, state.options);
   if (state.check) {
     fmt::print("ok: {} with the {} config\n", loaded.scenario.name, config.name);
     return 0;
@@ -116,46 +78,14 @@ int Run(RaceState& state, const CLI::App& cmd) {
   g_stop_requested.store(false);
   std::signal(SIGINT, RequestStop);
   std::signal(SIGTERM, RequestStop);
-  state.options.stop_requested = [d = driver.get()] {
+  state.options.stop_requested = [d = ros2.driver()] {
     return g_stop_requested.load(std::memory_order_relaxed) || (d != nullptr && d->failed());
   };
-  if (driver) {
-    const double wait = cmd.count("--ros2-wait") > 0 ? state.ros2_wait : 30.0;
-    std::cerr << fmt::format(
-        "slipstream race: waiting up to {:g} s for a stack on domain {} "
-        "({} -> {}, {})\n",
-        wait, participant->domain_id(), state.driver_options.topics.odometry,
-        state.driver_options.topics.command, state.driver_options.topics.points);
-    if (!driver->WaitForStack(wait)) {
-      std::cerr << "slipstream race: " << driver->error() << "\n";
-      return 1;
-    }
-  } else if (live && state.ros2_wait > 0.0) {
-    std::cerr << fmt::format(
-        "slipstream race: waiting up to {:g} s for a ROS 2 subscriber "
-        "(domain {})\n",
-        state.ros2_wait, participant->domain_id());
-    if (!live->WaitForSubscriber(state.ros2_wait)) {
-      std::cerr << "slipstream race: no subscriber came; racing anyway\n";
-    }
-  }
+  if (!ros2.WaitBeforeRace(cmd)) return 1;
   const RaceSummary summary = RunRaceWithFreeLap(loaded, config, state.options);
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
-  if (driver) {
-    const RaceScore& r = summary.score;
-    driver->PublishScore(
-        {r.time, r.raw_time, r.contact_penalty, r.track_limit_penalty, r.has_finished, r.contacts,
-         r.overtakes, r.npcs, r.avg_speed, r.peak_speed, r.distance},
-        summary.sim_time);
-  }
-  if (participant) participant->Flush(2.0);  // the score and last samples reach the readers
-  if (driver && driver->failed()) {
-    std::cerr << fmt::format("slipstream race: {} (the race stopped at t = {:.2f} s{})\n",
-                             driver->error(), summary.sim_time,
-                             summary.files.empty() ? "" : "; the logs are complete up to there");
-    return 1;
-  }
+  if (const int failed = ros2.AfterRace(summary); failed != 0) return failed;
   if (summary.interrupted) {
     std::cerr << fmt::format("slipstream race: interrupted at t = {:.1f} s{}\n", summary.sim_time,
                              summary.files.empty() ? "" : "; the logs are complete up to there");
@@ -188,8 +118,8 @@ Command AddRaceCommand(CLI::App& app) {
   auto* preset =
       cmd->add_option("--preset", state->preset,
                       "a shipped config: paper (the default: the paper's stack) or slipstream "
-                      "(this project's: the dynamic MPC, grip scale 0.9, the lateral nudge); the "
-                      "same as --config builtin:NAME")
+                      "(this project's: the dynamic MPC, profiles at 98 % of the car's envelope, "
+                      "the lateral nudge); the same as --config builtin:NAME")
           ->check(CLI::IsMember(BuiltinConfigNames()));
   cmd->add_option("--config", state->config,
                   "a config file (YAML, read as a layer on the defaults; --print-config writes "
@@ -224,39 +154,7 @@ Command AddRaceCommand(CLI::App& app) {
                   "self-contained HTML report: replay, plots, score (opens offline)");
   cmd->add_option("--trace", state->options.logs.ego_csv,
                   "the ego per odometry tick as CSV (docs/formats.md)");
-  cmd->add_flag("--ros2", state->ros2,
-                "publish the race live on ROS 2 topics over DDS as the MCAP log records them "
-                "(domain ROS_DOMAIN_ID; topics, types and QoS in docs/ros2.md), and /clock");
-  cmd->add_option("--driver", state->driver,
-                  "what drives the race: stack (default: this stack, in process) or ros2 (a "
-                  "ROS 2 stack on DDS: it gets odometry and LiDAR, sends "
-                  "AckermannControlCommand; lockstep unless --realtime; docs/ros2.md); the free "
-                  "lap beside the race stays this stack's")
-      ->check(CLI::IsMember({"stack", "ros2"}));
-  cmd->add_option("--command-topic", state->driver_options.topics.command,
-                  "with --driver ros2: the AckermannControlCommand topic the car obeys (default "
-                  "/control/command/control_cmd)");
-  cmd->add_option("--odometry-topic", state->driver_options.topics.odometry,
-                  "with --driver ros2: the nav_msgs/Odometry topic published (default "
-                  "/localization/kinematic_state)");
-  cmd->add_option("--points-topic", state->driver_options.topics.points,
-                  "with --driver ros2: the LiDAR's PointCloud2 topic (default "
-                  "/sensing/lidar/top/pointcloud_raw)");
-  cmd->add_option("--ros2-timeout", state->driver_options.timeout,
-                  "with --driver ros2 in lockstep: the longest wait for a command, after which "
-                  "the race ends with an error (s, default 10)")
-      ->check(CLI::Range(0.001, 3600.0))
-      ->type_name("SECONDS");
-  cmd->add_option("--realtime", state->realtime,
-                  "with --ros2 or --driver ros2: pace the race at F x wall time (1: real time; "
-                  "default 0: as fast as it runs, and lockstep with --driver ros2)")
-      ->check(CLI::Range(0.0, 1000.0))
-      ->type_name("F");
-  cmd->add_option("--ros2-wait", state->ros2_wait,
-                  "with --ros2: before racing, wait up to this long for a first subscriber; with "
-                  "--driver ros2: for the stack (s, default 30)")
-      ->check(CLI::Range(0.0, 600.0))
-      ->type_name("SECONDS");
+  AddRaceRos2Options(*cmd, state->ros2);
   cmd->add_flag("--print-config", state->print_config,
                 "print the effective config (every key, YAML) and race nothing");
   cmd->add_flag("--check", state->check,

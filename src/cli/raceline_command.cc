@@ -83,17 +83,7 @@ int RunRaceline(const RacelineState& state) {
           optimized.status == MinTimeStatus::kSolverFailed) {
         throw std::runtime_error("min-time optimization failed: " + optimized.message);
       }
-      min_time = {
-          {"status", optimized.status == MinTimeStatus::kConverged ? "converged" : "step-limit"},
-          {"steps", optimized.iterations},
-          {"accepted", optimized.accepted},
-          {"qpIterations", optimized.qp_iterations},
-          {"solveTime", optimized.solve_time},
-          {"modelLapTime",
-           {{"start", optimized.initial_grid_lap_time}, {"end", optimized.grid_lap_time}}},
-          {"corridorExcess", optimized.max_corridor_excess},
-          {"blendLapTime", line.lap_time},
-          {"kept", choice.kept_reason}};
+      min_time = MinTimeJson(choice, line.lap_time);
       solve_time += optimized.solve_time;
       if (choice.kept) {
         result.offset = optimized.offset;
@@ -155,16 +145,7 @@ int RunRaceline(const RacelineState& state) {
         fmt::print("skipped        length weight {}: {}\n", b.length_weight, b.message);
       }
     }
-    if (!min_time.empty()) {
-      fmt::print(
-          "min-time       {} steps ({} accepted, {}), {:.0f} ms; model lap {:.3f} -> {:.3f} s; "
-          "blend {:.3f} s; kept: {}\n",
-          min_time["steps"].get<int>(), min_time["accepted"].get<int>(),
-          min_time["status"].get<std::string>(), 1e3 * min_time["solveTime"].get<double>(),
-          min_time["modelLapTime"]["start"].get<double>(),
-          min_time["modelLapTime"]["end"].get<double>(), min_time["blendLapTime"].get<double>(),
-          min_time["kept"].get<std::string>());
-    }
+    if (!min_time.empty()) PrintMinTime(min_time);
   }
   return 0;
 }

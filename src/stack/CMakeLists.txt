@@ -1,5 +1,5 @@
 slipstream_library(stack
-  SOURCES agent.cc degraded_mode.cc
+  SOURCES agent.cc stack_params.cc degraded_mode.cc
   DEPS slipstream_perception slipstream_planning slipstream_control slipstream_raceline
        slipstream_track slipstream_msgs slipstream_common fmt::fmt)
 
