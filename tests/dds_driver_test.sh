@@ -18,7 +18,7 @@ bad() { echo "FAIL: $*"; fails=$((fails + 1)); }
 # Under AddressSanitizer (.ci/run): Debian's Fast-DDS 2.9 deletes its statistics writer through a
 # base pointer of another size when a participant goes (RTPSWriter::~RTPSWriter); not ours.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-}${ASAN_OPTIONS:+:}new_delete_type_mismatch=0"
-export ROS_DOMAIN_ID=$((100 + RANDOM % 100))
+export ROS_DOMAIN_ID=$((160 + RANDOM % 70))  # 160..229: apart from dds_live_test's, which may run beside it
 "$bin" track export --out "$tmp/ims.csv" >/dev/null 2>&1 || bad "track export"
 
 # 1. The Cyclone driver's lap.

@@ -17,7 +17,7 @@ bad() { echo "FAIL: $*"; fails=$((fails + 1)); }
 # Under AddressSanitizer (.ci/run): Debian's Fast-DDS 2.9 deletes its statistics writer through a
 # base pointer of another size when a participant goes (RTPSWriter::~RTPSWriter); not ours.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-}${ASAN_OPTIONS:+:}new_delete_type_mismatch=0"
-domain=$((100 + RANDOM % 100))
+domain=$((100 + RANDOM % 50))  # 100..149 (and the next): apart from dds_driver_test's, which may run beside it
 
 # 1. The training race with the tracker (so that the tracked and predicted objects go out too),
 # live on domain $domain; the subscriber is up first (--ros2-wait). A
