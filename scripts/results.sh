@@ -169,8 +169,8 @@ echo "## Race craft: the predictive strategy against the paper's, in one sweep"
 echo
 echo "\`slipstream sweep --generate $predictive_seeds --seed 1 --strategy paper,predictive --set preset=slipstream,latency.perception=0.02 --set preset=slipstream,latency.perception=0.7 --db DB\`"
 echo "(seeds 1–$predictive_seeds): both planners on the same car, controller and perception (\`preset=slipstream\`'s"
-echo "dynamic MPC at grip scale 0.9; the predictive one on perception's tracks). Clean: no contact and no"
-echo "time off the track; the bar: clean and within 3 % of the free lap."
+echo "dynamic MPC on profiles at 98 % of the car's envelope; the predictive one on perception's tracks). Clean: no"
+echo "contact and no time off the track; the bar: clean and within 3 % of the free lap."
 stamp
 echo
 echo "| strategy | latency | races | finished | clean | contacts | with contact | with time off the track | time / free lap p50 | mean | meet the bar | cars passed |"
