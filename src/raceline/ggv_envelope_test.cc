@@ -6,6 +6,7 @@
 #include <memory>
 #include <numbers>
 
+#include "raceline/friction_only_params.h"
 #include "raceline/speed_profile.h"
 
 namespace slipstream {
@@ -67,16 +68,7 @@ TEST(GgvEnvelopeTest, ValidateNamesTheField) {
 }
 
 SpeedProfileParams PointMass(double mu) {
-  SpeedProfileParams p;
-  p.friction = mu;
-  p.downforce_coefficient = 0.0;
-  p.drag_coefficient = 0.0;
-  p.rolling_resistance = 0.0;
-  p.max_power = 1e9;
-  p.max_drive_force = 1e7;
-  p.max_brake_force = 1e7;
-  p.drive_weight_share = 1.0;
-  p.drive_downforce_share = 1.0;
+  SpeedProfileParams p = FrictionOnly(mu);
   p.max_speed = 90.0;
   p.use_banking = false;
   return p;

@@ -6,24 +6,10 @@
 #include <numbers>
 #include <vector>
 
+#include "raceline/friction_only_params.h"
+
 namespace slipstream {
 namespace {
-
-// A point mass with friction only: no aero, no rolling resistance, plenty of power and brakes.
-SpeedProfileParams FrictionOnly(double mu) {
-  SpeedProfileParams p;
-  p.friction = mu;
-  p.downforce_coefficient = 0.0;
-  p.drag_coefficient = 0.0;
-  p.rolling_resistance = 0.0;
-  p.max_power = 1e9;
-  p.max_drive_force = 1e7;
-  p.max_brake_force = 1e7;
-  p.drive_weight_share = 1.0;
-  p.drive_downforce_share = 1.0;
-  p.max_speed = 500.0;
-  return p;
-}
 
 std::vector<LinePoint> Circle(double radius, double banking, int n = 360) {
   const double ds = 2.0 * std::numbers::pi * radius / n;
