@@ -2,16 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 namespace slipstream {
 namespace {
 
-std::uint64_t Key(std::int64_t x, std::int64_t y, std::int64_t z) {
-  // 21 bits per axis, offset to be non-negative: ±1 M cells.
+std::uint64_t Key(std::int64_t x, std::int64_t y) {
+  // 32 bits per axis, offset to be non-negative (the points are within ±2^20 cells).
   constexpr std::int64_t kOffset = 1 << 20;
-  return (static_cast<std::uint64_t>(x + kOffset) << 42) |
-         (static_cast<std::uint64_t>(y + kOffset) << 21) | static_cast<std::uint64_t>(z + kOffset);
+  return (static_cast<std::uint64_t>(x + kOffset) << 32) | static_cast<std::uint64_t>(y + kOffset);
 }
 
 }  // namespace
@@ -53,16 +51,13 @@ std::span<const std::uint32_t> EuclideanClusterer::Neighbours(std::uint32_t cell
   Cell& c = cells_[cell];
   if (c.neighbours < 0) {
     c.neighbours = static_cast<std::int32_t>(neighbours_.size());
-    // Keys are x << 42 | y << 21 | z, offset to be non-negative: a neighbour's key is the sum.
+    // Keys are x << 32 | y, offset to be non-negative: a neighbour's key is the sum.
     for (std::int64_t dx = -1; dx <= 1; ++dx) {
       for (std::int64_t dy = -1; dy <= 1; ++dy) {
-        for (std::int64_t dz = -1; dz <= 1; ++dz) {
-          const std::uint64_t key =
-              c.key + static_cast<std::uint64_t>(dx * (std::int64_t{1} << 42) +
-                                                 dy * (std::int64_t{1} << 21) + dz);
-          const std::int64_t found = Find(key);
-          if (found >= 0) neighbours_.push_back(static_cast<std::uint32_t>(found));
-        }
+        const std::uint64_t key =
+            c.key + static_cast<std::uint64_t>(dx * (std::int64_t{1} << 32) + dy);
+        const std::int64_t found = Find(key);
+        if (found >= 0) neighbours_.push_back(static_cast<std::uint32_t>(found));
       }
     }
     c.neighbour_count =
@@ -98,9 +93,8 @@ std::vector<Cluster> EuclideanClusterer::Segment(std::span<const Vec3> points,
       continue;
     }
     ++placed;
-    const std::uint64_t key = Key(static_cast<std::int64_t>(std::floor(points[i].x * inv)),
-                                  static_cast<std::int64_t>(std::floor(points[i].y * inv)),
-                                  static_cast<std::int64_t>(std::floor(points[i].z * inv)));
+    const std::uint64_t key = Key(static_cast<std::int64_t>(std::floor(p.x * inv)),
+                                  static_cast<std::int64_t>(std::floor(p.y * inv)));
     std::uint64_t slot = (key * 0x9E3779B97F4A7C15ull) >> table_shift_;
     while (table_[slot].second != 0 && table_[slot].first != key) slot = (slot + 1) & table_mask_;
     if (table_[slot].second == 0) {
@@ -135,8 +129,11 @@ std::vector<Cluster> EuclideanClusterer::Segment(std::span<const Vec3> points,
   for (std::size_t i = 0; i < n; ++i) {
     if (cell_of_[i] == kNoCell) label[i] = -1;
   }
-  std::vector<Cluster> clusters;
-  firsts_.clear();
+  // The flood fill gives each component a grid id and a size; one pass in point order then
+  // numbers the kept components by their lowest point (the order PCL's flood fill finds them in)
+  // and sums each one's centroid in point order, so neither depends on the grid's traversal and
+  // nothing is sorted.
+  sizes_.clear();
   const auto take = [&](Cell& cell, std::uint32_t position, std::int32_t id) {
     const std::uint32_t j = order_[position];
     std::swap(order_[position], order_[cell.unvisited]);
@@ -147,14 +144,14 @@ std::vector<Cluster> EuclideanClusterer::Segment(std::span<const Vec3> points,
   };
   for (std::uint32_t seed = 0; seed < cells_.size(); ++seed) {
     while (cells_[seed].unvisited < cells_[seed].end) {
-      const auto id = static_cast<std::int32_t>(clusters.size());
-      members_.clear();
+      const auto id = static_cast<std::int32_t>(sizes_.size());
+      std::uint32_t size = 0;
       stack_.clear();
       take(cells_[seed], cells_[seed].unvisited, id);
       while (!stack_.empty()) {
         const std::uint32_t i = stack_.back();
         stack_.pop_back();
-        members_.push_back(i);
+        ++size;
         const Vec3 pi = points[i];
         for (const std::uint32_t c : Neighbours(cell_of_[i])) {
           Cell& cell = cells_[c];
@@ -165,28 +162,36 @@ std::vector<Cluster> EuclideanClusterer::Segment(std::span<const Vec3> points,
           }
         }
       }
-      const int size = static_cast<int>(members_.size());
-      if (size < params_.min_points || size > params_.max_points) {
-        for (const std::uint32_t m : members_) label[m] = -1;
-        continue;
-      }
-      // Members in point order: the centroid's sum does not depend on the traversal.
-      std::sort(members_.begin(), members_.end());
-      firsts_.push_back({members_[0], static_cast<std::int32_t>(clusters.size())});
-      clusters.push_back(SummarizeCluster(points, members_));
+      sizes_.push_back(size);
     }
   }
-  // Ids are dense (a dropped cluster's id is reused by the next one, its members set to -1), and
-  // renumbered into the order of each cluster's lowest point.
-  std::sort(firsts_.begin(), firsts_.end());
-  renumber_.resize(clusters.size());
-  std::vector<Cluster> ordered(clusters.size());
-  for (std::size_t k = 0; k < firsts_.size(); ++k) {
-    renumber_[static_cast<std::size_t>(firsts_[k].second)] = static_cast<std::int32_t>(k);
-    ordered[k] = clusters[static_cast<std::size_t>(firsts_[k].second)];
+  constexpr std::int32_t kUnnumbered = -2, kDropped = -1;
+  renumber_.resize(sizes_.size());
+  for (std::size_t g = 0; g < sizes_.size(); ++g) {
+    const auto size = static_cast<int>(sizes_[g]);
+    renumber_[g] = size < params_.min_points || size > params_.max_points ? kDropped : kUnnumbered;
   }
-  for (std::int32_t& l : label) {
-    if (l >= 0) l = renumber_[static_cast<std::size_t>(l)];
+  std::vector<Cluster> ordered;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::int32_t& l = label[i];
+    if (l < 0) continue;
+    std::int32_t& id = renumber_[static_cast<std::size_t>(l)];
+    if (id == kUnnumbered) {
+      id = static_cast<std::int32_t>(ordered.size());
+      Cluster c;
+      c.points = static_cast<int>(sizes_[static_cast<std::size_t>(l)]);
+      c.min = c.max = points[i];
+      ordered.push_back(c);
+    }
+    l = id;
+    if (id < 0) continue;
+    // As SummarizeCluster sums: p / size per member, in point order.
+    Cluster& c = ordered[static_cast<std::size_t>(id)];
+    const Vec3& p = points[i];
+    const int size = c.points;
+    c.centroid = {c.centroid.x + p.x / size, c.centroid.y + p.y / size, c.centroid.z + p.z / size};
+    c.min = {std::min(c.min.x, p.x), std::min(c.min.y, p.y), std::min(c.min.z, p.z)};
+    c.max = {std::max(c.max.x, p.x), std::max(c.max.y, p.y), std::max(c.max.z, p.z)};
   }
   return ordered;
 }

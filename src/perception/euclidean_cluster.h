@@ -30,11 +30,14 @@ Cluster SummarizeCluster(std::span<const Vec3> points, std::span<const std::uint
 
 /// Euclidean clustering (the paper's baseline, Autoware.Auto's euclidean_cluster design): the
 /// connected components of the graph joining points closer than `tolerance` (3D). Points are
-/// binned into a voxel grid of `tolerance`-sized cells through an open-addressing hash table and
-/// placed cell by cell (a counting sort), and a cell's 27 neighbours are looked up once per cell
-/// rather than once per point. Clusters grow by flood
-/// fill, each point taken once; within a cell the points already taken are kept at the front, so
-/// a dense cell (a wall) stops costing once absorbed. Buffers are reused across calls.
+/// binned into columns of `tolerance` × `tolerance` cells in (x, y), through an open-addressing
+/// hash table, and placed column by column (a counting sort); a column's 9 neighbours are looked
+/// up once per column rather than once per point. Columns, not voxels: a LiDAR's obstacle points
+/// lie in a layer a few cells high over the road, most columns hold one or two points, and 9
+/// hash probes per column cost a third of a voxel's 27 (the competition scan: 131 → 88 µs; the
+/// distance test stays 3D, so the clusters are the same). Clusters grow by flood fill, each point
+/// taken once; within a column the points already taken are kept at the front, so a dense column
+/// (a wall) stops costing once absorbed. Buffers are reused across calls.
 class EuclideanClusterer {
  public:
   explicit EuclideanClusterer(const ClusterParams& params = {}) : params_(params) {}
@@ -61,10 +64,9 @@ class EuclideanClusterer {
   std::vector<Vec3> placed_;            // their coordinates in the same order, scanned contiguously
   std::vector<std::uint32_t> cell_of_;  // per point, its cell's index in cells_
   std::vector<std::uint32_t> stack_;
-  std::vector<std::uint32_t> members_;
-  std::vector<std::pair<std::uint32_t, std::int32_t>> firsts_;  // (lowest point, grid's id)
-  std::vector<std::int32_t> renumber_;
-  std::vector<Cell> cells_;  // sorted by key
+  std::vector<std::uint32_t> sizes_;    // per component in the grid's order
+  std::vector<std::int32_t> renumber_;  // grid's id -> cluster id, -1 dropped (size)
+  std::vector<Cell> cells_;             // sorted by key
   // Open addressing, linear probing: (key, cell index + 1), 0 = empty; a power of two at least
   // twice the cells.
   std::vector<std::pair<std::uint64_t, std::uint32_t>> table_;

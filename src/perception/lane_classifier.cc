@@ -172,7 +172,12 @@ std::array<int, 3> LaneClassifier::ClassifyFrenet(std::span<const Vec3> points, 
     const Vec2 p_map{ego.x + c * points[i].x - s * points[i].y,
                      ego.y + s * points[i].x + c * points[i].y};
     // The point is about x metres along the track from the ego: a good hint for the local search.
-    const FrenetPoint f = track_->ToFrenet(p_map, ego_s + points[i].x);
+    // Its local foot point is kept even beyond the limits (where Track::ToFrenet searches the
+    // whole track for a nearer pass): such a point is outside every lane's bin on this pass, and
+    // the walls are a good share of the crop box's points.
+    const FrenetFrame::LocalProjection local =
+        track_->frame().ProjectLocal(p_map, ego_s + points[i].x);
+    const FrenetPoint f = local.converged ? local.point : track_->ToFrenet(p_map);
     const double ds = PeriodicDifference(f.s, ego_s, length);
     if (ds < -behind || ds > ahead || f.d < min_d || f.d > max_d) continue;
     const std::size_t lane = f.d < edge_low ? by_d[0] : f.d < edge_high ? by_d[1] : by_d[2];

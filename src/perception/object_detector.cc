@@ -1,6 +1,7 @@
 #include "perception/object_detector.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "geometry/angles.h"
@@ -8,16 +9,12 @@
 namespace slipstream {
 namespace {
 
-// The closeness score of a heading (Zhang et al. 2017, eq. 5) over `count` of the points evenly
-// strided: each point's distance to the nearer of the rectangle's two nearest edges, floored at
-// d0, inverted and summed.
-double Closeness(std::span<const Vec2> points, std::size_t count, const Vec2& origin,
-                 const Vec2& e1, const Vec2& e2) {
-  const std::size_t n = points.size();
-  const auto at = [&](std::size_t k) -> const Vec2& { return points[k * n / count]; };
+// The closeness score of a heading (Zhang et al. 2017, eq. 5) over the points (relative to the
+// fit's origin): each point's distance to the nearer of the rectangle's two nearest edges, floored
+// at d0, inverted and summed.
+double Closeness(std::span<const Vec2> points, const Vec2& e1, const Vec2& e2) {
   double min1 = INFINITY, max1 = -INFINITY, min2 = INFINITY, max2 = -INFINITY;
-  for (std::size_t k = 0; k < count; ++k) {
-    const Vec2 p = at(k) - origin;
+  for (const Vec2& p : points) {
     const double c1 = Dot(p, e1), c2 = Dot(p, e2);
     min1 = std::min(min1, c1);
     max1 = std::max(max1, c1);
@@ -26,8 +23,7 @@ double Closeness(std::span<const Vec2> points, std::size_t count, const Vec2& or
   }
   constexpr double kD0 = 0.01;  // m
   double score = 0.0;
-  for (std::size_t k = 0; k < count; ++k) {
-    const Vec2 p = at(k) - origin;
+  for (const Vec2& p : points) {
     const double c1 = Dot(p, e1), c2 = Dot(p, e2);
     const double d1 = std::min(max1 - c1, c1 - min1), d2 = std::min(max2 - c2, c2 - min2);
     score += 1.0 / std::max(std::min(d1, d2), kD0);
@@ -87,12 +83,15 @@ BoxFit FitLShape(std::span<const Vec2> points, double heading_prior, const Vec2&
   // hundreds, and its faces are as well defined by a hundred of them; the box's extents below
   // use every point.
   constexpr std::size_t kScored = 96;
-  const std::size_t scored = std::min(points.size(), kScored);
+  const std::size_t n = points.size(), scored = std::min(n, kScored);
+  std::array<Vec2, kScored> strided;
+  for (std::size_t k = 0; k < scored; ++k) strided[k] = points[k * n / scored] - origin;
+  const std::span<const Vec2> scored_points(strided.data(), scored);
   double best_score = -1.0, best = heading_prior;
   for (int k = -steps; k <= steps; ++k) {
     const double theta = heading_prior + DegToRad(k * params.heading_step_deg);
     const Vec2 e1{std::cos(theta), std::sin(theta)}, e2{-e1.y, e1.x};
-    const double score = Closeness(points, scored, origin, e1, e2);
+    const double score = Closeness(scored_points, e1, e2);
     if (score > best_score) {
       best_score = score;
       best = theta;

@@ -92,7 +92,8 @@ PerceptionResult PerceptionPipeline::Process(const msgs::PointCloud& cloud, cons
     cropped_indices_.push_back(static_cast<std::uint32_t>(i));
     cropped_.push_back(points_base_[i]);
   }
-  std::array<int, 3> counts = lanes_.Classify(cropped_, ego, lane_mask_);
+  last_ego_ = ego;
+  lane_mask_pending_ = tracks;
   PerceptionResult result;
   if (tracks) {
     TrackScan(cloud, ego, ego_frenet, box, ego_speed, result);
@@ -101,7 +102,8 @@ PerceptionResult PerceptionPipeline::Process(const msgs::PointCloud& cloud, cons
     occupancy_.counts = result.occupancy.counts;
     occupancy_.occupied = result.occupancy.occupied;
   } else {
-    occupancy_ = UpdateOccupancy(occupancy_, counts, params_.occupancy);
+    occupancy_ =
+        UpdateOccupancy(occupancy_, lanes_.Classify(cropped_, ego, lane_mask_), params_.occupancy);
   }
   result.occupancy = occupancy_;
   result.nearest_lane = lanes_.NearestLane(ego);
@@ -110,6 +112,14 @@ PerceptionResult PerceptionPipeline::Process(const msgs::PointCloud& cloud, cons
   result.on_map = on_map;
   result.cropped = static_cast<int>(cropped_.size());
   return result;
+}
+
+const std::vector<std::uint8_t>& PerceptionPipeline::lane_mask() const {
+  if (lane_mask_pending_) {
+    lanes_.Classify(cropped_, last_ego_, lane_mask_);
+    lane_mask_pending_ = false;
+  }
+  return lane_mask_;
 }
 
 void PerceptionPipeline::TrackScan(const msgs::PointCloud& cloud, const Pose2& ego,

@@ -125,7 +125,10 @@ class PerceptionPipeline {
   const std::vector<Vec3>& points_base() const { return points_base_; }
   const std::vector<std::uint8_t>& is_ground() const { return is_ground_; }
   const std::vector<std::uint32_t>& cropped_indices() const { return cropped_indices_; }
-  const std::vector<std::uint8_t>& lane_mask() const { return lane_mask_; }  ///< per cropped point
+  /// Per cropped point, the lanes (bit LaneId) it counts for. With lanes.method tracks the lanes
+  /// come from the tracks and nothing in the pipeline needs the points' lanes: the mask is
+  /// classified on first use (the logs, the evaluation), not in every Process.
+  const std::vector<std::uint8_t>& lane_mask() const;
   /// lanes.method tracks: the last scan's detections and the confirmed tracks at its stamp.
   const std::vector<Detection>& detections() const { return detections_; }
   const std::vector<TrackedObject>& tracked() const { return tracked_; }
@@ -141,7 +144,9 @@ class PerceptionPipeline {
   const Track* track_;
   RayGroundClassifier ground_;
   RoadSurfaceGrid road_;  // built for ground_method map only
-  LaneClassifier lanes_;
+  // Mutable for lane_mask(): classifying the last scan's cropped points on first use changes
+  // only the classifier's search hints and buffers.
+  mutable LaneClassifier lanes_;
   LaneOccupancy occupancy_;
   std::vector<Vec3> points_sensor_;
   std::vector<Vec3> points_base_;
@@ -149,7 +154,9 @@ class PerceptionPipeline {
   std::vector<std::uint32_t> ray_begin_;
   std::vector<std::uint32_t> cropped_indices_;
   std::vector<Vec3> cropped_;
-  std::vector<std::uint8_t> lane_mask_;
+  mutable std::vector<std::uint8_t> lane_mask_;
+  mutable bool lane_mask_pending_ = false;  // lane_mask_ not yet classified for the last scan
+  Pose2 last_ego_;
   double ego_s_hint_ = 0.0;
   // lanes.method tracks only.
   std::optional<ObjectDetector> detector_;

@@ -54,7 +54,7 @@ void RayGroundClassifier::Classify(std::span<const Vec3> points,
   bin_of_.resize(n);
   radius_.resize(n);
   bin_start_.assign(bins + 1, 0);
-  order_.resize(n);
+  ray_points_.resize(n);
   const double bin_scale = bins / 4.0;
   const float min_r = static_cast<float>(params_.min_radius_m);
   constexpr std::uint32_t kDropped = 0xFFFFFFFFu;
@@ -76,38 +76,41 @@ void RayGroundClassifier::Classify(std::span<const Vec3> points,
   // Fill: a running cursor per bin (reuse bin_start_ shifted back afterwards).
   for (std::size_t i = 0; i < n; ++i) {
     if (bin_of_[i] == kDropped) continue;
-    order_[bin_start_[bin_of_[i]]++] = static_cast<std::uint32_t>(i);
+    ray_points_[bin_start_[bin_of_[i]]++] = {radius_[i], static_cast<std::uint32_t>(i)};
   }
   for (std::uint32_t b = bins; b > 0; --b) bin_start_[b] = bin_start_[b - 1];
   bin_start_[0] = 0;
 
   for (std::uint32_t b = 0; b < bins; ++b) {
-    if (bin_start_[b] != bin_start_[b + 1])
-      ScanRay(points, bin_start_[b], bin_start_[b + 1], is_ground);
+    if (bin_start_[b] != bin_start_[b + 1]) {
+      ScanRay(points, {ray_points_.data() + bin_start_[b], bin_start_[b + 1] - bin_start_[b]},
+              is_ground);
+    }
   }
 }
 
-void RayGroundClassifier::ScanRay(std::span<const Vec3> points, std::uint32_t begin,
-                                  std::uint32_t end, std::vector<std::uint8_t>& is_ground) {
+void RayGroundClassifier::ScanRay(std::span<const Vec3> points, std::span<RayPoint> ray,
+                                  std::vector<std::uint8_t>& is_ground) {
   const double h = params_.sensor_height_m;
-  // Rays are short (one or a few LiDAR columns): insertion sort by radius.
-  for (std::uint32_t i = begin + 1; i < end; ++i) {
-    const std::uint32_t v = order_[i];
-    std::uint32_t j = i;
-    while (j > begin && radius_[order_[j - 1]] > radius_[v]) {
-      order_[j] = order_[j - 1];
+  // Rays are short (one or a few LiDAR columns) and mostly in order already (the ground's
+  // returns come out in order of elevation): insertion sort by radius, stable.
+  for (std::size_t i = 1; i < ray.size(); ++i) {
+    const RayPoint v = ray[i];
+    std::size_t j = i;
+    while (j > 0 && ray[j - 1].radius > v.radius) {
+      ray[j] = ray[j - 1];
       --j;
     }
-    order_[j] = v;
+    ray[j] = v;
   }
   // Scan outward from the footprint (the global cone's root: r = 0, on the ground).
   double last_r = 0.0, last_z = -h;
   bool last_ground = false;
   std::int64_t last_ground_index = -1;
   double last_ground_r = 0.0, last_ground_z = -h;
-  for (std::uint32_t k = begin; k < end; ++k) {
-    const std::uint32_t i = order_[k];
-    const double r = radius_[i];
+  for (const RayPoint& p : ray) {
+    const std::uint32_t i = p.index;
+    const double r = p.radius;
     const double z = points[i].z;
     const double height = z + h;  // over the ground plane under the sensor
     const double dr = r - last_r;
@@ -148,19 +151,17 @@ void RayGroundClassifier::ClassifyRays(std::span<const Vec3> points,
                                        std::vector<std::uint8_t>& is_ground) {
   const std::size_t n = points.size();
   is_ground.assign(n, 0);
-  radius_.resize(n);
-  order_.clear();
+  ray_points_.clear();
   const float min_r = static_cast<float>(params_.min_radius_m);
   for (std::size_t k = 0; k + 1 < ray_begin.size(); ++k) {
-    const auto begin = static_cast<std::uint32_t>(order_.size());
+    const std::size_t begin = ray_points_.size();
     for (std::uint32_t i = ray_begin[k]; i < ray_begin[k + 1]; ++i) {
       const float r =
           static_cast<float>(std::sqrt(points[i].x * points[i].x + points[i].y * points[i].y));
-      radius_[i] = r;
-      if (r >= min_r) order_.push_back(i);
+      if (r >= min_r) ray_points_.push_back({r, i});
     }
-    const auto end = static_cast<std::uint32_t>(order_.size());
-    if (begin != end) ScanRay(points, begin, end, is_ground);
+    if (begin != ray_points_.size())
+      ScanRay(points, {ray_points_.data() + begin, ray_points_.size() - begin}, is_ground);
   }
 }
 

@@ -75,16 +75,22 @@ class RayGroundClassifier {
   const RayGroundParams& params() const { return params_; }
 
  private:
-  // Sorts order_[begin, end) by radius and scans the ray.
-  void ScanRay(std::span<const Vec3> points, std::uint32_t begin, std::uint32_t end,
+  // A point of a ray: its planar radius beside its index, so that sorting by radius reads one
+  // contiguous array (through an index array, the os128's 128-point columns cost twice as much).
+  struct RayPoint {
+    float radius;
+    std::uint32_t index;
+  };
+  // Sorts the ray by radius and scans it outward.
+  void ScanRay(std::span<const Vec3> points, std::span<RayPoint> ray,
                std::vector<std::uint8_t>& is_ground);
 
   RayGroundParams params_;
   double tan_local_, tan_global_, tan_retro_;
   std::vector<std::uint32_t> bin_of_;     // per point
   std::vector<std::uint32_t> bin_start_;  // counting sort offsets, azimuth_bins + 1
-  std::vector<std::uint32_t> order_;      // point indices grouped by bin
   std::vector<float> radius_;             // per point, planar
+  std::vector<RayPoint> ray_points_;      // grouped by ray
 };
 
 }  // namespace slipstream

@@ -12,12 +12,17 @@ void DescribeScan(const PerceptionPipeline& pipeline, const Pose2& ego, const Tr
   out.obstacles.clear();
   const auto& points = pipeline.points_base();
   const auto& cropped = pipeline.cropped_indices();
-  const auto& mask = pipeline.lane_mask();
-  for (std::size_t i = 0; i < cropped.size(); ++i) {
-    const Vec3& p = points[cropped[i]];
-    if (p.x <= 0.0) continue;
-    for (std::size_t lane = 0; lane < 3; ++lane) {
-      if (mask[i] & (1u << lane)) out.nearest_ahead[lane] = std::min(out.nearest_ahead[lane], p.x);
+  // With lanes.method tracks the gap keeping follows the tracked cars (PerceptionResult::
+  // nearest_track_ahead), and the points' lanes are left unclassified.
+  if (pipeline.params().lanes.method != LaneMethod::kTracks) {
+    const auto& mask = pipeline.lane_mask();
+    for (std::size_t i = 0; i < cropped.size(); ++i) {
+      const Vec3& p = points[cropped[i]];
+      if (p.x <= 0.0) continue;
+      for (std::size_t lane = 0; lane < 3; ++lane) {
+        if (mask[i] & (1u << lane))
+          out.nearest_ahead[lane] = std::min(out.nearest_ahead[lane], p.x);
+      }
     }
   }
   if (obstacles_for == nullptr) return;

@@ -38,9 +38,10 @@ struct PerceivedScan {
 };
 
 /// The planner's view of the pipeline's last scan, taken from `ego`: the nearest point ahead per
-/// lane and, with `obstacles_for` (the nudge's parameters: its window and edge band), the obstacle
-/// points projected onto the track from the scan's pose (the ego moves on during the latency; the
-/// track does not). `out`'s buffers are reused.
+/// lane (left +inf with lanes.method tracks, whose gap keeping reads the tracks) and, with
+/// `obstacles_for` (the nudge's parameters: its window and edge band), the obstacle points
+/// projected onto the track from the scan's pose (the ego moves on during the latency; the track
+/// does not). `out`'s buffers are reused.
 void DescribeScan(const PerceptionPipeline& pipeline, const Pose2& ego, const Track& track,
                   const SampledFrenet& frenet, const LateralNudgeParams* obstacles_for,
                   PerceivedScan& out);
