@@ -42,6 +42,25 @@ TEST(EuclideanCluster, ChainsWithinToleranceOnly) {
   EXPECT_NE(label[3], label[0]);
 }
 
+// The grid's columns span every height: points above each other in one column join only
+// within the tolerance in 3D, and a column's dropped (too small) component keeps its neighbours'.
+TEST(EuclideanCluster, OneColumnSeparatesByHeight) {
+  const std::vector<Vec3> points = {{0.1, 0.1, 0.0}, {0.1, 0.1, 0.5}, {0.1, 0.1, 1.0},
+                                    {0.1, 0.1, 2.0}, {0.2, 0.1, 2.6}, {0.1, 0.2, 4.0}};
+  EuclideanClusterer clusterer({.tolerance = 0.7, .min_points = 2, .max_points = 10});
+  std::vector<std::int32_t> label;
+  const auto clusters = clusterer.Segment(points, label);
+  ASSERT_EQ(clusters.size(), 2u);  // 0 .. 1.0 chained, 2.0 .. 2.6 a pair, 4.0 alone (dropped)
+  EXPECT_EQ(label[0], 0);
+  EXPECT_EQ(label[2], 0);
+  EXPECT_EQ(label[3], 1);
+  EXPECT_EQ(label[4], 1);
+  EXPECT_EQ(label[5], -1);
+  EXPECT_EQ(clusters[0].points, 3);
+  EXPECT_NEAR(clusters[0].centroid.z, 0.5, 1e-12);
+  EXPECT_NEAR(clusters[1].max.z, 2.6, 1e-12);
+}
+
 TEST(EuclideanCluster, MatchesBruteForceConnectedComponents) {
   std::mt19937 rng(17);
   std::uniform_real_distribution<double> xy(0.0, 15.0), z(0.0, 1.5);

@@ -95,6 +95,7 @@ void RayGroundClassifier::ScanRay(std::span<const Vec3> points, std::span<RayPoi
   // Rays are short (one or a few LiDAR columns) and mostly in order already (the ground's
   // returns come out in order of elevation): insertion sort by radius, stable.
   for (std::size_t i = 1; i < ray.size(); ++i) {
+    if (!(ray[i - 1].radius > ray[i].radius)) continue;
     const RayPoint v = ray[i];
     std::size_t j = i;
     while (j > 0 && ray[j - 1].radius > v.radius) {
