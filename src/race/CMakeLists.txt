@@ -31,4 +31,5 @@ slipstream_test(worker_pool_test SOURCES worker_pool_test.cc DEPS slipstream_rac
 slipstream_test(race_cache_test SOURCES race_cache_test.cc DEPS slipstream_race)
 slipstream_test(faults_test SOURCES faults_test.cc DEPS slipstream_race)
 slipstream_test(race_faults_test SOURCES race_faults_test.cc DEPS slipstream_race)
+slipstream_test(blind_zone_tracking_test SOURCES blind_zone_tracking_test.cc DEPS slipstream_race)
 slipstream_test(race_env_test SOURCES race_env_test.cc DEPS slipstream_race)
