@@ -1,5 +1,6 @@
 # This project's stack: the paper's with speed profiles from the car's own g-g-v envelope (98 % of
-# it), the dynamic bicycle MPC, the lateral nudge and a filtered odometry. Every other key is the
+# it), the dynamic bicycle MPC (allowed 5 m/s² of lateral correction around its feedforward, the
+# paper's kinematic one 4), the lateral nudge and a filtered odometry. Every other key is the
 # paper stack's (docs/config.md). Why each: docs/vehicle-envelope.md,
 # docs/experiments/dynamic-mpc.md, docs/experiments/lateral-nudge.md and
 # docs/experiments/odometry-filter.md.
@@ -13,5 +14,6 @@ planning:
 control:
   mpc:
     model: dynamic
+    lateral_correction_accel: 5
 degraded:
   odometry_filter_gain: 0.3
