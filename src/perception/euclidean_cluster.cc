@@ -14,18 +14,24 @@ std::uint64_t Key(std::int64_t x, std::int64_t y) {
 
 }  // namespace
 
+namespace {
+
+// One member of a cluster of c.points members: its share of the centroid and the box.
+void AddMember(Cluster& c, const Vec3& p) {
+  const int size = c.points;
+  c.centroid = {c.centroid.x + p.x / size, c.centroid.y + p.y / size, c.centroid.z + p.z / size};
+  c.min = {std::min(c.min.x, p.x), std::min(c.min.y, p.y), std::min(c.min.z, p.z)};
+  c.max = {std::max(c.max.x, p.x), std::max(c.max.y, p.y), std::max(c.max.z, p.z)};
+}
+
+}  // namespace
+
 Cluster SummarizeCluster(std::span<const Vec3> points, std::span<const std::uint32_t> members) {
   Cluster c;
-  const int size = static_cast<int>(members.size());
-  c.points = size;
+  c.points = static_cast<int>(members.size());
   if (members.empty()) return c;
   c.min = c.max = points[members[0]];
-  for (const std::uint32_t m : members) {
-    const Vec3& p = points[m];
-    c.centroid = {c.centroid.x + p.x / size, c.centroid.y + p.y / size, c.centroid.z + p.z / size};
-    c.min = {std::min(c.min.x, p.x), std::min(c.min.y, p.y), std::min(c.min.z, p.z)};
-    c.max = {std::max(c.max.x, p.x), std::max(c.max.y, p.y), std::max(c.max.z, p.z)};
-  }
+  for (const std::uint32_t m : members) AddMember(c, points[m]);
   return c;
 }
 
@@ -185,13 +191,8 @@ std::vector<Cluster> EuclideanClusterer::Segment(std::span<const Vec3> points,
     }
     l = id;
     if (id < 0) continue;
-    // As SummarizeCluster sums: p / size per member, in point order.
-    Cluster& c = ordered[static_cast<std::size_t>(id)];
-    const Vec3& p = points[i];
-    const int size = c.points;
-    c.centroid = {c.centroid.x + p.x / size, c.centroid.y + p.y / size, c.centroid.z + p.z / size};
-    c.min = {std::min(c.min.x, p.x), std::min(c.min.y, p.y), std::min(c.min.z, p.z)};
-    c.max = {std::max(c.max.x, p.x), std::max(c.max.y, p.y), std::max(c.max.z, p.z)};
+    // As SummarizeCluster sums, in point order.
+    AddMember(ordered[static_cast<std::size_t>(id)], points[i]);
   }
   return ordered;
 }
