@@ -78,6 +78,9 @@ void Pipeline(benchmark::State& state, const char* preset,
   PerceptionParams params = Params();
   params.ground_method = ground;
   PerceptionPipeline pipeline(rec.loaded->track, rec.layout, params);
+  // One pass before the clock starts, as in PipelineTracks.
+  for (const Recorded& r : rec.scans)
+    benchmark::DoNotOptimize(pipeline.Process(r.cloud, r.ego, r.lane));
   std::size_t i = 0;
   for (auto _ : state) {
     const Recorded& r = rec.scans[i++ % rec.scans.size()];
@@ -97,6 +100,12 @@ void PipelineTracks(benchmark::State& state, const char* preset, GroundMethod gr
   PerceptionPipeline pipeline(rec.loaded->track, rec.layout, params);
   std::vector<Recorded> scans = rec.scans;
   const double loop = 0.1 * static_cast<double>(scans.size()) + 1.0;
+  // One pass before the clock starts: a race's pipeline works on buffers that earlier scans have
+  // sized and paged in, and a fresh one per repetition would time their first touch.
+  for (Recorded& r : scans) {
+    benchmark::DoNotOptimize(pipeline.Process(r.cloud, r.ego, r.lane, 40.0));
+    r.cloud.stamp += loop;
+  }
   std::size_t i = 0;
   int tracks = 0;
   for (auto _ : state) {

@@ -1,6 +1,7 @@
 #include "perception/pipeline.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "geometry/angles.h"
 
@@ -50,19 +51,18 @@ PerceptionResult PerceptionPipeline::Process(const msgs::PointCloud& cloud, cons
   points_sensor_.resize(n);
   points_base_.resize(n);
   const SensorToBase& m = params_.sensor;
+  // A spinning LiDAR's cloud comes column by column (non-decreasing firing time): its columns are
+  // the rays, and the azimuth binning can be skipped. Found in the same pass as the conversion.
+  ray_begin_.clear();
+  bool structured = true;
+  float last_time = -INFINITY;
   for (std::size_t i = 0; i < n; ++i) {
     const auto& p = cloud.points[i];
     points_sensor_[i] = {p.x, p.y, p.z};
     points_base_[i] = {p.x + m.x, p.y + m.y, p.z + m.z};
-  }
-  // A spinning LiDAR's cloud comes column by column (non-decreasing firing time): its columns are
-  // the rays, and the azimuth binning can be skipped.
-  ray_begin_.clear();
-  bool structured = true;
-  for (std::size_t i = 0; i < n && structured; ++i) {
-    if (i == 0 || cloud.points[i].time != cloud.points[i - 1].time)
-      ray_begin_.push_back(static_cast<std::uint32_t>(i));
-    structured = i == 0 || cloud.points[i].time >= cloud.points[i - 1].time;
+    if (i == 0 || p.time != last_time) ray_begin_.push_back(static_cast<std::uint32_t>(i));
+    structured = structured && (i == 0 || p.time >= last_time);
+    last_time = p.time;
   }
   ray_begin_.push_back(static_cast<std::uint32_t>(n));
   if (structured) {

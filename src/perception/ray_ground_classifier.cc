@@ -76,7 +76,7 @@ void RayGroundClassifier::Classify(std::span<const Vec3> points,
   // Fill: a running cursor per bin (reuse bin_start_ shifted back afterwards).
   for (std::size_t i = 0; i < n; ++i) {
     if (bin_of_[i] == kDropped) continue;
-    ray_points_[bin_start_[bin_of_[i]]++] = {radius_[i], static_cast<std::uint32_t>(i)};
+    ray_points_[bin_start_[bin_of_[i]]++] = MakeRayPoint(radius_[i], static_cast<std::uint32_t>(i));
   }
   for (std::uint32_t b = bins; b > 0; --b) bin_start_[b] = bin_start_[b - 1];
   bin_start_[0] = 0;
@@ -93,15 +93,15 @@ void RayGroundClassifier::ScanRay(std::span<const Vec3> points, std::span<RayPoi
                                   std::vector<std::uint8_t>& is_ground) {
   const double h = params_.sensor_height_m;
   // Rays are short (one or a few LiDAR columns) and mostly in order already (the ground's
-  // returns come out in order of elevation): insertion sort by radius, stable.
+  // returns come out in order of elevation): insertion sort of the keys (radius, then index).
   for (std::size_t i = 1; i < ray.size(); ++i) {
-    if (!(ray[i - 1].radius > ray[i].radius)) continue;
     const RayPoint v = ray[i];
+    if (!(ray[i - 1] > v)) continue;
     std::size_t j = i;
-    while (j > 0 && ray[j - 1].radius > v.radius) {
+    do {
       ray[j] = ray[j - 1];
       --j;
-    }
+    } while (j > 0 && ray[j - 1] > v);
     ray[j] = v;
   }
   // Scan outward from the footprint (the global cone's root: r = 0, on the ground).
@@ -109,9 +109,9 @@ void RayGroundClassifier::ScanRay(std::span<const Vec3> points, std::span<RayPoi
   bool last_ground = false;
   std::int64_t last_ground_index = -1;
   double last_ground_r = 0.0, last_ground_z = -h;
-  for (const RayPoint& p : ray) {
-    const std::uint32_t i = p.index;
-    const double r = p.radius;
+  for (const RayPoint p : ray) {
+    const std::uint32_t i = IndexOf(p);
+    const double r = RadiusOf(p);
     const double z = points[i].z;
     const double height = z + h;  // over the ground plane under the sensor
     const double dr = r - last_r;
@@ -159,7 +159,7 @@ void RayGroundClassifier::ClassifyRays(std::span<const Vec3> points,
     for (std::uint32_t i = ray_begin[k]; i < ray_begin[k + 1]; ++i) {
       const float r =
           static_cast<float>(std::sqrt(points[i].x * points[i].x + points[i].y * points[i].y));
-      if (r >= min_r) ray_points_.push_back({r, i});
+      if (r >= min_r) ray_points_.push_back(MakeRayPoint(r, i));
     }
     if (begin != ray_points_.size())
       ScanRay(points, {ray_points_.data() + begin, ray_points_.size() - begin}, is_ground);

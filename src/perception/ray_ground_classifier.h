@@ -1,5 +1,6 @@
 #pragma once
 
+#include <bit>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -75,12 +76,18 @@ class RayGroundClassifier {
   const RayGroundParams& params() const { return params_; }
 
  private:
-  // A point of a ray: its planar radius beside its index, so that sorting by radius reads one
-  // contiguous array (through an index array, the os128's 128-point columns cost twice as much).
-  struct RayPoint {
-    float radius;
-    std::uint32_t index;
-  };
+  // A point of a ray as one integer: its planar radius's float bits above its index. A radius is
+  // >= 0 (or +inf), and such floats order as their bits do, so the keys order by radius and then
+  // by index: the stable order by radius, with one integer compare (through an index array, the
+  // os128's 128-point columns cost twice as much; as a float beside the index, 0.1 ms more).
+  using RayPoint = std::uint64_t;
+  static RayPoint MakeRayPoint(float radius, std::uint32_t index) {
+    return std::uint64_t{std::bit_cast<std::uint32_t>(radius)} << 32 | index;
+  }
+  static float RadiusOf(RayPoint p) {
+    return std::bit_cast<float>(static_cast<std::uint32_t>(p >> 32));
+  }
+  static std::uint32_t IndexOf(RayPoint p) { return static_cast<std::uint32_t>(p); }
   // Sorts the ray by radius and scans it outward.
   void ScanRay(std::span<const Vec3> points, std::span<RayPoint> ray,
                std::vector<std::uint8_t>& is_ground);
