@@ -268,6 +268,12 @@ if grep -q '"freeLapCached": false' "$tmp/flc1.json" && grep -q '"freeLapCached"
    grep -q '"racelineSolveTime": 0.0' "$tmp/flc2.json"; then ok; else bad "cache not used: $(ls "$tmp/flc")"; fi
 if diff <(grep -v -E "$clock|freeLapCached" "$tmp/race1.json") <(grep -v -E "$clock|freeLapCached" "$tmp/flc2.json") >/dev/null; then ok
 else bad "a race with a cached free lap differs from one that ran it"; fi
+# The same with the slipstream preset, whose envelope limits and steering read each point's bank.
+if "$bin" race --preset slipstream --json >"$tmp/flc3.json" &&
+   "$bin" race --preset slipstream --cache "$tmp/flcs" --json >/dev/null &&
+   "$bin" race --preset slipstream --cache "$tmp/flcs" --json >"$tmp/flc4.json" &&
+   diff <(grep -v -E "$clock|freeLapCached" "$tmp/flc3.json") <(grep -v -E "$clock|freeLapCached" "$tmp/flc4.json") >/dev/null; then ok
+else bad "a slipstream race on cached lines differs from one that built them"; fi
 # A generated scenario has the training start and other NPCs: the same entry.
 "$bin" scenario generate --seed 3 --out "$tmp/g3.yaml" >/dev/null 2>&1
 if "$bin" race --scenario "$tmp/g3.yaml" --cache "$tmp/flc" --json | grep -q '"freeLapCached": true'; then ok
@@ -278,7 +284,7 @@ else bad "other race options reused a cached free lap or lines"; fi
 for f in "$tmp/flc"/*.json; do echo "not json" >"$f"; done
 expect_error "not a free-lap cache entry (not JSON); delete it" race --cache "$tmp/flc"
 for f in "$tmp/flc"/*.bin; do head -c 100 /dev/urandom >"$f"; done
-expect_error "not a lines cache entry (no SLLINES2 header); delete it" race --cache "$tmp/flc"
+expect_error "not a lines cache entry (no SLLINES3 header); delete it" race --cache "$tmp/flc"
 touch "$tmp/flc-file"
 expect_error "cache $tmp/flc-file: cannot create the directory" race --cache "$tmp/flc-file"
 

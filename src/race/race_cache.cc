@@ -52,7 +52,12 @@ std::string FileHashes(const ScenarioSpec& spec, const std::string& scenario) {
   return text;
 }
 
-constexpr char kLinesMagic[8] = {'S', 'L', 'L', 'I', 'N', 'E', 'S', '2'};
+// Version 3: each point's banking too (version 2 lost it, and a race on cached lines drove the
+// envelope's limits of a flat road in the banked turns).
+// Every field of msgs::TrajectoryPoint, in its order.
+constexpr std::size_t kPointFields = 7;
+static_assert(sizeof(msgs::TrajectoryPoint) == kPointFields * sizeof(double));
+constexpr char kLinesMagic[8] = {'S', 'L', 'L', 'I', 'N', 'E', 'S', '3'};
 
 // Plain little-endian doubles and counts: the cache is this machine's, for this build.
 class BinaryOut {
@@ -261,7 +266,7 @@ std::optional<RaceLines> RaceCache::ReadLines(const std::string& key) const {
   BinaryIn in(data, path.string());
   char magic[sizeof(kLinesMagic)];
   in.Bytes(magic, sizeof(magic));
-  if (std::memcmp(magic, kLinesMagic, sizeof(magic)) != 0) in.Fail("no SLLINES2 header");
+  if (std::memcmp(magic, kLinesMagic, sizeof(magic)) != 0) in.Fail("no SLLINES3 header");
   if (in.Text() != key) in.Fail("its key does not match its name");
   RaceLines lines;
   lines.raceline_solve_time = in.Number();
@@ -270,11 +275,11 @@ std::optional<RaceLines> RaceCache::ReadLines(const std::string& key) const {
     path_i.spacing = in.Number();
     path_i.lap_time = in.Number();
     const std::vector<double> points = in.Numbers();
-    if (points.size() % 6 != 0 || points.empty()) in.Fail("points not in sixes");
-    path_i.points.resize(points.size() / 6);
+    if (points.size() % kPointFields != 0 || points.empty()) in.Fail("points not in sevens");
+    path_i.points.resize(points.size() / kPointFields);
     for (std::size_t k = 0; k < path_i.points.size(); ++k) {
-      const double* p = &points[6 * k];
-      path_i.points[k] = {p[0], p[1], p[2], p[3], p[4], p[5]};
+      const double* p = &points[kPointFields * k];
+      path_i.points[k] = {p[0], p[1], p[2], p[3], p[4], p[5], p[6]};
     }
     path_i.track_s = in.Numbers();
     path_i.track_d = in.Numbers();
@@ -305,9 +310,10 @@ void RaceCache::WriteLines(const std::string& key, const RaceLines& lines) const
     out.Number(path.spacing);
     out.Number(path.lap_time);
     std::vector<double> points;
-    points.reserve(6 * path.points.size());
+    points.reserve(kPointFields * path.points.size());
     for (const msgs::TrajectoryPoint& p : path.points) {
-      points.insert(points.end(), {p.x, p.y, p.yaw, p.curvature, p.speed, p.acceleration});
+      points.insert(points.end(),
+                    {p.x, p.y, p.yaw, p.curvature, p.speed, p.acceleration, p.banking});
     }
     out.Numbers(points);
     out.Numbers(path.track_s);

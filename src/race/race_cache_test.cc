@@ -30,6 +30,54 @@ TEST(RaceCacheTest, FreeLapRoundTrips) {
   std::filesystem::remove_all(cache.dir());
 }
 
+TEST(RaceCacheTest, LinesRoundTripEveryPointField) {
+  const RaceCache cache(FreshDir("lines"));
+  RaceLines lines;
+  lines.raceline_solve_time = 0.25;
+  for (std::size_t i = 0; i < lines.paths.size(); ++i) {
+    LanePath& path = lines.paths[i];
+    path.name = "path" + std::to_string(i);
+    path.spacing = 1.0;
+    path.lap_time = 90.0 + static_cast<double>(i);
+    for (int k = 0; k < 3; ++k) {
+      const double v = static_cast<double>(k) + 0.1 * static_cast<double>(i);
+      path.points.push_back({v, v + 1, v + 2, v + 3, v + 4, v + 5, -0.16 + 0.01 * v});
+      path.track_s.push_back(v);
+      path.track_d.push_back(-v);
+    }
+  }
+  lines.layout.offsets = {-4.0, 0.0, 4.0};
+  lines.layout.spacing = 2.0;
+  lines.layout.samples[0] = {{1.0, 2.0}, {3.0, 4.0}};
+  cache.WriteLines("k", lines);
+  const std::optional<RaceLines> read = cache.ReadLines("k");
+  ASSERT_TRUE(read.has_value());
+  EXPECT_EQ(read->raceline_solve_time, 0.25);
+  for (std::size_t i = 0; i < lines.paths.size(); ++i) {
+    const LanePath& a = lines.paths[i];
+    const LanePath& b = read->paths[i];
+    EXPECT_EQ(a.name, b.name);
+    EXPECT_EQ(a.lap_time, b.lap_time);
+    ASSERT_EQ(a.points.size(), b.points.size());
+    for (std::size_t k = 0; k < a.points.size(); ++k) {
+      const msgs::TrajectoryPoint& p = a.points[k];
+      const msgs::TrajectoryPoint& q = b.points[k];
+      EXPECT_EQ(p.x, q.x);
+      EXPECT_EQ(p.y, q.y);
+      EXPECT_EQ(p.yaw, q.yaw);
+      EXPECT_EQ(p.curvature, q.curvature);
+      EXPECT_EQ(p.speed, q.speed);
+      EXPECT_EQ(p.acceleration, q.acceleration);
+      EXPECT_EQ(p.banking, q.banking) << "path " << i << " point " << k;
+    }
+    EXPECT_EQ(a.track_s, b.track_s);
+    EXPECT_EQ(a.track_d, b.track_d);
+  }
+  EXPECT_EQ(read->layout.offsets, lines.layout.offsets);
+  EXPECT_EQ(read->layout.samples[0].size(), 2u);
+  std::filesystem::remove_all(cache.dir());
+}
+
 // flock(2) locks belong to an open file description, so two claims in one process exclude each
 // other as two processes' do.
 TEST(RaceCacheTest, AClaimExcludesASecondUntilReleased) {
