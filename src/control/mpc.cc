@@ -51,6 +51,11 @@ MpcWeights PaperWeights() {
 std::string Validate(const MpcParams& p) {
   if (p.horizon < 2 || p.horizon > 200) return "horizon: must be 2..200 steps";
   if (!(p.dt > 0.0 && p.dt <= 1.0)) return "dt: must be in (0, 1] s";
+  if (p.steering_feedforward == SteeringFeedforward::kEnvelope &&
+      (!p.limits.envelope || p.limits.envelope->steering.empty())) {
+    return "steering_feedforward: envelope needs the car's envelope computed from its vehicle file "
+           "(planning.lines.speed_model envelope)";
+  }
   const MpcWeights& w = p.weights;
   for (const auto& [name, v] :
        {std::pair{"lateral", w.lateral}, std::pair{"longitudinal", w.longitudinal},
@@ -100,6 +105,9 @@ MpcController::MpcController(const MpcParams& params) : params_(params), admm_(p
   const int n = params_.horizon;
   reference_.resize(static_cast<std::size_t>(n + 1));
   reference_input_.resize(static_cast<std::size_t>(n));
+  steering_offset_.assign(static_cast<std::size_t>(n), 0.0);
+  envelope_feedforward_ = params_.steering_feedforward == SteeringFeedforward::kEnvelope &&
+                          params_.limits.envelope && !params_.limits.envelope->steering.empty();
   accel_low_.resize(static_cast<std::size_t>(n));
   accel_high_.resize(static_cast<std::size_t>(n));
   curvature_.resize(static_cast<std::size_t>(n + 1));
@@ -199,7 +207,15 @@ bool MpcController::SampleReference(const msgs::Odometry& odom, const msgs::Traj
     const double model_steering = use_dynamic_
                                       ? SteadyCornering(v, curvature, params_.dynamic).steering
                                       : std::atan(params_.model.wheelbase * curvature);
-    reference_input_[ku].steering = model_steering + understeer_ * v * v * curvature;
+    double feedforward = model_steering;
+    if (envelope_feedforward_) {
+      // The bank toward the turn's inside (TUM's banking < 0 lowers the left side).
+      feedforward = params_.limits.envelope->SteadySteering(
+          v, curvature >= 0.0 ? -banking : banking, v * v * curvature);
+    }
+    reference_input_[ku].steering = feedforward + understeer_ * v * v * curvature;
+    steering_offset_[ku] =
+        envelope_feedforward_ ? reference_input_[ku].steering - model_steering : 0.0;
     double low = params_.min_acceleration, high = params_.max_acceleration;
     if (params_.use_grip_limits) {
       // The point mass's limits on a flat road: headroom for a model that does not know grip
@@ -237,14 +253,17 @@ void MpcController::Condense(Horizon<NX>& hz, double last_steering) {
     const auto ku = static_cast<std::size_t>(k);
     const BicycleState& r = reference_[ku + 1];
     if constexpr (NX == 4) {
-      const BicycleLinearization l =
-          Linearize(reference_[ku], reference_input_[ku], params_.model, dt);
+      BicycleInput model_input = reference_input_[ku];
+      model_input.steering -= steering_offset_[ku];
+      const BicycleLinearization l = Linearize(reference_[ku], model_input, params_.model, dt);
       hz.a[ku] = l.a;
       hz.b[ku] = l.b;
       hz.residual[ku] = l.next - BicycleVector(r.x, r.y, r.yaw, r.speed);
     } else {
+      BicycleInput model_input = reference_input_[ku];
+      model_input.steering -= steering_offset_[ku];
       const DynamicLinearization l =
-          LinearizeDynamic(dynamic_here, reference_input_[ku], params_.dynamic, dt);
+          LinearizeDynamic(dynamic_here, model_input, params_.dynamic, dt);
       const DynamicVector dynamic_next = DynamicReference(k + 1);
       hz.a[ku] = l.a;
       hz.b[ku] = l.b;
@@ -384,11 +403,18 @@ MpcResult MpcController::Control(const msgs::Odometry& odometry, const msgs::Tra
   use_dynamic_ = params_.vehicle_model == MpcModel::kDynamic && v_now >= params_.dynamic.min_speed;
   if (params_.understeer_adaptation > 0.0 && v_now > 10.0 && std::abs(lateral_accel) > 2.0) {
     const double curvature_now = odometry.angular_z / v_now;
-    const double model_steering =
-        use_dynamic_ ? SteadyCornering(v_now, curvature_now, params_.dynamic).steering
-                     : std::atan(params_.model.wheelbase * odometry.angular_z / v_now);
+    double model_steering = use_dynamic_
+                                ? SteadyCornering(v_now, curvature_now, params_.dynamic).steering
+                                : std::atan(params_.model.wheelbase * odometry.angular_z / v_now);
+    double least = 0.0;
+    if (envelope_feedforward_) {
+      // What the car's steady state does not explain, either way. The road's bank is not known
+      // here: the flat road's.
+      model_steering = params_.limits.envelope->SteadySteering(v_now, 0.0, lateral_accel);
+      least = -params_.max_understeer;
+    }
     const double estimate =
-        std::clamp((last_steering - model_steering) / lateral_accel, 0.0, params_.max_understeer);
+        std::clamp((last_steering - model_steering) / lateral_accel, least, params_.max_understeer);
     understeer_ += params_.understeer_adaptation * (estimate - understeer_);
   }
   // Dead-time compensation: where the car will be when this command takes effect.

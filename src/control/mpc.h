@@ -57,6 +57,23 @@ enum class MpcModel {
   kDynamic,    ///< dynamic bicycle with linear tires (x, y, ψ, v, u_y, r), kinematic below its min
                ///< speed
 };
+/// Where the steering's feedforward comes from.
+enum class SteeringFeedforward {
+  /// The MPC model's own steady state on the reference's curvature (atan(L κ), or the linear-tire
+  /// dynamic model's), plus the understeer estimated online: the paper's.
+  kModel,
+  /// The car's steady state from its vehicle file (the g-g-v envelope's steering table: the
+  /// simulator's single-track model with its Pacejka tires, load transfer and downforce, on the
+  /// road's bank), plus the understeer it does not explain, estimated online. The MPC's model is
+  /// linearized at its own steering for the same curvature (the difference is an input offset,
+  /// Maeder & Morari's offset-free MPC), so its prediction agrees with the reference and the QP
+  /// does not undo the feedforward. Needs planning.lines.speed_model envelope.
+  kEnvelope,
+};
+
+inline constexpr EnumNames<SteeringFeedforward, 2> kSteeringFeedforwardNames{
+    {{SteeringFeedforward::kModel, "model"}, {SteeringFeedforward::kEnvelope, "envelope"}}};
+
 inline constexpr EnumNames<MpcSolver, 2> kMpcSolverNames{
     {{MpcSolver::kConstrained, "constrained"}, {MpcSolver::kUnconstrained, "unconstrained"}}};
 inline constexpr EnumNames<MpcModel, 2> kMpcModelNames{
@@ -96,6 +113,7 @@ struct MpcParams {
   /// commands already sent. Off by default: with the AV-21's 0.04 s delay + 0.05 s lag, 0.09 s
   /// made the free lap no better in our runs.
   double input_delay = 0.0;
+  SteeringFeedforward steering_feedforward = SteeringFeedforward::kModel;
   double understeer_adaptation = 0.02;  ///< low-pass weight of each new estimate, per control step
   double max_understeer = 0.02;         ///< rad / (m/s²)
   AdmmOptions qp;
@@ -112,6 +130,7 @@ struct MpcParams {
     a.Visit("use_grip_limits", use_grip_limits);
     a.Visit("lateral_correction_accel", lateral_correction_accel);
     a.Visit("input_delay", input_delay);
+    a.Visit("steering_feedforward", steering_feedforward, kSteeringFeedforwardNames);
     a.Visit("understeer_adaptation", understeer_adaptation);
     a.Visit("max_understeer", max_understeer);
     a.Visit("qp", qp);
@@ -192,9 +211,13 @@ class MpcController {
   MpcParams params_;
   AdmmQpSolver admm_;
   SparseQp qp_;
-  std::vector<BicycleState> reference_;         // N + 1
-  std::vector<BicycleInput> reference_input_;   // N
-  std::vector<double> curvature_;               // N + 1, the reference's
+  std::vector<BicycleState> reference_;        // N + 1
+  std::vector<BicycleInput> reference_input_;  // N
+  // Per step: the feedforward's steering minus the MPC model's own steady steering (0 under
+  // SteeringFeedforward::kModel); the model is linearized at reference_input_ less this.
+  std::vector<double> steering_offset_;
+  bool envelope_feedforward_ = false;  // kEnvelope, and the envelope has its steering table
+  std::vector<double> curvature_;      // N + 1, the reference's
   std::vector<double> accel_low_, accel_high_;  // N, per-step acceleration bounds
   Horizon<4> kinematic_;
   Horizon<6> dynamic_;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <numbers>
 
 namespace slipstream {
@@ -39,6 +40,47 @@ TEST(MpcTest, OnTheReferenceItCommandsTheFeedforward) {
   ASSERT_EQ(r.status, MpcStatus::kOk) << r.message;
   EXPECT_NEAR(r.command.steering_angle, std::atan(2.9718 * kappa), 2e-3);
   EXPECT_NEAR(r.command.acceleration, 0.0, 0.05);
+}
+
+// An envelope whose steady steering is 0.1 rad at its 20 m/s² limit at every speed, linear in the
+// lateral acceleration between: twice the kinematic model's on the arcs below.
+GgvEnvelope SteeringEnvelope() {
+  GgvEnvelope e;
+  e.speeds = {0.0, 80.0};
+  e.banks = {0.0};
+  e.lateral_ratios = {0.0, 1.0};
+  e.lateral_max = {20.0, 20.0};
+  e.accel_max = {6.0, 6.0, 6.0, 6.0};
+  e.accel_min = {-9.0, -9.0, -9.0, -9.0};
+  e.steering = {0.0, 0.1, 0.0, 0.1};
+  return e;
+}
+
+TEST(MpcTest, TheEnvelopeFeedforwardCommandsTheCarsSteadySteeringAndTheQpKeepsIt) {
+  const double kappa = 1.0 / 250.0, v = 40.0;  // 6.4 m/s²: the envelope's 0.032 rad
+  const double kinematic = std::atan(2.9718 * kappa);
+  const double car = 0.1 * v * v * kappa / 20.0;
+  ASSERT_GT(car, 1.5 * kinematic);
+  MpcParams params;
+  params.understeer_adaptation = 0.0;
+  params.use_grip_limits = false;
+  params.limits.envelope = std::make_shared<const GgvEnvelope>(SteeringEnvelope());
+  ASSERT_EQ(Validate(params), "");
+  MpcController model(params);
+  params.steering_feedforward = SteeringFeedforward::kEnvelope;
+  ASSERT_EQ(Validate(params), "");
+  MpcController envelope(params);
+  const MpcResult a = model.Control(At(0, 0, 0, v), Arc(kappa, v), kinematic);
+  const MpcResult b = envelope.Control(At(0, 0, 0, v), Arc(kappa, v), car);
+  ASSERT_EQ(a.status, MpcStatus::kOk) << a.message;
+  ASSERT_EQ(b.status, MpcStatus::kOk) << b.message;
+  EXPECT_NEAR(a.command.steering_angle, kinematic, 2e-3);
+  // On the reference the model, linearized at its own steering, predicts no error to correct:
+  // the command is the car's steady steering, not pulled back toward the model's.
+  EXPECT_NEAR(b.command.steering_angle, car, 2e-3);
+  // Without a steering table it is a configuration error naming the field.
+  params.limits.envelope = nullptr;
+  EXPECT_NE(Validate(params).find("steering_feedforward"), std::string::npos);
 }
 
 TEST(MpcTest, PredictionStaysOnTheReferenceWhenStartingOnIt) {

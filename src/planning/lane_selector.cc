@@ -1,5 +1,6 @@
 #include "planning/lane_selector.h"
 
+#include <cmath>
 #include <vector>
 
 namespace slipstream {
@@ -16,6 +17,9 @@ std::string Validate(const LaneSelectorParams& p) {
   if (p.clear_scans_for_optimized < 1) return "clear_scans_for_optimized: must be >= 1";
   if (!(p.optimized_gate >= 0.0 && p.optimized_gate <= 3600.0)) {
     return "optimized_gate: must be in [0, 3600] s";
+  }
+  if (!(p.merge_max_lateral_accel >= 0.0 && p.merge_max_lateral_accel <= 100.0)) {
+    return "merge_max_lateral_accel: must be in [0, 100] m/s²";
   }
   return {};
 }
@@ -107,7 +111,9 @@ LaneDecision SelectLane(const LaneSelectorState& state, const LaneSelectorInput&
   }
   if (p.use_optimized && state.lane != EgoLane::kOptimized &&
       out.state.clear_scans >= p.clear_scans_for_optimized && in.time >= p.optimized_gate &&
-      !in.no_room[Index(EgoLane::kOptimized)]) {
+      !in.no_room[Index(EgoLane::kOptimized)] &&
+      !(p.merge_max_lateral_accel > 0.0 &&
+        std::abs(in.lateral_accel) > p.merge_max_lateral_accel)) {
     switch_to(EgoLane::kOptimized, LaneDecisionReason::kToOptimized);
   }
   return out;

@@ -22,6 +22,10 @@ struct LaneSelectorParams {
   int clear_scans_for_optimized = 5;
   /// Not before this many seconds from the start (the winning code's gate: 25 s; 0 = none).
   double optimized_gate = 25.0;
+  /// m/s²: the move onto the optimized line waits while the car corners harder than this (0: it
+  /// does not, the paper's). In a turn at the limit the car has no grip left for the ramp over to
+  /// a line metres inside it (docs/experiments/vehicle-envelope.md, "Steering from the envelope").
+  double merge_max_lateral_accel = 0.0;
   /// Use the optimized line at all (false: lanes only).
   bool use_optimized = true;
 
@@ -32,6 +36,7 @@ struct LaneSelectorParams {
     a.Visit("pause_scans", pause_scans);
     a.Visit("clear_scans_for_optimized", clear_scans_for_optimized);
     a.Visit("optimized_gate", optimized_gate);
+    a.Visit("merge_max_lateral_accel", merge_max_lateral_accel);
     // use_optimized is the strategy's (planning.strategy), not a key of its own.
   }
 };
@@ -67,6 +72,8 @@ struct LaneSelectorInput {
   /// line's corridor holds the ego under the line's speed — the effective lane is left as if
   /// occupied, however few of that car's points fall in it (a car to one side of a lane).
   bool held_up = false;
+  /// m/s², the car's now (odometry: speed × yaw rate), for merge_max_lateral_accel.
+  double lateral_accel = 0.0;
 };
 
 enum class LaneDecisionReason {

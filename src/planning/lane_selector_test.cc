@@ -110,6 +110,32 @@ TEST(LaneSelectorTest, ToTheOptimizedLineAfterConsecutiveClearScansAndTheGate) {
   EXPECT_FALSE(SelectLane(s, Scan({0, 0, 0}, {0, 0, 0}, kCenter, 30.0), p).switched);
 }
 
+TEST(LaneSelectorTest, TheMergeOntoTheOptimizedLineWaitsWhileTheCarCornersHard) {
+  LaneSelectorParams p;
+  p.merge_max_lateral_accel = 8.0;
+  LaneSelectorState s = In(kOuter);
+  s.clear_scans = 100;
+  LaneSelectorInput in = Scan({0, 0, 0}, {0, 0, 0}, kOuter, 30.0);
+  // A right turn at 12 m/s² (the sign does not matter): wait, and keep counting the clear scans.
+  in.lateral_accel = -12.0;
+  LaneDecision d = SelectLane(s, in, p);
+  EXPECT_FALSE(d.switched);
+  EXPECT_EQ(d.state.lane, kOuter);
+  EXPECT_GE(d.state.clear_scans, 100);
+  // At 8 m/s²: merge.
+  in.lateral_accel = 8.0;
+  d = SelectLane(d.state, in, p);
+  EXPECT_TRUE(d.switched);
+  EXPECT_EQ(d.reason, LaneDecisionReason::kToOptimized);
+  // Off (0, the paper's): the turn does not matter.
+  p.merge_max_lateral_accel = 0.0;
+  in.lateral_accel = 30.0;
+  EXPECT_TRUE(SelectLane(s, in, p).switched);
+  // Out of range is an error naming the field.
+  p.merge_max_lateral_accel = -1.0;
+  EXPECT_NE(Validate(p).find("merge_max_lateral_accel"), std::string::npos);
+}
+
 TEST(LaneSelectorTest, OnTheOptimizedLineTheNearestLaneDecides) {
   // On the optimized line, nearest to the inner lane, which is occupied: leave toward the center.
   const LaneDecision d = SelectLane(In(kOptimized), Scan({0, 0, 20}, {0, 0, 20}, kInner), {});

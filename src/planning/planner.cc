@@ -37,6 +37,7 @@ ScanRecord Planner::Plan(const PerceivedScan& scan, const msgs::Odometry& odomet
   previous_counts_ = scan.counts;
   have_counts_ = true;
   input.time = scan.stamp;
+  input.lateral_accel = odometry.linear_x * odometry.angular_z;
   const double d = track_->ToFrenet({odometry.x, odometry.y}).d;
   input.nearest_lane = ToEgoLane(NearestLane(lines_->layout, d));
   const EgoLane before = selector_state_.lane;

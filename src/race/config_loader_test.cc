@@ -95,7 +95,8 @@ TEST(RaceConfigTest, BadKeysTypesAndRangesAreOneLineNamingWhereAndThePath) {
   };
   EXPECT_EQ(text("planning:\n  selector:\n    pause: 3\n"),
             "c.yaml:3: unknown key 'planning.selector.pause' (allowed here: occupied_above, "
-            "empty_at_most, pause_scans, clear_scans_for_optimized, optimized_gate)");
+            "empty_at_most, pause_scans, clear_scans_for_optimized, optimized_gate, "
+            "merge_max_lateral_accel)");
   EXPECT_EQ(text("planning:\n  pause_scans: 3\n"),
             "c.yaml:2: unknown key 'planning.pause_scans' (allowed here: strategy, lines, "
             "selector, nudge, publisher, predictive); did you mean planning.selector.pause_scans?");
@@ -124,10 +125,15 @@ TEST(RaceConfigTest, BadKeysTypesAndRangesAreOneLineNamingWhereAndThePath) {
             "--set planning.lines.grip_scale=9: planning.lines.grip_scale: must be in (0, 1.5]");
   EXPECT_EQ(set("control.mpc.horizon=3.5"),
             "--set control.mpc.horizon=3.5: control.mpc.horizon: must be an integer, got '3.5'");
+  EXPECT_EQ(set("control.mpc.steering_feedforward=envelope"),
+            "--set control.mpc.steering_feedforward=envelope: control.mpc.steering_feedforward: "
+            "envelope needs planning.lines.speed_model envelope (the car's envelope holds the "
+            "steering table)");
   EXPECT_EQ(set("control.mpc.solvr=x"),
             "--set control.mpc.solvr=x: unknown key 'control.mpc.solvr' (allowed here: horizon, "
             "dt, weights, solver, model, min_acceleration, max_acceleration, use_grip_limits, "
-            "lateral_correction_accel, input_delay, understeer_adaptation, max_understeer, qp)");
+            "lateral_correction_accel, input_delay, steering_feedforward, understeer_adaptation, "
+            "max_understeer, qp)");
   EXPECT_EQ(set("grip_scale"),
             "--set 'grip_scale': expected PATH=VALUE (planning.selector.pause_scans=20)");
   EXPECT_EQ(set("control..rate=1"),

@@ -26,7 +26,15 @@ std::string Validate(const RaceConfig& c) {
     return "control.rate: must be in (0, 1000] Hz";
   }
   // The car's part of the MPC and pure pursuit comes from the vehicle file, checked there.
-  if (std::string e = Validate(c.control.mpc); !e.empty()) return "control.mpc." + e;
+  if (c.control.mpc.steering_feedforward == SteeringFeedforward::kEnvelope &&
+      c.planning.lines.speed_model != SpeedModel::kEnvelope) {
+    return "control.mpc.steering_feedforward: envelope needs planning.lines.speed_model envelope "
+           "(the car's envelope holds the steering table)";
+  }
+  // The envelope itself comes with the vehicle (ApplyVehicle); stack validation checks it then.
+  MpcParams mpc = c.control.mpc;
+  mpc.steering_feedforward = SteeringFeedforward::kModel;
+  if (std::string e = Validate(mpc); !e.empty()) return "control.mpc." + e;
   if (std::string e = Validate(c.control.pure_pursuit); !e.empty()) {
     return "control.pure_pursuit." + e;
   }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace slipstream {
 namespace {
@@ -44,21 +45,36 @@ double GgvEnvelope::LateralMax(double speed, double bank) const {
               Lerp(at(s.upper, b.lower), at(s.upper, b.upper), b.weight), s.weight);
 }
 
-GgvEnvelope::Range GgvEnvelope::Longitudinal(double speed, double bank, double ratio) const {
-  const Cell s = Locate(speeds, speed), b = Locate(banks, bank);
-  const Cell r = Locate(lateral_ratios, std::clamp(ratio, 0.0, 1.0));
-  const std::size_t nb = banks.size(), nr = lateral_ratios.size();
-  const auto trilinear = [&](const std::vector<double>& table) {
-    const auto at = [&](std::size_t i, std::size_t j, std::size_t k) {
-      return table[(i * nb + j) * nr + k];
-    };
-    const auto by_ratio = [&](std::size_t i, std::size_t j) {
-      return Lerp(at(i, j, r.lower), at(i, j, r.upper), r.weight);
-    };
-    return Lerp(Lerp(by_ratio(s.lower, b.lower), by_ratio(s.lower, b.upper), b.weight),
-                Lerp(by_ratio(s.upper, b.lower), by_ratio(s.upper, b.upper), b.weight), s.weight);
+namespace {
+
+// A [speed][bank][ratio] table at (speed, bank, ratio), trilinear and clamped.
+double Trilinear(const GgvEnvelope& e, const std::vector<double>& table, double speed, double bank,
+                 double ratio) {
+  const Cell s = Locate(e.speeds, speed), b = Locate(e.banks, bank);
+  const Cell r = Locate(e.lateral_ratios, std::clamp(ratio, 0.0, 1.0));
+  const std::size_t nb = e.banks.size(), nr = e.lateral_ratios.size();
+  const auto at = [&](std::size_t i, std::size_t j, std::size_t k) {
+    return table[(i * nb + j) * nr + k];
   };
-  return {trilinear(accel_min), trilinear(accel_max)};
+  const auto by_ratio = [&](std::size_t i, std::size_t j) {
+    return Lerp(at(i, j, r.lower), at(i, j, r.upper), r.weight);
+  };
+  return Lerp(Lerp(by_ratio(s.lower, b.lower), by_ratio(s.lower, b.upper), b.weight),
+              Lerp(by_ratio(s.upper, b.lower), by_ratio(s.upper, b.upper), b.weight), s.weight);
+}
+
+}  // namespace
+
+GgvEnvelope::Range GgvEnvelope::Longitudinal(double speed, double bank, double ratio) const {
+  return {Trilinear(*this, accel_min, speed, bank, ratio),
+          Trilinear(*this, accel_max, speed, bank, ratio)};
+}
+
+double GgvEnvelope::SteadySteering(double speed, double bank, double lateral) const {
+  if (steering.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const double limit = LateralMax(speed, bank);
+  const double ratio = limit > 0.0 ? std::abs(lateral) / limit : 1.0;
+  return std::copysign(Trilinear(*this, steering, speed, bank, ratio), lateral);
 }
 
 std::string Validate(const GgvEnvelope& e) {
@@ -88,6 +104,15 @@ std::string Validate(const GgvEnvelope& e) {
       return "accel_max, accel_min: must be finite";
     }
     if (e.accel_min[i] > e.accel_max[i]) return "accel_min: must be <= accel_max";
+  }
+  if (!e.steering.empty()) {
+    if (e.steering.size() != entries) {
+      return fmt::format("steering: must be empty or have {} values (speeds x banks x ratios)",
+                         entries);
+    }
+    for (double d : e.steering) {
+      if (!std::isfinite(d)) return "steering: must be finite";
+    }
   }
   return {};
 }

@@ -21,6 +21,10 @@ struct GgvEnvelope {
   /// acceleration at lateral_ratios[k] × lateral_max.
   std::vector<double> accel_max;
   std::vector<double> accel_min;
+  /// rad, [speed][bank][ratio], or empty: the front wheel angle that holds lateral_ratios[k] ×
+  /// lateral_max at constant speed (a left turn's, > 0), from the same analysis. Not in the CSV
+  /// formats (io/ggv_csv.h): an envelope read from a file has none.
+  std::vector<double> steering;
 
   /// Bilinear in speed and bank, clamped to the grid.
   double LateralMax(double speed, double bank) const;
@@ -30,6 +34,10 @@ struct GgvEnvelope {
     double max = 0.0;
   };
   Range Longitudinal(double speed, double bank, double ratio) const;
+  /// The steady steering at `lateral` m/s² (a left turn's > 0; a right turn's is its mirror,
+  /// with `bank` still toward the turn's inside), trilinear and clamped to the grid (beyond the
+  /// limit: the limit's). NaN when the envelope has no steering table.
+  double SteadySteering(double speed, double bank, double lateral) const;
 };
 
 /// Empty when valid, else "FIELD: RULE" for the first field that breaks its rule (sizes, order,

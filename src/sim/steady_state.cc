@@ -217,6 +217,9 @@ GgvEnvelope ComputeGgvEnvelope(const VehicleParams& p, const GgvGrid& grid) {
         if (range.min > range.max) range = {0.0, 0.0};  // not even rolling holds it: no room
         e.accel_min.push_back(range.min);
         e.accel_max.push_back(range.max);
+        // At the limit itself the bisection's point is feasible to 1e-6 m/s²; where a solve
+        // still stops short, its last steering is the nearest the model has.
+        e.steering.push_back(SolveSteadyState(p, {v, ratio * lateral, 0.0, bank}).steering);
       }
     }
   }
