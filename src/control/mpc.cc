@@ -252,16 +252,15 @@ void MpcController::Condense(Horizon<NX>& hz, double last_steering) {
   for (int k = 0; k < n; ++k) {
     const auto ku = static_cast<std::size_t>(k);
     const BicycleState& r = reference_[ku + 1];
+    // The model's own input for the command's feedforward (the offset: SteeringFeedforward).
+    BicycleInput model_input = reference_input_[ku];
+    model_input.steering -= steering_offset_[ku];
     if constexpr (NX == 4) {
-      BicycleInput model_input = reference_input_[ku];
-      model_input.steering -= steering_offset_[ku];
       const BicycleLinearization l = Linearize(reference_[ku], model_input, params_.model, dt);
       hz.a[ku] = l.a;
       hz.b[ku] = l.b;
       hz.residual[ku] = l.next - BicycleVector(r.x, r.y, r.yaw, r.speed);
     } else {
-      BicycleInput model_input = reference_input_[ku];
-      model_input.steering -= steering_offset_[ku];
       const DynamicLinearization l =
           LinearizeDynamic(dynamic_here, model_input, params_.dynamic, dt);
       const DynamicVector dynamic_next = DynamicReference(k + 1);
