@@ -52,11 +52,11 @@ std::string FileHashes(const ScenarioSpec& spec, const std::string& scenario) {
   return text;
 }
 
-// Version 3: each point's banking too (version 2 lost it, and a race on cached lines drove the
-// envelope's limits of a flat road in the banked turns).
 // Every field of msgs::TrajectoryPoint, in its order.
 constexpr std::size_t kPointFields = 7;
 static_assert(sizeof(msgs::TrajectoryPoint) == kPointFields * sizeof(double));
+// Version 3: each point's banking too (version 2 lost it, and a race on cached lines drove the
+// envelope's limits of a flat road in the banked turns).
 constexpr char kLinesMagic[8] = {'S', 'L', 'L', 'I', 'N', 'E', 'S', '3'};
 
 // Plain little-endian doubles and counts: the cache is this machine's, for this build.
@@ -87,6 +87,7 @@ class BinaryIn {
   BinaryIn(const std::string& data, std::string file) : data_(data), file_(std::move(file)) {}
   void Bytes(void* p, std::size_t n) {
     if (n > data_.size() - at_) Fail("truncated");
+    if (n == 0) return;  // an empty vector's data() may be null, which memcpy may not get
     std::memcpy(p, data_.data() + at_, n);
     at_ += n;
   }
