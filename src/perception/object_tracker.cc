@@ -13,7 +13,11 @@ namespace slipstream {
 
 std::string Validate(const TrackerParams& p) {
   const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
-  if (!positive(p.accel_sigma_s)) return "accel_sigma_s: must be > 0";
+  if (!positive(p.singer_accel_sigma_s)) return "singer_accel_sigma_s: must be > 0";
+  // Below 0.05 s it is constant velocity at the scan rate; past 60 s constant acceleration.
+  if (!(std::isfinite(p.singer_time_constant) && p.singer_time_constant >= 0.05 &&
+        p.singer_time_constant <= 60.0))
+    return "singer_time_constant: must be in [0.05, 60] s";
   if (!positive(p.accel_sigma_d)) return "accel_sigma_d: must be > 0";
   if (!positive(p.measurement_sigma_s)) return "measurement_sigma_s: must be > 0";
   if (!positive(p.measurement_sigma_d)) return "measurement_sigma_d: must be > 0";
@@ -112,7 +116,7 @@ ObjectTracker::ObjectTracker(const Track& track, const TrackerParams& params)
 void ObjectTracker::Predict(TrackedObject& t, double time) const {
   const double dt = time - t.time;
   if (!(dt > 0.0)) return;
-  t.s = PredictAxis(t.s, dt, params_.accel_sigma_s);
+  t.s = PredictSinger(t.s, dt, Singer());
   t.d = PredictAxis(t.d, dt, params_.accel_sigma_d);
   t.s.x = WrapPeriodic(t.s.x, track_->Length());
   t.time = time;
@@ -226,7 +230,7 @@ TrackerUpdate ObjectTracker::Update(std::span<const Detection> detections, doubl
     if (k >= 0) {
       const Detection& d = detections[static_cast<std::size_t>(k)];
       Predict(t, time_of(d));
-      UpdateAxis(t.s, PeriodicDifference(d.s, t.s.x, length), r_s);
+      UpdateSingerPosition(t.s, PeriodicDifference(d.s, t.s.x, length), r_s);
       UpdateAxis(t.d, d.d - t.d.x, r_d);
       t.s.x = WrapPeriodic(t.s.x, length);
       t.history |= 1u;
@@ -289,8 +293,12 @@ TrackerUpdate ObjectTracker::Update(std::span<const Detection> detections, doubl
       if (on_a_car) continue;
       TrackedObject t;
       t.time = time_of(d);
-      t.s = {WrapPeriodic(d.s, length), ego_speed, r_s, 0.0,
-             params_.initial_sigma_vs * params_.initial_sigma_vs};
+      // ṡ the ego's, s̈ zero with Singer's stationary σ.
+      t.s.x = WrapPeriodic(d.s, length);
+      t.s.v = ego_speed;
+      t.s.pp = r_s;
+      t.s.vv = params_.initial_sigma_vs * params_.initial_sigma_vs;
+      t.s.aa = params_.singer_accel_sigma_s * params_.singer_accel_sigma_s;
       t.d = {d.d, 0.0, r_d, 0.0, params_.initial_sigma_vd * params_.initial_sigma_vd};
       t.history = 1u;
       t.hits = 1;
@@ -341,11 +349,13 @@ PredictedObject PredictObject(const TrackedObject& object, const Track& track,
   p.path.reserve(static_cast<std::size_t>(steps));
   for (int k = 1; k <= steps; ++k) {
     const double dt = k * params.step;
-    const AxisState s = PredictAxis(object.s, dt, tracker.accel_sigma_s);
+    const SingerAxis s =
+        PredictSinger(object.s, dt, {tracker.singer_accel_sigma_s, tracker.singer_time_constant});
     const AxisState d = PredictAxis(object.d, dt, tracker.accel_sigma_d);
     PredictedState x;
     x.time = object.time + dt;
     x.s = WrapPeriodic(s.x, track.Length());
+    x.v_s = s.v;
     const double half = 0.5 * tracker.car_width;
     double lateral = 0.0;
     if (p.lane_change) {
@@ -356,7 +366,7 @@ PredictedObject PredictObject(const TrackedObject& object, const Track& track,
       x.d = object.d.x;
     }
     x.position = track.ToMap(x.s, x.d);
-    const double along = object.s.v * (1.0 - track.Curvature(x.s) * x.d);
+    const double along = s.v * (1.0 - track.Curvature(x.s) * x.d);
     x.heading = track.Heading(x.s) + std::atan2(lateral, std::max(along, 1.0));
     x.sigma_s = std::sqrt(std::max(s.pp, 0.0));
     x.sigma_d = std::sqrt(std::max(d.pp, 0.0));

@@ -8,21 +8,28 @@
 
 #include "geometry/vec2.h"
 #include "perception/object_detector.h"
+#include "perception/singer_model.h"
 #include "track/track.h"
 
 namespace slipstream {
 
-/// The multi-object tracker's parameters. The state of a car is its Frenet (s, d, ṡ, ḋ) on the
-/// track: the cars race along the track, so "constant speed along its lateral offset" — the
-/// motion of a car keeping its line through IMS's 400 m-radius turns — is the constant-velocity
-/// model in these coordinates, where in the map frame it needs a turn rate (CTRV) and an extended
-/// filter. The model is linear here, and with a diagonal measurement noise the along-track and
-/// lateral halves are two independent 2-state filters (exact, not an approximation).
+/// The multi-object tracker's parameters. The state of a car is its Frenet (s, d, ṡ, s̈, ḋ) on
+/// the track: the cars race along the track, so "constant speed along its lateral offset" — the
+/// motion of a car keeping its line through IMS's 400 m-radius turns — is linear in these
+/// coordinates, where in the map frame it needs a turn rate (CTRV) and an extended filter. With a
+/// diagonal measurement noise the along-track and lateral halves are two independent filters
+/// (exact, not an approximation): along the track Singer's model (perception/singer_model.h), whose
+/// acceleration carries a launch or a braking that constant velocity lags by metres (the
+/// standing start: the NPCs gain ~25 m/s in 5 s); across it constant velocity.
 struct TrackerParams {
-  /// m/s² (σ of a white acceleration, Bar-Shalom's continuous white-noise-acceleration model)
-  /// along and across the track: race cars between braking zones hold their speed within a few
-  /// m/s over seconds and change lanes slowly.
-  double accel_sigma_s = 3.0, accel_sigma_d = 0.7;
+  /// Along the track: m/s², σ of the acceleration (Singer's σ_m), and s, how long an acceleration
+  /// persists (τ). A race car's launch lasts seconds; between braking zones it holds its speed.
+  /// Chosen over the training race and generated seeds 1–10 (docs/experiments/tracking.md, "Fifth
+  /// pass"): a larger σ follows the launch better and predicts the racing worse.
+  double singer_accel_sigma_s = 5.0, singer_time_constant = 4.0;
+  /// m/s², σ of a white acceleration across the track (Bar-Shalom's continuous
+  /// white-noise-acceleration model): race cars change lanes slowly.
+  double accel_sigma_d = 0.7;
   /// m, of a detection's centre along and across the track (the detector's centre RMSE is
   /// 0.16–0.25 m, docs/experiments/map-ground.md; along the track a one-face box's centre comes
   /// from the prior length, hence more).
@@ -40,8 +47,9 @@ struct TrackerParams {
   /// seen (in range and not in a shadow).
   int delete_misses = 3;
   /// s: a track the sensor cannot see (in the LiDAR shadow of a nearer detection, beyond range)
-  /// coasts on its prediction this long at most; and m: while its along-track σ stays under this.
-  double max_coast_time = 4.0, max_coast_sigma = 10.0;
+  /// coasts on its prediction this long at most; and m: while its along-track σ stays under this
+  /// (Singer's σ of 5 m/s² reaches 15 m after ~2.5 s unseen).
+  double max_coast_time = 4.0, max_coast_sigma = 15.0;
   /// The shadow: a track's box is hidden when at least this share of its bearing interval from
   /// the sensor lies behind a nearer detection's (widened by shadow_margin_deg each side).
   double shadow_share = 0.5, shadow_margin_deg = 1.0;
@@ -60,7 +68,8 @@ struct TrackerParams {
 
   template <typename Archive>
   void Serialize(Archive& a) {
-    a.Visit("accel_sigma_s", accel_sigma_s);
+    a.Visit("singer_accel_sigma_s", singer_accel_sigma_s);
+    a.Visit("singer_time_constant", singer_time_constant);
     a.Visit("accel_sigma_d", accel_sigma_d);
     a.Visit("measurement_sigma_s", measurement_sigma_s);
     a.Visit("measurement_sigma_d", measurement_sigma_d);
@@ -100,7 +109,8 @@ AxisState PredictAxis(const AxisState& a, double dt, double accel_sigma);
 /// A car as the tracker holds it.
 struct TrackedObject {
   std::uint32_t id = 0;  ///< 0 while tentative; from 1 when confirmed, never reused
-  AxisState s, d;        ///< along the track (m, m/s; s in [0, length)) and across it (+ left)
+  SingerAxis s;          ///< along the track (m, m/s, m/s²; s in [0, length))
+  AxisState d;           ///< across it (m, m/s; + left)
   double time = 0.0;     ///< s, the time the state is at
   BoxFit box;            ///< in the map frame at `time` (the track's box, car_length × car_width)
   int hits = 0;          ///< scans matched
@@ -159,6 +169,9 @@ class ObjectTracker {
 
  private:
   void Predict(TrackedObject& t, double time) const;
+  SingerParams Singer() const {
+    return {params_.singer_accel_sigma_s, params_.singer_time_constant};
+  }
   void PlaceBox(TrackedObject& t) const;
   bool Hidden(const TrackedObject& t, const Vec2& sensor, std::span<const Detection> found) const;
   bool Supported(const TrackedObject& t, std::span<const Vec2> points) const;
@@ -176,7 +189,8 @@ class ObjectTracker {
 struct PredictedState {
   double time = 0.0;  ///< s
   double s = 0.0, d = 0.0;
-  Vec2 position;  ///< map frame
+  double v_s = 0.0;  ///< m/s, ṡ
+  Vec2 position;     ///< map frame
   double heading = 0.0;
   double sigma = 0.0;  ///< m, the position's σ (the larger of along and across the track)
   double sigma_s = 0.0, sigma_d = 0.0;  ///< m, along and across the track
@@ -209,8 +223,9 @@ struct PredictedObject {
   std::vector<PredictedState> path;  ///< from `time` + step to the horizon
 };
 
-/// Constant ṡ along the track at the current lateral offset (or, in a lane change, moving across
-/// at ḋ until the limits), with σ from the filter's own prediction of the covariance.
+/// Along the track the filter's own prediction (Singer's: the acceleration decaying over τ), at
+/// the current lateral offset (or, in a lane change, moving across at ḋ until the limits), with σ
+/// from the filter's prediction of the covariance.
 PredictedObject PredictObject(const TrackedObject& object, const Track& track,
                               const TrackerParams& tracker, const PredictionParams& params);
 

@@ -97,21 +97,22 @@ TEST_F(TrackerTest, ACarInTheShadowOfANearerOneCoastsAndKeepsItsId) {
     if (far_seen) found.push_back(At(track, ego + 40.0, 0.3));    // behind it, same lane
     return tracker.Update(found, t, Sensor(ego), v);
   };
-  for (int k = 0; k < 5; ++k) scan(k, true);
-  std::vector<TrackedObject> both = tracker.ConfirmedAt(0.4);
+  // 1.5 s seen (the filter has learnt that it holds its speed), then 2.5 s hidden.
+  for (int k = 0; k < 15; ++k) scan(k, true);
+  std::vector<TrackedObject> both = tracker.ConfirmedAt(1.4);
   ASSERT_EQ(both.size(), 2u);
   const std::uint32_t far_id = both[0].s.x > both[1].s.x ? both[0].id : both[1].id;
-  for (int k = 5; k < 30; ++k) {  // 2.5 s hidden
+  for (int k = 15; k < 40; ++k) {
     const TrackerUpdate u = scan(k, false);
     ASSERT_EQ(u.coasting, 1) << "scan " << k;
     ASSERT_EQ(tracker.ConfirmedAt(k * kScan).size(), 2u) << "deleted in the shadow at scan " << k;
   }
-  for (int k = 30; k < 33; ++k) scan(k, true);
-  both = tracker.ConfirmedAt(3.2);
+  for (int k = 40; k < 43; ++k) scan(k, true);
+  both = tracker.ConfirmedAt(4.2);
   ASSERT_EQ(both.size(), 2u);
   const TrackedObject& far = both[0].s.x > both[1].s.x ? both[0] : both[1];
   EXPECT_EQ(far.id, far_id) << "the same car, not a new track";
-  EXPECT_NEAR(far.s.x, v * 3.2 + 40.0, 0.5);
+  EXPECT_NEAR(far.s.x, v * 4.2 + 40.0, 0.5);
 }
 
 // The same hidden car with nothing in front of it is missed, not coasted: the shadow rule, not
@@ -199,6 +200,31 @@ TEST_F(TrackerTest, TheSpeedConvergesFromTheEgosAndThePredictionLeadsByTheLatenc
   EXPECT_GT(later[0].SigmaS(), now[0].SigmaS());
 }
 
+// The standing start: a car launching at 5 m/s² beside the ego. The filter finds the
+// acceleration, so the track keeps up with the car and its prediction carries the launch (a
+// constant-speed prediction would fall 2.5 m short at 1 s).
+TEST_F(TrackerTest, ALaunchingCarIsFollowedAndItsPredictionCarriesTheAcceleration) {
+  ObjectTracker tracker(track, params);
+  const double a = 5.0;
+  const auto s_at = [&](double t) { return 50.0 + 0.5 * a * t * t; };
+  for (int k = 0; k <= 40; ++k) {
+    const double t = k * kScan;
+    tracker.Update(std::vector<Detection>{At(track, s_at(t), 2.0)}, t, Sensor(0.5 * a * t * t),
+                   a * t);
+  }
+  const std::vector<TrackedObject> now = tracker.ConfirmedAt(4.0);
+  ASSERT_EQ(now.size(), 1u);
+  EXPECT_NEAR(now[0].s.x, s_at(4.0), 0.3);
+  EXPECT_NEAR(now[0].s.v, a * 4.0, 1.0);
+  EXPECT_NEAR(now[0].s.a, a, 1.5);
+  const PredictedObject p = PredictObject(now[0], track, params, {});
+  fprintf(stderr, "DBG x %f v %f a %f\n", now[0].s.x, now[0].s.v, now[0].s.a);
+  ASSERT_GE(p.path.size(), 10u);
+  EXPECT_NEAR(p.path[9].time, 5.0, 1e-9);
+  EXPECT_NEAR(p.path[9].s, s_at(5.0), 1.0);
+  EXPECT_GT(p.path[9].v_s, now[0].s.v + 2.0);
+}
+
 TEST_F(TrackerTest, AStaleScanIsIgnoredAnEmptyOneCoastsANanDetectionIsRejected) {
   ObjectTracker tracker(track, params);
   for (int k = 0; k < 5; ++k)
@@ -241,7 +267,7 @@ TEST(PredictObjectTest, KeepsTheLateralOffsetAndGrowsItsSigma) {
   const Track track = Oval();
   TrackedObject t;
   t.id = 3;
-  t.s = {100.0, 40.0, 0.1, 0.0, 0.2};
+  t.s = {.x = 100.0, .v = 40.0, .pp = 0.1, .vv = 0.2};
   t.d = {-2.0, 0.1, 0.04, 0.0, 0.05};
   const PredictedObject p = PredictObject(t, track, {}, {});
   ASSERT_EQ(p.path.size(), 50u);
@@ -250,14 +276,20 @@ TEST(PredictObjectTest, KeepsTheLateralOffsetAndGrowsItsSigma) {
   EXPECT_NEAR(p.path.back().s, 300.0, 1e-9);
   EXPECT_EQ(p.path.back().d, -2.0);
   for (std::size_t k = 1; k < p.path.size(); ++k) EXPECT_GT(p.path[k].sigma, p.path[k - 1].sigma);
-  // σ_s(5 s) = sqrt(pp + 2 t pv + t² vv + q t³/3) with q = 3².
-  EXPECT_NEAR(p.path.back().sigma, std::sqrt(0.1 + 25.0 * 0.2 + 9.0 * 125.0 / 3.0), 1e-9);
+  // σ_s(5 s) is the filter's own prediction (Singer's model, perception/singer_model_test.cc);
+  // without an acceleration it keeps ṡ.
+  const TrackerParams tracker;
+  const SingerAxis at5 =
+      PredictSinger(t.s, 5.0, {tracker.singer_accel_sigma_s, tracker.singer_time_constant});
+  EXPECT_NEAR(p.path.back().sigma, std::sqrt(at5.pp), 1e-9);
+  EXPECT_GT(at5.pp, 0.1 + 25.0 * 0.2);
+  EXPECT_NEAR(p.path.back().v_s, 40.0, 1e-12);
 }
 
 TEST(PredictObjectTest, ALateralRateAboveTheThresholdIsALaneChangeToTheLimits) {
   const Track track = Oval();
   TrackedObject t;
-  t.s = {100.0, 40.0, 0.1, 0.0, 0.2};
+  t.s = {.x = 100.0, .v = 40.0, .pp = 0.1, .vv = 0.2};
   t.d = {0.0, 2.0, 0.04, 0.0, 0.05};
   const PredictedObject p = PredictObject(t, track, {}, {});
   EXPECT_TRUE(p.lane_change);

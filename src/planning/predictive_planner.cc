@@ -93,7 +93,7 @@ void PredictivePlanner::BuildTimelines(std::span<const PredictedObject> objects,
     for (std::vector<double>* v : {&t.s, &t.d, &t.v_s, &t.sigma_s, &t.sigma_d}) v->resize(steps);
     // The path from "now" (o.time), interpolated at the rollout's steps from `stamp`; past its
     // end at its last offset and the track's speed.
-    double t0 = o.time, s0 = o.s, d0 = o.d, ss0 = o.sigma_s, sd0 = o.sigma_d;
+    double t0 = o.time, s0 = o.s, d0 = o.d, v0 = o.v_s, ss0 = o.sigma_s, sd0 = o.sigma_d;
     std::size_t next = 0;
     for (std::size_t i = 0; i < steps; ++i) {
       const double time = stamp + static_cast<double>(i) * r.step;
@@ -102,21 +102,23 @@ void PredictivePlanner::BuildTimelines(std::span<const PredictedObject> objects,
         t0 = p.time;
         s0 = p.s;
         d0 = p.d;
+        v0 = p.v_s;
         ss0 = p.sigma_s;
         sd0 = p.sigma_d;
       }
-      double s = s0 + o.v_s * (time - t0), d = d0, ss = ss0, sd = sd0;
+      double s = s0 + v0 * (time - t0), d = d0, v = v0, ss = ss0, sd = sd0;
       if (next < o.path.size()) {
         const PredictedState& p = o.path[next];
         const double u = (time - t0) / std::max(p.time - t0, 1e-9);
         s = s0 + u * PeriodicDifference(p.s, s0, L);
         d = d0 + u * (p.d - d0);
+        v = v0 + u * (p.v_s - v0);
         ss = ss0 + u * (p.sigma_s - ss0);
         sd = sd0 + u * (p.sigma_d - sd0);
       }
       t.s[i] = WrapPeriodic(s, L);
       t.d[i] = d;
-      t.v_s[i] = o.v_s;
+      t.v_s[i] = v;
       t.sigma_s[i] = ss;
       t.sigma_d[i] = sd;
     }

@@ -44,6 +44,7 @@ class PredictivePlannerTest : public ::testing::Test {
       p.time = stamp + 0.1 * k;
       p.s = std::fmod(s + v * 0.1 * k, track_->Length());
       p.d = d;
+      p.v_s = v;
       o.path.push_back(p);
     }
     return o;
