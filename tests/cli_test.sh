@@ -123,6 +123,15 @@ expect_error "--lidar: kinect not in" sim --lidar kinect
 expect_error "--out is required" lidar --time 1
 expect_error "--lidar: kinect not in" perception-eval --lidar kinect
 expect_error "--ground: x not in {ray,map}" perception-eval --ground x
+expect_error "--set perception.tracker.singer_time_constant=100: perception.tracker.singer_time_constant: must be in [0.05, 60] s" perception-eval --set perception.tracker.singer_time_constant=100
+expect_error "unknown key 'perception.tracker.accel_sigma_s'" perception-eval --set perception.tracker.accel_sigma_s=3
+# --set reaches the tracker: a near-constant-velocity model lags the launch more.
+if "$bin" perception-eval --json --set perception.tracker.singer_time_constant=0.05 >"$tmp/pe-cv.json" &&
+   python3 -c "
+import json, sys
+a, b = (json.load(open(f))['tracking'] for f in sys.argv[1:])
+assert b['speedRmse'] > a['speedRmse'], (a['speedRmse'], b['speedRmse'])
+" "$tmp/pe.json" "$tmp/pe-cv.json"; then ok; else bad "perception-eval --set perception.tracker.singer_time_constant"; fi
 expect_error "--time 400 is past the scenario's time limit 300" lidar --time 400 --out "$tmp/x.pcd"
 
 # Suzuka crosses itself at its crossover bridge: it loads, lists the crossing, and gets a raceline.

@@ -6,6 +6,7 @@
 
 #include "cli/commands.h"
 #include "eval/perception_eval.h"
+#include "race/config_loader.h"
 #include "sim/lidar_config.h"
 
 namespace slipstream::cli {
@@ -14,7 +15,9 @@ namespace {
 struct EvalState {
   std::string scenario = "aichallenge2021-train";
   PerceptionEvalOptions options;
-  std::string ground = "ray";
+  std::string ground;  // empty: the config's perception.ground_method
+  std::string config;  // --config FILE or builtin:NAME
+  std::vector<std::string> sets;
   bool json = false;
 };
 
@@ -66,7 +69,13 @@ nlohmann::ordered_json TrackingJson(const TrackingScore& t) {
 }
 
 int Run(EvalState& state) {
-  state.options.params.ground_method = *ValueOf(kGroundMethodNames, state.ground);
+  // The perception keys of a race config (the rest are the race's, unused here).
+  RaceConfigBuilder builder;
+  if (!state.config.empty()) builder.ApplyFile(state.config);
+  for (const std::string& set : state.sets) builder.ApplyAssignment(set, "--set");
+  state.options.params = builder.Finish().perception;
+  if (!state.ground.empty())
+    state.options.params.ground_method = *ValueOf(kGroundMethodNames, state.ground);
   // The ego's sensor height for the ground filter.
   state.options.params.ground.sensor_height_m = state.options.params.sensor.z;
   const LoadedScenario loaded = LoadScenario(state.scenario);
@@ -177,9 +186,15 @@ Command AddPerceptionEvalCommand(CLI::App& app) {
       "line the test driver keeps, m from the centerline (> 0 left; default -4, the outer lane)");
   cmd->add_option("--ground", state->ground,
                   "ground removal before the lane counts and the detections: ray (the paper's "
-                  "ray-ground filter, the default) or map (the map's road surface; = "
-                  "perception.ground_method)")
+                  "ray-ground filter, the default) or map (the map's road surface; = --set "
+                  "perception.ground_method=...)")
       ->check(CLI::IsMember({"ray", "map"}));
+  cmd->add_option("--config", state->config,
+                  "a race config (FILE or builtin:NAME, docs/config.md) whose perception keys the "
+                  "pipeline runs with; its lanes.method is overridden (every method is scored)");
+  cmd->add_option("--set", state->sets,
+                  "PATH=VALUE: one config key after --config, e.g. --set "
+                  "perception.tracker.singer_time_constant=4 (repeatable)");
   cmd->add_flag(
       "--json", state->json,
       "print JSON: scenario, lidar, scans, meanPoints, groundMethod, "
