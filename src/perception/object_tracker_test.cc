@@ -218,7 +218,6 @@ TEST_F(TrackerTest, ALaunchingCarIsFollowedAndItsPredictionCarriesTheAcceleratio
   EXPECT_NEAR(now[0].s.v, a * 4.0, 1.0);
   EXPECT_NEAR(now[0].s.a, a, 1.5);
   const PredictedObject p = PredictObject(now[0], track, params, {});
-  fprintf(stderr, "DBG x %f v %f a %f\n", now[0].s.x, now[0].s.v, now[0].s.a);
   ASSERT_GE(p.path.size(), 10u);
   EXPECT_NEAR(p.path[9].time, 5.0, 1e-9);
   EXPECT_NEAR(p.path[9].s, s_at(5.0), 1.0);
