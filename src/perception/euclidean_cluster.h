@@ -11,7 +11,11 @@
 namespace slipstream {
 
 struct ClusterParams {
-  double tolerance = 0.7;  ///< m: points closer than this (3D) are in one cluster
+  /// m: points closer than this (3D) are in one cluster. It has to span a sparse sensor's column
+  /// spacing where cars are still to be seen: the competition LiDAR fires 360 columns a turn, 1°,
+  /// so one ring's points on a car 60 m away are 1.05 m apart; with 0.7 every car beyond 40 m fell
+  /// apart into single points (docs/experiments/tracking.md, "Sixth pass").
+  double tolerance = 1.1;
   int min_points = 3;
   int max_points = 10000;
 };
