@@ -116,7 +116,7 @@ ObjectTracker::ObjectTracker(const Track& track, const TrackerParams& params)
 void ObjectTracker::Predict(TrackedObject& t, double time) const {
   const double dt = time - t.time;
   if (!(dt > 0.0)) return;
-  t.s = PredictSinger(t.s, dt, Singer());
+  t.s = PredictSinger(t.s, dt, AlongTrackModel(params_));
   t.d = PredictAxis(t.d, dt, params_.accel_sigma_d);
   t.s.x = WrapPeriodic(t.s.x, track_->Length());
   t.time = time;
@@ -349,8 +349,7 @@ PredictedObject PredictObject(const TrackedObject& object, const Track& track,
   p.path.reserve(static_cast<std::size_t>(steps));
   for (int k = 1; k <= steps; ++k) {
     const double dt = k * params.step;
-    const SingerAxis s =
-        PredictSinger(object.s, dt, {tracker.singer_accel_sigma_s, tracker.singer_time_constant});
+    const SingerAxis s = PredictSinger(object.s, dt, AlongTrackModel(tracker));
     const AxisState d = PredictAxis(object.d, dt, tracker.accel_sigma_d);
     PredictedState x;
     x.time = object.time + dt;

@@ -96,6 +96,11 @@ struct TrackerParams {
 /// Empty when valid, else "FIELD: RULE".
 std::string Validate(const TrackerParams& params);
 
+/// The along-track model of these parameters.
+inline SingerParams AlongTrackModel(const TrackerParams& p) {
+  return {p.singer_accel_sigma_s, p.singer_time_constant};
+}
+
 /// One axis of a track: position and rate with their covariance (p = [[pp, pv], [pv, vv]]).
 struct AxisState {
   double x = 0.0, v = 0.0;
@@ -169,9 +174,6 @@ class ObjectTracker {
 
  private:
   void Predict(TrackedObject& t, double time) const;
-  SingerParams Singer() const {
-    return {params_.singer_accel_sigma_s, params_.singer_time_constant};
-  }
   void PlaceBox(TrackedObject& t) const;
   bool Hidden(const TrackedObject& t, const Vec2& sensor, std::span<const Detection> found) const;
   bool Supported(const TrackedObject& t, std::span<const Vec2> points) const;

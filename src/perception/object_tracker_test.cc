@@ -277,9 +277,7 @@ TEST(PredictObjectTest, KeepsTheLateralOffsetAndGrowsItsSigma) {
   for (std::size_t k = 1; k < p.path.size(); ++k) EXPECT_GT(p.path[k].sigma, p.path[k - 1].sigma);
   // σ_s(5 s) is the filter's own prediction (Singer's model, perception/singer_model_test.cc);
   // without an acceleration it keeps ṡ.
-  const TrackerParams tracker;
-  const SingerAxis at5 =
-      PredictSinger(t.s, 5.0, {tracker.singer_accel_sigma_s, tracker.singer_time_constant});
+  const SingerAxis at5 = PredictSinger(t.s, 5.0, AlongTrackModel(TrackerParams{}));
   EXPECT_NEAR(p.path.back().sigma, std::sqrt(at5.pp), 1e-9);
   EXPECT_GT(at5.pp, 0.1 + 25.0 * 0.2);
   EXPECT_NEAR(p.path.back().v_s, 40.0, 1e-12);

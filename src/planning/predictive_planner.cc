@@ -92,7 +92,7 @@ void PredictivePlanner::BuildTimelines(std::span<const PredictedObject> objects,
     t.width = o.box.width > 0.0 ? o.box.width : t.width;
     for (std::vector<double>* v : {&t.s, &t.d, &t.v_s, &t.sigma_s, &t.sigma_d}) v->resize(steps);
     // The path from "now" (o.time), interpolated at the rollout's steps from `stamp`; past its
-    // end at its last offset and the track's speed.
+    // end at its last offset and speed.
     double t0 = o.time, s0 = o.s, d0 = o.d, v0 = o.v_s, ss0 = o.sigma_s, sd0 = o.sigma_d;
     std::size_t next = 0;
     for (std::size_t i = 0; i < steps; ++i) {
