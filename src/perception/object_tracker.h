@@ -48,7 +48,7 @@ struct TrackerParams {
   int delete_misses = 3;
   /// s: a track the sensor cannot see (in the LiDAR shadow of a nearer detection, beyond range)
   /// coasts on its prediction this long at most; and m: while its along-track σ stays under this
-  /// (Singer's σ of 5 m/s² reaches 15 m after ~2.5 s unseen).
+  /// (with Singer's σ of 5 m/s², 10 m dropped the shadow test's car 2.3 s after it was hidden).
   double max_coast_time = 4.0, max_coast_sigma = 15.0;
   /// The shadow: a track's box is hidden when at least this share of its bearing interval from
   /// the sensor lies behind a nearer detection's (widened by shadow_margin_deg each side).
