@@ -20,8 +20,17 @@ Vec2 CrossingPoint(const Vec2& a0, const Vec2& a1, const Vec2& b0, const Vec2& b
   const Vec2 r = a1 - a0;
   const Vec2 q = b1 - b0;
   const double denom = Cross(r, q);
-  if (std::abs(denom) < 1e-300) return a0;  // collinear overlap: any shared point will do
-  return a0 + r * (Cross(b0 - a0, q) / denom);
+  if (std::abs(denom) < 1e-300) {
+    // Collinear overlap: an endpoint of one segment that lies on the other is a shared point (one
+    // of the four always does). a0 alone is not: it may lie beyond b's ends.
+    if (OnSegment(b0, b1, a0)) return a0;
+    if (OnSegment(b0, b1, a1)) return a1;
+    if (OnSegment(a0, a1, b0)) return b0;
+    return b1;
+  }
+  // Nearly parallel segments put the line intersection's rounding error along them; clamped to
+  // segment a, the point stays on the segment it was found on.
+  return a0 + r * std::clamp(Cross(b0 - a0, q) / denom, 0.0, 1.0);
 }
 
 // Segments of one or two closed polylines, bucketed in a uniform grid by their bounding boxes.

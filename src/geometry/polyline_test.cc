@@ -52,6 +52,31 @@ TEST(Polyline, FindsCrossingBetweenTwoPolylines) {
   EXPECT_TRUE(FindIntersection(kSquare, poking));
 }
 
+// Distance from p to the segment [a, b].
+double SegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double t = std::clamp(Dot(p - a, ab) / Dot(ab, ab), 0.0, 1.0);
+  return Norm(p - (a + ab * t));
+}
+
+// Every reported crossing point lies on both of its segments, also where the segments overlap
+// collinearly: there the square's first point (0, 0) is not on the other polygon's edge, and the
+// point must be one that is (the fuzzer found tracks whose crossing lay beyond both passes).
+TEST(Polyline, CrossingPointsLieOnBothSegments) {
+  const std::vector<Vec2> overlapping = {{5, 0}, {15, 0}, {15, -3}, {5, -3}};
+  const std::vector<SegmentCrossing> found = FindIntersections(kSquare, overlapping);
+  ASSERT_FALSE(found.empty());
+  bool collinear = false;
+  for (const SegmentCrossing& c : found) {
+    const Vec2 &a0 = kSquare[c.first], &a1 = kSquare[(c.first + 1) % kSquare.size()];
+    const Vec2 &b0 = overlapping[c.second], &b1 = overlapping[(c.second + 1) % overlapping.size()];
+    EXPECT_LT(SegmentDistance(c.point, a0, a1), 1e-12) << c.first << " " << c.second;
+    EXPECT_LT(SegmentDistance(c.point, b0, b1), 1e-12) << c.first << " " << c.second;
+    collinear = collinear || (c.first == 0 && c.second == 0);
+  }
+  EXPECT_TRUE(collinear);
+}
+
 TEST(Polyline, PointInPolygonAndArea) {
   EXPECT_TRUE(PointInPolygon({5, 5}, kSquare));
   EXPECT_FALSE(PointInPolygon({11, 5}, kSquare));

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <optional>
 #include <tuple>
+#include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "common/input_error.h"
 #include "common/statistics.h"
@@ -43,6 +45,10 @@ void CheckSize(const std::string& name, const std::vector<Vec2>& points,
   }
 }
 
+// The largest change of direction between consecutive centerline segments: a hairpin of 10 m radius
+// sampled every 17 m turns by 116 deg; beyond 150 deg the line folds back on itself.
+constexpr double kMaxTurnDeg = 150.0;
+
 // Cumulative arc length of a closed polyline at each point, and its total length.
 std::pair<std::vector<double>, double> ArcLengths(const std::vector<Vec2>& points) {
   std::vector<double> s(points.size(), 0.0);
@@ -71,6 +77,21 @@ void CheckClosedAndSimple(const std::string& name, const std::vector<Vec2>& poin
                      "{:.0f}x the median spacing of {:.2f} m",
                      line(points.size() - 1), gap, gap / median, median));
   }
+  // Where the polyline reverses, the smoothing spline through it has a cusp: its tangent vanishes,
+  // and Frenet coordinates near it are undefined (the fuzzer's back-and-forth line). The points
+  // are distinct here (BuildTrack drops repeats).
+  const std::size_t m = points.size();
+  for (std::size_t i = 0; i < m; ++i) {
+    const Vec2 in = points[i] - points[(i + m - 1) % m];
+    const Vec2 out = points[(i + 1) % m] - points[i];
+    const double turn_deg = RadToDeg(std::atan2(std::abs(Cross(in, out)), Dot(in, out)));
+    if (turn_deg > kMaxTurnDeg) {
+      Fail(name, fmt::format("the centerline turns back by {:.0f} deg at {}: a circuit turns by at "
+                             "most {:.0f} deg from one point to the next (sample a hairpin more "
+                             "finely)",
+                             turn_deg, line(i), kMaxTurnDeg));
+    }
+  }
   const auto [arc, length] = ArcLengths(points);
   for (const SegmentCrossing& c : FindSelfIntersections(points)) {
     const double apart =
@@ -98,9 +119,14 @@ std::vector<TrackCrossing> FindTrackCrossings(const std::string& name, const Fre
   const double spacing = frame.Length() / static_cast<double>(n);
   for (const SegmentCrossing& c : FindSelfIntersections(knots)) {
     TrackCrossing crossing;
+    // The crossing point's arc length on segment k, by projection onto it: clamped to the segment,
+    // so rounding in the point (nearly parallel passes) cannot move s outside [0, length].
     const auto along = [&](std::size_t k) {
-      return curve.KnotS(k) +
-             Distance(knots[k], c.point) / Distance(knots[k], knots[(k + 1) % n]) * spacing;
+      const Vec2 segment = knots[(k + 1) % n] - knots[k];
+      const double squared = Dot(segment, segment);
+      const double t =
+          squared > 0.0 ? std::clamp(Dot(c.point - knots[k], segment) / squared, 0.0, 1.0) : 0.0;
+      return std::min(curve.KnotS(k) + t * spacing, frame.Length());
     };
     crossing.s_first = along(c.first);
     crossing.s_second = along(c.second);
@@ -464,15 +490,29 @@ Track BuildTrack(const CenterlineSource& source, const TrackBuildOptions& option
     }
   }
 
-  // A repeated closing point carries no information.
-  std::size_t used = n;
-  if (n > 1 && Distance(source.points[0], source.points[n - 1]) < 1e-9) --used;
-  const auto take = [&](const std::vector<double>& v) {
-    return std::vector<double>(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(used));
+  // A point repeated in a row (or the first repeated as the last) carries no information, and a
+  // zero-length segment would meet its neighbours' neighbours: a crossing 0 m long.
+  std::vector<std::size_t> kept;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (kept.empty() || Distance(source.points[i], source.points[kept.back()]) >= 1e-9) {
+      kept.push_back(i);
+    }
+  }
+  if (kept.size() > 1 && Distance(source.points[kept.back()], source.points[0]) < 1e-9) {
+    kept.pop_back();
+  }
+  const std::size_t used = kept.size();
+  const auto take = [&](const auto& v) {
+    std::vector<typename std::decay_t<decltype(v)>::value_type> out(used);
+    for (std::size_t k = 0; k < used; ++k) out[k] = v[kept[k]];
+    return out;
   };
-  const std::vector<Vec2> points(source.points.begin(),
-                                 source.points.begin() + static_cast<std::ptrdiff_t>(used));
-  CheckClosedAndSimple(name, points, source.source_lines, options);
+  const std::vector<Vec2> points = take(source.points);
+  const std::vector<double> source_left = take(source.width_left);
+  const std::vector<double> source_right = take(source.width_right);
+  CheckClosedAndSimple(
+      name, points, source.source_lines.empty() ? source.source_lines : take(source.source_lines),
+      options);
   CheckSize(name, points, options);
 
   const double max_width =
@@ -488,8 +528,8 @@ Track BuildTrack(const CenterlineSource& source, const TrackBuildOptions& option
     std::vector<double> point_s(used), width_left(used), width_right(used);
     for (std::size_t i = 0; i < used; ++i) {
       point_s[i] = frenet[i].s;
-      width_left[i] = source.width_left[i] + frenet[i].d;
-      width_right[i] = source.width_right[i] - frenet[i].d;
+      width_left[i] = source_left[i] + frenet[i].d;
+      width_right[i] = source_right[i] - frenet[i].d;
     }
     TrackProfile profile;
     profile.width_left = ResampleAtKnots(frame, point_s, width_left);

@@ -153,6 +153,33 @@ TEST(TrackBuilder, ALoopThatFoldsBackIsRejected) {
             std::string::npos);
 }
 
+// A line that runs out and back over itself has no direction where it reverses: the fuzzer built
+// a 598 m "track" from (150, 0), (0, 0), (150, 0), (0, 0), (0, 0), with NaN Frenet coordinates
+// under the sanitizers. A turn of more than 150 deg is refused by its line; a repeated point is
+// not a turn (tests/cli_test.sh loads one).
+TEST(TrackBuilder, ACenterlineThatTurnsBackIsRejected) {
+  CenterlineSource source = Circle();
+  source.points[20] = source.points[18] + (source.points[18] - source.points[17]) * 0.5;
+  EXPECT_NE(ErrorOf(source).find("circle.csv: the centerline turns back by"), std::string::npos)
+      << ErrorOf(source);
+  EXPECT_NE(ErrorOf(source).find("deg at line 21: a circuit turns by at most 150 deg"),
+            std::string::npos)
+      << ErrorOf(source);
+  CenterlineSource back_and_forth;
+  back_and_forth.name = "line.csv";
+  back_and_forth.points = {{150, 0}, {0, 0}, {150, 0}, {0, 0}, {0, 0}};
+  back_and_forth.width_left.assign(5, 2.0);
+  back_and_forth.width_right.assign(5, 2.0);
+  EXPECT_NE(ErrorOf(back_and_forth).find("line.csv: the centerline turns back by 180 deg at point"),
+            std::string::npos)
+      << ErrorOf(back_and_forth);
+  source = Circle();
+  source.points[7] = source.points[6];
+  EXPECT_EQ(ErrorOf(source), "");
+  // Sparse corners are not folds: a 12 m square's 90 deg corners still build.
+  EXPECT_EQ(ErrorOf(Circle(4, 12.0, 2.0)), "");
+}
+
 // An oval's centerline as a GPS trace gives it: every point off by up to `noise` metres (a fixed
 // pseudo-random pattern).
 CenterlineSource NoisyOval(double noise) {
