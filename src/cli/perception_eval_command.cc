@@ -69,13 +69,15 @@ nlohmann::ordered_json TrackingJson(const TrackingScore& t) {
 }
 
 int Run(EvalState& state) {
-  // The perception keys of a race config (the rest are the race's, unused here).
+  // The perception a race with this config runs (the rest of the config is unused here): its
+  // keys, the ground method auto resolved by the strategy (ray for the default paper strategy).
   RaceConfigBuilder builder;
   if (!state.config.empty()) builder.ApplyFile(state.config);
   for (const std::string& set : state.sets) builder.ApplyAssignment(set, "--set");
-  state.options.params = builder.Finish().perception;
+  RaceConfig config = builder.Finish();
   if (!state.ground.empty())
-    state.options.params.ground_method = *ValueOf(kGroundMethodNames, state.ground);
+    config.perception.ground_method = *ValueOf(kGroundMethodNames, state.ground);
+  state.options.params = RacePerception(config);
   // The ego's sensor height for the ground filter.
   state.options.params.ground.sensor_height_m = state.options.params.sensor.z;
   const LoadedScenario loaded = LoadScenario(state.scenario);
@@ -186,8 +188,9 @@ Command AddPerceptionEvalCommand(CLI::App& app) {
       "line the test driver keeps, m from the centerline (> 0 left; default -4, the outer lane)");
   cmd->add_option("--ground", state->ground,
                   "ground removal before the lane counts and the detections: ray (the paper's "
-                  "ray-ground filter, the default) or map (the map's road surface; = --set "
-                  "perception.ground_method=...)")
+                  "ray-ground filter) or map (the map's road surface; = --set "
+                  "perception.ground_method=...); default: the config's, whose auto is ray "
+                  "unless its planning.strategy is predictive")
       ->check(CLI::IsMember({"ray", "map"}));
   cmd->add_option("--config", state->config,
                   "a race config (FILE or builtin:NAME, docs/config.md) whose perception keys the "

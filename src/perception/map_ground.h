@@ -20,9 +20,12 @@ enum class GroundMethod {
   /// The map's road surface: a point on the road within `map_ground.tolerance` of its surface (or
   /// below it) is ground; points off the map keep the ray filter's label.
   kMap,
+  /// Not a method: whoever builds the pipeline picks one (a race: StackParamsOf in
+  /// race/race_config.h, by the strategy). PerceptionPipeline is never given it.
+  kAuto,
 };
-inline constexpr EnumNames<GroundMethod, 2> kGroundMethodNames{
-    {{GroundMethod::kRay, "ray"}, {GroundMethod::kMap, "map"}}};
+inline constexpr EnumNames<GroundMethod, 3> kGroundMethodNames{
+    {{GroundMethod::kRay, "ray"}, {GroundMethod::kMap, "map"}, {GroundMethod::kAuto, "auto"}}};
 
 struct MapGroundParams {
   /// m a point may be above the road surface and still be road: the surface's modelling error

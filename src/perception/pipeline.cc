@@ -18,6 +18,10 @@ std::string Validate(const TrackOccupancyParams& p) {
 }
 
 std::string Validate(const PerceptionParams& p) {
+  if (p.ground_method == GroundMethod::kAuto) {
+    return "ground_method: auto is not a method the pipeline runs; give ray or map (a race picks "
+           "one by its strategy)";
+  }
   if (std::string e = Validate(p.ground); !e.empty()) return "ground." + e;
   if (std::string e = Validate(p.map_ground); !e.empty()) return "map_ground." + e;
   if (std::string e = Validate(p.lanes); !e.empty()) return "lanes." + e;

@@ -159,6 +159,33 @@ TEST(RaceConfigTest, StackParamsTakeTheCarsLimitsFromTheVehicle) {
   EXPECT_EQ(Validate(p), "");
 }
 
+// perception.ground_method auto is the map's ground for the predictive strategy and the paper's
+// ray filter for the others; a method given is kept, and the pipeline is never handed auto.
+TEST(RaceConfigTest, AutoGroundIsTheMapsForThePredictiveStrategyAndTheRayFilterOtherwise) {
+  RaceConfig c;
+  EXPECT_EQ(c.perception.ground_method, GroundMethod::kAuto);
+  VehicleParams v;
+  EXPECT_EQ(StackParamsOf(c, v).perception.ground_method, GroundMethod::kRay);
+  c.planning.strategy = Strategy::kLanes;
+  EXPECT_EQ(RacePerception(c).ground_method, GroundMethod::kRay);
+  c.planning.strategy = Strategy::kPredictive;
+  const StackParams p = StackParamsOf(c, v);
+  EXPECT_EQ(p.perception.ground_method, GroundMethod::kMap);
+  EXPECT_EQ(p.perception.lanes.method, LaneMethod::kTracks);
+  EXPECT_EQ(Validate(p), "");
+  c.perception.ground_method = GroundMethod::kRay;
+  EXPECT_EQ(RacePerception(c).ground_method, GroundMethod::kRay);
+  c.planning.strategy = Strategy::kPaper;
+  c.perception.ground_method = GroundMethod::kMap;
+  EXPECT_EQ(RacePerception(c).ground_method, GroundMethod::kMap);
+  EXPECT_EQ(Validate(c), "");
+  PerceptionParams unresolved;
+  unresolved.ground_method = GroundMethod::kAuto;
+  EXPECT_EQ(Validate(unresolved),
+            "ground_method: auto is not a method the pipeline runs; give ray or map (a race picks "
+            "one by its strategy)");
+}
+
 // docs/config.md documents every key: its table's first column lists exactly the loader's keys,
 // in its order, and the second their defaults as `race --print-config` writes them.
 TEST(RaceConfigTest, DocsConfigMdListsEveryKeyWithItsDefault) {

@@ -19,7 +19,7 @@ std::string Validate(const RaceConfig& c) {
   if (!(c.latency.perception >= 0.0 && c.latency.perception <= 10.0)) {
     return "latency.perception: must be in [0, 10] s";
   }
-  if (std::string e = Validate(c.perception); !e.empty()) return "perception." + e;
+  if (std::string e = Validate(RacePerception(c)); !e.empty()) return "perception." + e;
   if (std::string e = Validate(c.planning.lines); !e.empty()) return "planning.lines." + e;
   if (std::string e = Validate(c.planning.planner); !e.empty()) return "planning." + e;
   if (!(c.control.rate > 0.0 && c.control.rate <= 1000.0)) {
@@ -43,17 +43,26 @@ std::string Validate(const RaceConfig& c) {
   return {};
 }
 
+PerceptionParams RacePerception(const RaceConfig& c) {
+  PerceptionParams p = c.perception;
+  const bool predictive = c.planning.strategy == Strategy::kPredictive;
+  if (predictive) {
+    // It plans on the tracked cars: perception tracks whatever lanes.method says, and the lane
+    // counts it logs are the tracks' (the selector and the nudge are the paper planner's).
+    p.lanes.method = LaneMethod::kTracks;
+  }
+  if (p.ground_method == GroundMethod::kAuto) {
+    p.ground_method = predictive ? GroundMethod::kMap : GroundMethod::kRay;
+  }
+  return p;
+}
+
 StackParams StackParamsOf(const RaceConfig& c, const VehicleParams& vehicle) {
   StackParams p;
-  p.perception = c.perception;
+  p.perception = RacePerception(c);
   p.planner = c.planning.planner;
   p.planner.selector.use_optimized = c.planning.strategy == Strategy::kPaper;
   p.planner.predictive.enabled = c.planning.strategy == Strategy::kPredictive;
-  if (p.planner.predictive.enabled) {
-    // It plans on the tracked cars: perception tracks whatever lanes.method says, and the lane
-    // counts it logs are the tracks' (the selector and the nudge are the paper planner's).
-    p.perception.lanes.method = LaneMethod::kTracks;
-  }
   p.planner.predictive.rollout.ego_length = vehicle.length;
   p.planner.predictive.rollout.ego_width = vehicle.width;
   p.controller = c.control.controller;

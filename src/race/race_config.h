@@ -18,7 +18,8 @@ enum class Strategy {
   kPaper,  ///< the three lanes and the optimized line (the winning entry)
   kLanes,  ///< the three lanes only
   /// Plans through the predicted traffic (planning/predictive_planner.h) on the tracked cars:
-  /// perception runs lanes.method tracks with it; the selector and nudge keys are unused.
+  /// perception runs lanes.method tracks with it (and the map's ground, when
+  /// perception.ground_method is auto); the selector and nudge keys are unused.
   kPredictive,
 };
 inline constexpr EnumNames<Strategy, 3> kStrategyNames{{{Strategy::kPaper, "paper"},
@@ -84,7 +85,12 @@ struct RaceConfig {
   std::string name = "paper";
   std::string lidar = "competition";  ///< the simulated LiDAR's preset (sim/lidar_config.h)
   LatencyConfig latency;
-  PerceptionParams perception;
+  /// perception.ground_method is auto here: RacePerception picks it by the strategy.
+  PerceptionParams perception = [] {
+    PerceptionParams p;
+    p.ground_method = GroundMethod::kAuto;
+    return p;
+  }();
   PlanningConfig planning;
   ControlConfig control;
   DegradedModeParams degraded;  ///< what the stack does when an input fails
@@ -108,6 +114,13 @@ struct RaceConfig {
 /// Empty when valid, else "PATH: RULE" for the first key that breaks its rule, with the key's
 /// full path (planning.selector.pause_scans: must be 0..10000 scans).
 std::string Validate(const RaceConfig& config);
+
+/// The perception the race runs: the config's, with lanes.method tracks for the predictive
+/// strategy and ground_method auto resolved — the map's ground for the predictive strategy (its
+/// tracker; on seeds 1–100 at 0.7 s latency 98 clean races against 80 with the ray filter), the
+/// paper's ray-ground filter for the others (the paper strategy with the map's ground: 50 against
+/// 58; docs/experiments/predictive.md, "Ground for the tracks").
+PerceptionParams RacePerception(const RaceConfig& config);
 
 /// The stack's parameters for `vehicle`: the config's, with the car's geometry and limits (the
 /// MPC's wheelbase, steering, speed governor, grip limits and dynamic model; pure pursuit's

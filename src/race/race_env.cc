@@ -72,7 +72,7 @@ void RaceEnv::Reset(std::optional<std::uint64_t> seed) {
   RaceSimulationHooks hooks;
   hooks.lidar = lidar_.get();
   sim_ = std::make_unique<RaceSimulation>(track_, scenario, hooks);
-  if (options_.perception) pipeline_.emplace(track_, layout_, config_.perception);
+  if (options_.perception) pipeline_.emplace(track_, layout_, RacePerception(config_));
   latest_scan_ = std::make_shared<msgs::PointCloud>();
   perception_result_ = {};
   lidar_new_ = false;
