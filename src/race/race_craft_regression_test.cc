@@ -1,0 +1,48 @@
+// Issue 20's race-craft failures, each a scenario file (data/scenarios/craft/) raced with the
+// predictive strategy where it failed: the stack must now race it clean, and the setting it failed
+// with must still fail it (or the scenario no longer tests anything).
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "io/scenario_yaml.h"
+#include "race/config_loader.h"
+#include "race/race_runner.h"
+#include "sim/lidar.h"
+
+namespace slipstream {
+namespace {
+
+// The ego's contacts in the first `seconds` of `scenario` raced by the slipstream preset with the
+// predictive strategy and the config assignments `sets`.
+int EgoContacts(const std::string& scenario, double seconds, const std::vector<std::string>& sets) {
+  LoadedScenario loaded = LoadScenario(scenario);
+  loaded.scenario.time_limit = seconds;
+  RaceConfigBuilder builder;
+  builder.ApplyFile("builtin:slipstream");
+  builder.ApplyAssignment("planning.strategy=predictive", "test");
+  for (const std::string& set : sets) builder.ApplyAssignment(set, "test");
+  const RaceConfig config = builder.Finish();
+  const VehicleParams& vehicle = loaded.scenario.vehicle;
+  const RaceLines lines = RaceLinesFor(loaded, config);
+  LidarSimulator lidar(loaded.track, LidarPreset(config.lidar));
+  const StackRun run =
+      RunStack(loaded.track, loaded.scenario, lines, StackParamsOf(config, vehicle), lidar);
+  int contacts = 0;
+  for (const ContactEvent& e : run.result.contacts) contacts += e.first == 0 ? 1 : 0;
+  return contacts;
+}
+
+// Hidden car: npc5 in the center lane at the exit of turn 2, seen late in the banked turn. The ray
+// filter's tracks found it at 23 m and the ego hit it at 31.7 s (0.7 s latency); the map's ground
+// (auto for this strategy) tracks it from 45 m.
+TEST(RaceCraftRegression, ACarSeenLateInABankedTurnIsPassedCleanOnTheMapsGround) {
+  const std::string scenario = SLIPSTREAM_SOURCE_DIR "/data/scenarios/craft/late-detection.yaml";
+  EXPECT_EQ(EgoContacts(scenario, 35.0, {"latency.perception=0.7"}), 0);
+  EXPECT_GE(EgoContacts(scenario, 35.0, {"latency.perception=0.7", "perception.ground_method=ray"}),
+            1);
+}
+
+}  // namespace
+}  // namespace slipstream
