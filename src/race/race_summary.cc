@@ -75,6 +75,15 @@ class Reader {
   Reader Object(const char* key) const {
     return Reader(Get(key, &nlohmann::json::is_object), Path(key));
   }
+  /// The objects of an array, each read as a Reader named key[i].
+  std::vector<Reader> Objects(const char* key) const {
+    const nlohmann::json& a = Get(key, &nlohmann::json::is_array);
+    std::vector<Reader> out;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      out.emplace_back(a[i], fmt::format("{}[{}]", Path(key), i));
+    }
+    return out;
+  }
   const nlohmann::json& json() const { return j_; }
 
  private:
@@ -100,6 +109,11 @@ LatencyStats LatencyOf(const Reader& r) {
 
 nlohmann::ordered_json ToJson(const RaceSummary& s) {
   nlohmann::ordered_json j = ScoreJson(s.score);
+  nlohmann::ordered_json contacts = nlohmann::ordered_json::array();
+  for (const ContactRecord& c : s.contact_events) {
+    contacts.push_back({{"time", c.time}, {"car", c.car}, {"x", c.x}, {"y", c.y}});
+  }
+  j["contactEvents"] = contacts;
   j["freeLapTime"] = s.free_lap_finished ? s.free_lap_time : 0.0;
   j["timeOverFreeLap"] = s.TimeOverFreeLap();
   if (s.free_lap_cached) j["freeLapCached"] = *s.free_lap_cached;
@@ -159,6 +173,11 @@ RaceSummary RaceSummaryFromJson(const nlohmann::json& json) {
   s.score.track_limit_penalty = r.Number("trackLimitPenalty");
   s.score.has_finished = r.Integer("hasFinished") != 0;
   s.score.contacts = r.Integer("contacts");
+  if (r.Has("contactEvents")) {  // written since 2026-12-24
+    for (const Reader& c : r.Objects("contactEvents")) {
+      s.contact_events.push_back({c.Number("time"), c.String("car"), c.Number("x"), c.Number("y")});
+    }
+  }
   s.score.overtakes = r.Integer("overtakes");
   s.score.npcs = r.Integer("npcs");
   s.score.avg_speed = r.Number("avgSpeed");
@@ -223,6 +242,14 @@ void PrintRaceSummary(const RaceSummary& s) {
              s.no_npcs ? " without NPCs" : "", s.config, s.strategy, s.controller, s.lidar,
              s.differences.empty() ? "" : "; differs from the paper stack in " + s.differences);
   PrintScoreTable(s.score);
+  if (!s.contact_events.empty()) {
+    std::string list;
+    for (const ContactRecord& c : s.contact_events) {
+      list += fmt::format("{}{} at {:.2f} s ({:.1f}, {:.1f})", list.empty() ? "" : "; ", c.car,
+                          c.time, c.x, c.y);
+    }
+    fmt::print("contacts at  {}\n", list);
+  }
   const bool cached = s.free_lap_cached.value_or(false);
   if (s.free_lap_finished) {
     fmt::print("free lap     {:.4f} s (the same car and stack alone{}); race / free lap = {:.4f}\n",

@@ -27,11 +27,19 @@ struct ErrorStats {
 };
 ErrorStats SummarizeAbsolute(std::vector<double> values);
 
+/// One of the ego's contacts: when it began, with which car, where (the map frame's contact point).
+struct ContactRecord {
+  double time = 0.0;        ///< s
+  std::string car;          ///< the NPC's scenario name
+  double x = 0.0, y = 0.0;  ///< m
+};
+
 /// What a race gave: the competition's score, the free lap of the same car and stack alone, what
 /// it was raced with and how its parts did. `race --json` prints it (ToJson), `sweep` reads it
 /// back from its children (RaceSummaryFromJson), `race` prints it as a table (PrintRaceSummary).
 struct RaceSummary {
   RaceScore score;
+  std::vector<ContactRecord> contact_events;  ///< the ego's contacts, in order (score.contacts)
   bool free_lap_finished = false;
   double free_lap_time = 0.0;           ///< s; meaningful when free_lap_finished
   std::optional<bool> free_lap_cached;  ///< set when a cache was asked for
