@@ -20,8 +20,8 @@ enum class GroundMethod {
   /// The map's road surface: a point on the road within `map_ground.tolerance` of its surface (or
   /// below it) is ground; points off the map keep the ray filter's label.
   kMap,
-  /// Not a method: whoever builds the pipeline picks one (a race: StackParamsOf in
-  /// race/race_config.h, by the strategy). PerceptionPipeline is never given it.
+  /// Not a method: whoever builds the pipeline picks one (a race: RacePerception in
+  /// race/race_config.h, by the strategy). Validate(PerceptionParams) refuses it.
   kAuto,
 };
 inline constexpr EnumNames<GroundMethod, 3> kGroundMethodNames{

@@ -1,7 +1,5 @@
 #include "race/race_runner.h"
 
-#include <fmt/format.h>
-
 #include <chrono>
 #include <deque>
 #include <iterator>
@@ -298,10 +296,8 @@ RaceSummary RunRaceWithFreeLap(const LoadedScenario& loaded, const RaceConfig& c
   RaceSummary s;
   s.score = race.result.score;
   for (const ContactEvent& e : race.result.contacts) {
-    if (e.first != 0 || e.second < 1) continue;  // NPC pairs
-    const auto npc = static_cast<std::size_t>(e.second - 1);
-    const std::string car = npc < loaded.scenario.npcs.size() ? loaded.scenario.npcs[npc].name
-                                                              : fmt::format("car {}", e.second);
+    if (e.first != 0) continue;  // two NPCs; with the ego, second is NPC second - 1
+    const std::string& car = loaded.scenario.npcs.at(static_cast<std::size_t>(e.second - 1)).name;
     s.contact_events.push_back({e.t, car, e.point.x, e.point.y});
   }
   s.free_lap_finished = free_lap.result.score.has_finished;
