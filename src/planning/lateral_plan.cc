@@ -67,14 +67,19 @@ double PlanSpeedAt(const LateralPlan& plan, const LineTable& table, double s) {
   for (std::size_t k = 0; k < 4; ++k) {
     if ((plan.speed_lines >> k) & 1U) v = std::min(v, table.At(table.speed[k], s));
   }
-  const double a = TransitionDistance(plan, table, s);
+  return std::min(v, PlanGripSpeedAt(plan, table, s));
+}
+
+double PlanGripSpeedAt(const LateralPlan& plan, const LineTable& table, double s) {
   LinePoint bent;
   bent.ds = table.spacing;
-  bent.curvature = table.At(table.line_curvature[Index(plan.target)], s) + Quintic(plan.q, a).d2;
+  bent.curvature = table.At(table.line_curvature[Index(plan.target)], s);
+  if (InTransition(plan, table, s)) {
+    bent.curvature += Quintic(plan.q, TransitionDistance(plan, table, s)).d2;
+  }
   bent.banking = table.At(table.banking, s);
   bent.grade = table.At(table.grade, s);
-  const double lateral = LateralSpeedLimit(bent, table.profile);
-  return std::min(v, table.speed_scale * std::max(lateral, 0.0));
+  return table.speed_scale * std::max(LateralSpeedLimit(bent, table.profile), 0.0);
 }
 
 LateralPlan MakeTransition(const LineTable& table, double s_start, const LateralSample& from,

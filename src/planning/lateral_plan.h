@@ -57,6 +57,11 @@ LateralSample PlanOffsetAt(const LateralPlan& plan, const LineTable& table, doub
 /// limits); after it, the target line's profile.
 double PlanSpeedAt(const LateralPlan& plan, const LineTable& table, double s);
 
+/// The speed at which the plan's curvature at s (its target line's, plus the transition's bend
+/// while on it) saturates the tires alone (LateralSpeedLimit with the lines' limits): faster than
+/// this the car slides, whatever the profile.
+double PlanGripSpeedAt(const LateralPlan& plan, const LineTable& table, double s);
+
 /// A transition from `from` (the car's offset, slope and curvature at s_start) to `target`
 /// (shifted by `offset`) over `length` m (> 0).
 LateralPlan MakeTransition(const LineTable& table, double s_start, const LateralSample& from,

@@ -61,8 +61,20 @@ std::string Validate(const PredictiveParams& p) {
   return {};
 }
 
+std::size_t LatestFailing(std::span<const PlanCandidate> candidates) {
+  std::size_t latest = 0;
+  for (std::size_t k = 1; k < candidates.size(); ++k) {
+    if (candidates[k].rollout.violation_time > candidates[latest].rollout.violation_time + 1e-9) {
+      latest = k;
+    }
+  }
+  return latest;
+}
+
 std::string CandidateName(const PlanCandidate& c, LaneDecisionReason reason) {
-  if (reason == LaneDecisionReason::kBlocked) return "follow";
+  if (reason == LaneDecisionReason::kBlocked) {
+    return c.keep ? "follow" : "follow " + CandidateName(c, LaneDecisionReason::kSwitch);
+  }
   if (c.keep) return "keep";
   if (c.plan.offset == 0.0)
     return fmt::format("{} {:.0f} m", ToString(c.plan.target), c.plan.length);
@@ -224,9 +236,12 @@ const PredictiveDecision& PredictivePlanner::Decide(std::span<const PredictedObj
       out.chosen = k;
     }
   }
-  // None passes: the plan followed, behind whatever is ahead (the rollout's gap keeping is the
-  // published trajectory's), as the fallback. A plan chosen less than min_commit_time ago is
-  // kept while it passes.
+  // None passes: the fallback is the candidate that fails latest (the plan followed on a tie),
+  // behind whatever is ahead (the rollout's gap keeping is the published trajectory's) — the
+  // most time to react, and a way out where the plan followed has none (it overshoots the track
+  // limits, or a car moves across it). A plan chosen less than min_commit_time ago is kept while
+  // it passes.
+  if (out.feasible == 0) out.chosen = LatestFailing(out.candidates);
   const bool committed = odometry.stamp - plan_since_ < params_.min_commit_time &&
                          out.candidates[0].rollout.feasible();
   if (committed && out.chosen != 0) {
@@ -237,7 +252,7 @@ const PredictiveDecision& PredictivePlanner::Decide(std::span<const PredictedObj
                  : out.candidates[out.chosen].keep ? LaneDecisionReason::kKeep
                                                    : LaneDecisionReason::kSwitch;
   }
-  if (out.reason == LaneDecisionReason::kSwitch) plan_since_ = odometry.stamp;
+  if (!out.candidates[out.chosen].keep) plan_since_ = odometry.stamp;
   plan_ = out.candidates[out.chosen].plan;
   return out;
 }

@@ -88,16 +88,21 @@ struct PlanCandidate {
 
 /// What one planning cycle decided.
 struct PredictiveDecision {
-  /// keep, switch, blocked (none feasible: the fallback follows) or paused (the plan is kept
-  /// within min_commit_time of its choice).
+  /// keep, switch, blocked (none feasible: the one failing latest, behind the car ahead) or paused
+  /// (the plan is kept within min_commit_time of its choice).
   LaneDecisionReason reason = LaneDecisionReason::kKeep;
   std::size_t chosen = 0;  ///< into candidates
   std::vector<PlanCandidate> candidates;
   int feasible = 0;
 };
 
-/// "keep", "inner 171 m", "outer-2 171 m" (2 m right of the outer lane), "follow" (the
-/// fallback).
+/// The fallback when no candidate passes: the one whose violation comes latest (the most time
+/// to react, and a way out where the plan followed has none: it overshoots the track limits, or a
+/// car moves across it); the first of those tied (the plan followed, candidates[0]).
+std::size_t LatestFailing(std::span<const PlanCandidate> candidates);
+
+/// "keep", "inner 171 m", "outer-2 171 m" (2 m right of the outer lane), "follow" (none
+/// feasible: the plan followed is the one failing latest) or "follow inner 171 m" (another is).
 std::string CandidateName(const PlanCandidate& candidate, LaneDecisionReason reason);
 
 /// The predictive planner: plain state (the plan being followed) and decisions.

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "planning/test_planning.h"
@@ -69,10 +70,11 @@ std::string Describe(const PredictiveDecision& d) {
   std::string out;
   for (std::size_t k = 0; k < d.candidates.size(); ++k) {
     const PlanCandidate& c = d.candidates[k];
-    out += fmt::format("\n{}{}: {} progress {:.1f} m, clearance {:.2f} m, cost {:.3f}",
-                       k == d.chosen ? "* " : "  ", CandidateName(c, LaneDecisionReason::kKeep),
-                       NameOf(kRolloutViolationNames, c.rollout.violation), c.rollout.progress,
-                       c.rollout.min_clearance, c.cost);
+    out +=
+        fmt::format("\n{}{}: {} at {:.1f} s, progress {:.1f} m, clearance {:.2f} m, cost {:.3f}",
+                    k == d.chosen ? "* " : "  ", CandidateName(c, LaneDecisionReason::kKeep),
+                    NameOf(kRolloutViolationNames, c.rollout.violation), c.rollout.violation_time,
+                    c.rollout.progress, c.rollout.min_clearance, c.cost);
   }
   return out;
 }
@@ -192,6 +194,7 @@ TEST_F(PredictivePlannerTest, ItDoesNotCutInFrontOfACarCloseBehind) {
   }
 }
 
+// All candidates fail at once (a tie): the plan followed is the fallback.
 TEST_F(PredictivePlannerTest, WhenNothingPassesTheCheckItFollowsItsPlan) {
   PredictivePlanner planner(*track_, *lines_, params_, publisher_);
   planner.Decide({}, Car(1.0, 20.0, Optimized(planner, 20.0), 40.0));
@@ -206,6 +209,27 @@ TEST_F(PredictivePlannerTest, WhenNothingPassesTheCheckItFollowsItsPlan) {
   EXPECT_EQ(CandidateName(d.candidates[d.chosen], d.reason), "follow");
   EXPECT_EQ(planner.plan().target, before.target);
   EXPECT_DOUBLE_EQ(planner.plan().s_start, before.s_start);
+}
+
+// None passes: the fallback is the candidate that fails latest, the plan followed on a tie.
+TEST(PredictiveFallbackTest, WhenNothingPassesTheCandidateThatFailsLatestIsTaken) {
+  std::vector<PlanCandidate> candidates(4);
+  candidates[0].keep = true;
+  const std::array<RolloutViolation, 4> why{RolloutViolation::kTrackLimit,
+                                            RolloutViolation::kCollision,
+                                            RolloutViolation::kOverspeed, RolloutViolation::kCutIn};
+  const std::array<double, 4> when{0.6, 1.8, 0.3, 1.8};
+  for (std::size_t k = 0; k < 4; ++k) {
+    candidates[k].plan.target = EgoLane::kInner;
+    candidates[k].plan.length = 100.0 + static_cast<double>(k);
+    candidates[k].rollout.violation = why[k];
+    candidates[k].rollout.violation_time = when[k];
+  }
+  EXPECT_EQ(LatestFailing(candidates), 1u);  // the first of the two at 1.8 s
+  EXPECT_EQ(CandidateName(candidates[1], LaneDecisionReason::kBlocked), "follow inner 101 m");
+  for (PlanCandidate& c : candidates) c.rollout.violation_time = 0.1;
+  EXPECT_EQ(LatestFailing(candidates), 0u);
+  EXPECT_EQ(CandidateName(candidates[0], LaneDecisionReason::kBlocked), "follow");
 }
 
 TEST_F(PredictivePlannerTest, ValidateNamesTheField) {

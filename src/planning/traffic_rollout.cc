@@ -30,6 +30,9 @@ std::string Validate(const RolloutParams& p) {
   if (!(p.error_settle_time > 0.0 && p.error_settle_time <= 10.0)) {
     return "error_settle_time: must be in (0, 10] s";
   }
+  if (!(p.overspeed_margin >= 0.0 && p.overspeed_margin <= 100.0)) {
+    return "overspeed_margin: must be in [0, 100] m/s";
+  }
   return {};
 }
 
@@ -56,13 +59,16 @@ RolloutResult Rollout(const LateralPlan& plan, const LineTable& table, const Rol
   const double reach =
       std::max(ego.speed, 0.0) * p.horizon + 0.5 * p.max_accel * p.horizon * p.horizon;
   const auto samples = static_cast<std::size_t>(std::ceil(reach / h)) + 3;
+  std::vector<double>& limit = scratch.limit;
   std::vector<double>& speed = scratch.speed;
+  limit.resize(samples);
   speed.resize(samples);
   double limit_at = INFINITY;  // m ahead
   const double half_width = 0.5 * p.ego_width;
   for (std::size_t k = 0; k < samples; ++k) {
     const double s = ego.s + static_cast<double>(k) * h;
     speed[k] = PlanSpeedAt(plan, table, s);
+    limit[k] = PlanGripSpeedAt(plan, table, s);
     if (std::isinf(limit_at)) {
       const double d = PlanD(plan, table, s);
       if (d + half_width > table.At(table.width_left, s) - p.limit_margin ||
@@ -74,11 +80,11 @@ RolloutResult Rollout(const LateralPlan& plan, const LineTable& table, const Rol
   for (std::size_t k = samples - 1; k-- > 0;) {
     speed[k] = std::min(speed[k], std::sqrt(speed[k + 1] * speed[k + 1] + 2.0 * p.max_decel * h));
   }
-  const auto speed_at = [&](double ahead) {
+  const auto value_at = [&](const std::vector<double>& values, double ahead) {
     const double x = std::clamp(ahead / h, 0.0, static_cast<double>(samples - 1));
     const auto i = std::min(static_cast<std::size_t>(x), samples - 2);
     const double u = x - static_cast<double>(i);
-    return speed[i] + u * (speed[i + 1] - speed[i]);
+    return values[i] + u * (values[i + 1] - values[i]);
   };
 
   std::vector<double>& start_lateral = scratch.start_lateral;
@@ -91,8 +97,9 @@ RolloutResult Rollout(const LateralPlan& plan, const LineTable& table, const Rol
                        ego.lateral_error * std::max(0.0, 1.0 - tau / p.error_settle_time);
     const double along = 1.0 - table.At(table.curvature, s_e) * d_e;  // ground m per centreline m
     const double rate_e = v / std::max(along, 0.1);
-    if (ahead >= limit_at) {
-      r.violation = RolloutViolation::kTrackLimit;
+    if (ahead >= limit_at || v > value_at(limit, ahead) + p.overspeed_margin) {
+      r.violation =
+          ahead >= limit_at ? RolloutViolation::kTrackLimit : RolloutViolation::kOverspeed;
       r.violation_time = tau;
       return r;
     }
@@ -145,7 +152,7 @@ RolloutResult Rollout(const LateralPlan& plan, const LineTable& table, const Rol
       r.lead_speed = lead_speed;
     }
     if (i == steps) break;
-    double v_cmd = speed_at(ahead);
+    double v_cmd = value_at(speed, ahead);
     if (std::isfinite(lead_gap)) {
       v_cmd = std::min(v_cmd, GapSpeedLimit({true, lead_gap, lead_speed}, publisher));
     }

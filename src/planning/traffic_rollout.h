@@ -49,6 +49,10 @@ struct RolloutParams {
   /// s over which the ego's error beside the plan at the start decays to zero (the controller
   /// closes it).
   double error_settle_time = 1.0;
+  /// m/s: the ego may be this much faster than the speed at which the plan's bend saturates the
+  /// tires where it is (PlanGripSpeedAt); beyond it the plan is one the car cannot brake for in
+  /// time and would slide off (a transition that reverses a sideways move, asked at speed).
+  double overspeed_margin = 1.0;
 
   template <typename Archive>
   void Serialize(Archive& a) {
@@ -66,6 +70,7 @@ struct RolloutParams {
     a.Visit("cut_in_time_gap", cut_in_time_gap);
     a.Visit("limit_margin", limit_margin);
     a.Visit("error_settle_time", error_settle_time);
+    a.Visit("overspeed_margin", overspeed_margin);
   }
 };
 
@@ -77,12 +82,14 @@ enum class RolloutViolation {
   kCollision,   ///< within the margins of a car
   kCutIn,       ///< into a car's corridor in front of it, closer than the time gap
   kTrackLimit,  ///< the plan's box beyond the track limits
+  kOverspeed,   ///< the ego faster than the plan's grip speed by more than overspeed_margin
 };
-inline constexpr EnumNames<RolloutViolation, 4> kRolloutViolationNames{
+inline constexpr EnumNames<RolloutViolation, 5> kRolloutViolationNames{
     {{RolloutViolation::kNone, "none"},
      {RolloutViolation::kCollision, "collision"},
      {RolloutViolation::kCutIn, "cut-in"},
-     {RolloutViolation::kTrackLimit, "track-limit"}}};
+     {RolloutViolation::kTrackLimit, "track-limit"},
+     {RolloutViolation::kOverspeed, "overspeed"}}};
 
 /// Where the ego is when the plan starts.
 struct RolloutStart {
@@ -108,7 +115,9 @@ struct RolloutResult {
 
 /// Reused between rollouts.
 struct RolloutScratch {
-  std::vector<double> speed;  ///< the plan's speed limit every table spacing ahead of the ego
+  /// The plan's speed (PlanSpeedAt, braked at max_decel ahead of each drop) and grip speed
+  /// (PlanGripSpeedAt) every 2 table spacings ahead of the ego.
+  std::vector<double> speed, limit;
   std::vector<double> start_lateral;  ///< |Δd| to each car at the start
 };
 
@@ -124,7 +133,8 @@ bool InCorridor(const LateralPlan& plan, const LineTable& table, double s, doubl
 /// ahead of where it drops, at max_decel) capped by the gap keeping behind the nearest car in the
 /// plan's corridor (InCorridor; GapSpeedLimit, the same rule the published trajectory gets), at
 /// most max_accel / max_decel away from its speed; and checks each step against every car (too
-/// close, cut in) and the plan against the track limits, ending at the first violation.
+/// close, cut in), the plan against the track limits and the ego's speed against the plan's
+/// limit where it is (overspeed), ending at the first violation.
 RolloutResult Rollout(const LateralPlan& plan, const LineTable& table, const RolloutStart& ego,
                       std::span<const ObjectTimeline> objects, const RolloutParams& params,
                       const TrajectoryPublisherParams& publisher, RolloutScratch& scratch);

@@ -147,8 +147,33 @@ TEST_F(RolloutTest, APlanBeyondTheTrackLimitsIsRejected) {
       Rollout(stay, narrow, {100.0, 40.0, 0.0}, {}, params_, publisher_, scratch_).feasible());
 }
 
+// A bend ahead whose grip speed is below the ego's, closer than the ego can brake for: the tires
+// would saturate there (overspeed). With the room to brake, the same bend passes.
+TEST(RolloutLimitsTest, ABendTheCarCannotSlowDownForInTimeIsOverspeed) {
+  RolloutParams params;
+  TrajectoryPublisherParams publisher;
+  RolloutScratch scratch;
+  LineTable table = fixtures::StraightLineTable();  // the simulator's μ = 0.5, with downforce
+  // A 100 m radius from s = 400 to 500 m on the outer lane, its profile at the bend's grip speed.
+  const auto from = static_cast<std::size_t>(400.0 / table.spacing);
+  const auto to = static_cast<std::size_t>(500.0 / table.spacing);
+  std::fill(table.line_curvature[0].begin() + from, table.line_curvature[0].begin() + to, 0.01);
+  LateralPlan plan;
+  plan.target = EgoLane::kOuter;
+  const double grip = PlanGripSpeedAt(plan, table, 450.0);
+  ASSERT_LT(grip, 35.0);
+  std::fill(table.speed[0].begin() + from, table.speed[0].begin() + to, grip);
+  const RolloutResult late =
+      Rollout(plan, table, {370.0, 44.0, 0.0}, {}, params, publisher, scratch);
+  EXPECT_EQ(late.violation, RolloutViolation::kOverspeed);
+  EXPECT_LT(late.violation_time, 1.0);  // at the bend, 30 m ahead
+  EXPECT_TRUE(Rollout(plan, table, {0.0, 44.0, 0.0}, {}, params, publisher, scratch).feasible());
+  params.overspeed_margin = 20.0;
+  EXPECT_TRUE(Rollout(plan, table, {370.0, 44.0, 0.0}, {}, params, publisher, scratch).feasible());
+}
+
 // In a turn at the limit the tires leave little for braking: a car ahead the ego stops behind on
-// a straight is hit on a line that corners at 44 m/s on a 300 m radius.
+// a straight is hit on a line that corners at its grip speed on a 300 m radius.
 TEST(RolloutLimitsTest, CorneringAtTheLimitLeavesLittleBraking) {
   RolloutParams params;
   TrajectoryPublisherParams publisher;
@@ -166,11 +191,14 @@ TEST(RolloutLimitsTest, CorneringAtTheLimitLeavesLittleBraking) {
     car.sigma_d.push_back(0.0);
   }
   const std::vector<ObjectTimeline> ahead{car};
-  EXPECT_TRUE(
-      Rollout(plan, table, {100.0, 44.0, 0.0}, ahead, params, publisher, scratch).feasible());
-  std::fill(table.line_curvature[0].begin(), table.line_curvature[0].end(), 1.0 / 300.0);
+  LineTable turning = table;
+  std::fill(turning.line_curvature[0].begin(), turning.line_curvature[0].end(), 1.0 / 300.0);
+  // At the limit in the turn: its grip speed, within the overspeed margin.
+  const double v = PlanGripSpeedAt(plan, turning, 100.0) + 0.9 * params.overspeed_margin;
+  ASSERT_GT(v, 40.0);
+  EXPECT_TRUE(Rollout(plan, table, {100.0, v, 0.0}, ahead, params, publisher, scratch).feasible());
   const RolloutResult turn =
-      Rollout(plan, table, {100.0, 44.0, 0.0}, ahead, params, publisher, scratch);
+      Rollout(plan, turning, {100.0, v, 0.0}, ahead, params, publisher, scratch);
   EXPECT_EQ(turn.violation, RolloutViolation::kCollision);
 }
 

@@ -14,9 +14,10 @@
 namespace slipstream {
 namespace {
 
-// The ego's contacts in the first `seconds` of `scenario` raced by the slipstream preset with the
-// predictive strategy and the config assignments `sets`.
-int EgoContacts(const std::string& scenario, double seconds, const std::vector<std::string>& sets) {
+// The first `seconds` of `scenario` raced by the slipstream preset with the predictive strategy
+// and the config assignments `sets`.
+SimulationResult Race(const std::string& scenario, double seconds,
+                      const std::vector<std::string>& sets) {
   LoadedScenario loaded = LoadScenario(scenario);
   loaded.scenario.time_limit = seconds;
   RaceConfigBuilder builder;
@@ -27,10 +28,16 @@ int EgoContacts(const std::string& scenario, double seconds, const std::vector<s
   const VehicleParams& vehicle = loaded.scenario.vehicle;
   const RaceLines lines = RaceLinesFor(loaded, config);
   LidarSimulator lidar(loaded.track, LidarPreset(config.lidar));
-  const StackRun run =
-      RunStack(loaded.track, loaded.scenario, lines, StackParamsOf(config, vehicle), lidar);
+  return RunStack(loaded.track, loaded.scenario, lines, StackParamsOf(config, vehicle), lidar)
+      .result;
+}
+
+// The ego's contacts in such a race.
+int EgoContacts(const std::string& scenario, double seconds, const std::vector<std::string>& sets) {
   int contacts = 0;
-  for (const ContactEvent& e : run.result.contacts) contacts += e.first == 0 ? 1 : 0;
+  for (const ContactEvent& e : Race(scenario, seconds, sets).contacts) {
+    contacts += e.first == 0 ? 1 : 0;
+  }
   return contacts;
 }
 
@@ -42,6 +49,19 @@ TEST(RaceCraftRegression, ACarSeenLateInABankedTurnIsPassedCleanOnTheMapsGround)
   EXPECT_EQ(EgoContacts(scenario, 35.0, {"latency.perception=0.7"}), 0);
   EXPECT_GE(EgoContacts(scenario, 35.0, {"latency.perception=0.7", "perception.ground_method=ray"}),
             1);
+}
+
+// Track limit: behind npc3 braking in the short chute after turn 1, the ego swung across to
+// pass it and the plan reversed the move at 35 m/s: the car slid (8 m/s sideways), was replanned
+// from where it was heading, and ran 3 m past the inner limit (2.2 s off the track, 0.02 s
+// latency). The check now refuses a plan whose bend the car is too fast for (overspeed).
+TEST(RaceCraftRegression, APlanTheCarIsTooFastToBendOntoIsRefused) {
+  const std::string scenario = SLIPSTREAM_SOURCE_DIR "/data/scenarios/craft/chute-slide.yaml";
+  const std::vector<std::string> at{"latency.perception=0.02"};
+  EXPECT_EQ(Race(scenario, 35.0, at).score.track_limit_penalty, 0.0);
+  std::vector<std::string> unchecked = at;
+  unchecked.push_back("planning.predictive.rollout.overspeed_margin=100");
+  EXPECT_GT(Race(scenario, 35.0, unchecked).score.track_limit_penalty, 1.0);
 }
 
 }  // namespace
