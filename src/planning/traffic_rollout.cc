@@ -53,8 +53,8 @@ RolloutResult Rollout(const LateralPlan& plan, const LineTable& table, const Rol
   const double L = table.length;
 
   // The plan's speed limit ahead every 2 samples of the table, braked at max_decel before each
-  // drop, as far as the car can get within the horizon; and the first sample whose box is beyond
-  // the track limits.
+  // drop, and its grip speed (the overspeed check), as far as the car can get within the horizon;
+  // and the first sample whose box is beyond the track limits.
   const double h = 2.0 * table.spacing;
   const double reach =
       std::max(ego.speed, 0.0) * p.horizon + 0.5 * p.max_accel * p.horizon * p.horizon;
