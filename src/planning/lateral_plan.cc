@@ -70,13 +70,18 @@ double PlanSpeedAt(const LateralPlan& plan, const LineTable& table, double s) {
   return std::min(v, PlanGripSpeedAt(plan, table, s));
 }
 
+double PlanCurvatureAt(const LateralPlan& plan, const LineTable& table, double s) {
+  double curvature = table.At(table.line_curvature[Index(plan.target)], s);
+  if (InTransition(plan, table, s)) {
+    curvature += Quintic(plan.q, TransitionDistance(plan, table, s)).d2;
+  }
+  return curvature;
+}
+
 double PlanGripSpeedAt(const LateralPlan& plan, const LineTable& table, double s) {
   LinePoint bent;
   bent.ds = table.spacing;
-  bent.curvature = table.At(table.line_curvature[Index(plan.target)], s);
-  if (InTransition(plan, table, s)) {
-    bent.curvature += Quintic(plan.q, TransitionDistance(plan, table, s)).d2;
-  }
+  bent.curvature = PlanCurvatureAt(plan, table, s);
   bent.banking = table.At(table.banking, s);
   bent.grade = table.At(table.grade, s);
   return table.speed_scale * std::max(LateralSpeedLimit(bent, table.profile), 0.0);

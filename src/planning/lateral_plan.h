@@ -57,6 +57,10 @@ LateralSample PlanOffsetAt(const LateralPlan& plan, const LineTable& table, doub
 /// limits); after it, the target line's profile.
 double PlanSpeedAt(const LateralPlan& plan, const LineTable& table, double s);
 
+/// 1/m: the plan's curvature at s for the tires — its target line's, plus the transition's bend
+/// (q'') while on it.
+double PlanCurvatureAt(const LateralPlan& plan, const LineTable& table, double s);
+
 /// The speed at which the plan's curvature at s (its target line's, plus the transition's bend
 /// while on it) saturates the tires alone (LateralSpeedLimit with the lines' limits): faster than
 /// this the car slides, whatever the profile.

@@ -77,6 +77,11 @@ TEST(LateralPlanTest, ATransitionIsDrivenNoFasterThanTheSlowerLineNorTheBendAllo
   }
   // The bend of 6 m over 40 m peaks at 0.0217 1/m: ~15 m/s with μ 0.5 (and downforce).
   EXPECT_LT(lowest, 30.0);
+  // That bend is the plan's curvature for the tires (on this straight, q'' itself), and there is
+  // none after it.
+  EXPECT_NEAR(PlanCurvatureAt(plan, table, 20.0 - 40.0 / (2.0 * std::sqrt(3.0))),
+              -10.0 / std::sqrt(3.0) * 6.0 / (40.0 * 40.0), 1e-6);
+  EXPECT_EQ(PlanCurvatureAt(plan, table, 41.0), 0.0);
   EXPECT_DOUBLE_EQ(PlanSpeedAt(plan, table, 41.0), 44.0);
   // A gentle move is held back by the slower line only.
   const LateralPlan gentle = MakeTransition(table, 0.0, {1.0, 0.0, 0.0}, EgoLane::kCenter, 400.0,

@@ -279,8 +279,7 @@ ScanRecord PredictivePlanner::Plan(const PerceivedScan& scan, const msgs::Odomet
   return record;
 }
 
-LeadVehicle PredictivePlanner::LeadAt(double stamp, double ego_s, double ego_d,
-                                      double ego_speed) const {
+LeadVehicle PredictivePlanner::LeadAt(double stamp, double ego_s, double ego_speed) const {
   // The nearest predicted car ahead in the plan's corridor, moved on at its speed since its time.
   const RolloutParams& r = params_.rollout;
   LeadVehicle lead;
@@ -294,8 +293,10 @@ LeadVehicle PredictivePlanner::LeadAt(double stamp, double ego_s, double ego_d,
     const double width = o.box.width > 0.0 ? o.box.width : r.ego_width;
     if (ds <= 0.0 || ds > 250.0) continue;
     const double v_o = o.v_s * (1.0 - table_.At(table_.curvature, s) * d);
-    if (!InCorridor(plan_, table_, s, d, v_o, ds, ego_d, ego_speed,
-                    0.5 * (r.ego_width + width) + r.follow_margin, r.horizon)) {
+    const double catch_gap =
+        LongitudinalNeed(r, 0.5 * (r.ego_length + length), o.sigma_s, ego_speed - v_o);
+    if (!InCorridor(plan_, table_, s, d, v_o, ds, ego_speed,
+                    0.5 * (r.ego_width + width) + r.follow_margin, catch_gap, r.horizon)) {
       continue;
     }
     const double gap = ds - 0.5 * length;
@@ -355,7 +356,7 @@ msgs::Trajectory PredictivePlanner::Trajectory(const msgs::Odometry& odometry) {
   }
   out.points[n - 1].acceleration = n > 1 ? out.points[n - 2].acceleration : 0.0;
   const double v = std::max(0.0, odometry.linear_x);
-  CapBehindLead(out, v, LeadAt(odometry.stamp, ego.s, ego.d, v), publisher_);
+  CapBehindLead(out, v, LeadAt(odometry.stamp, ego.s, v), publisher_);
   return out;
 }
 

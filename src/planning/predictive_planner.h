@@ -131,7 +131,7 @@ class PredictivePlanner {
 
  private:
   void BuildTimelines(std::span<const PredictedObject> objects, double stamp, double ego_s);
-  LeadVehicle LeadAt(double stamp, double ego_s, double ego_d, double ego_speed) const;
+  LeadVehicle LeadAt(double stamp, double ego_s, double ego_speed) const;
 
   const Track* track_;
   LineTable table_;

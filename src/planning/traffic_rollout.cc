@@ -36,12 +36,20 @@ std::string Validate(const RolloutParams& p) {
   return {};
 }
 
+double LongitudinalNeed(const RolloutParams& p, double half_lengths, double sigma_s,
+                        double closing) {
+  return half_lengths + p.long_margin + std::min(p.sigma_weight * sigma_s, p.max_sigma_margin) +
+         p.closing_time * std::max(0.0, closing);
+}
+
 bool InCorridor(const LateralPlan& plan, const LineTable& table, double s, double d, double v,
-                double ahead, double ego_d, double ego_speed, double half_width, double horizon) {
-  if (std::abs(d - ego_d) < half_width) return true;
+                double ahead, double ego_speed, double half_width, double catch_gap,
+                double horizon) {
   const double closing = ego_speed - v;
-  const double reach = closing > 0.0 ? std::min(ahead / closing, horizon) : horizon;
-  const double meet = s + std::max(v, 0.0) * reach;
+  const double reach =
+      closing > 0.0 ? std::min(std::max(0.0, ahead - catch_gap) / closing, horizon) : horizon;
+  // Where the ego is then (catch_gap behind the car when it catches it).
+  const double meet = s - ahead + std::max(ego_speed, 0.0) * reach;
   return std::abs(d - PlanD(plan, table, meet)) < half_width;
 }
 
@@ -114,9 +122,7 @@ RolloutResult Rollout(const LateralPlan& plan, const LineTable& table, const Rol
       const double half_lengths = 0.5 * (p.ego_length + o.length);
       const double half_widths = 0.5 * (p.ego_width + o.width);
       const double closing = ds > 0.0 ? rate_e - o.v_s[at] : o.v_s[at] - rate_e;
-      const double long_need = half_lengths + p.long_margin +
-                               std::min(p.sigma_weight * o.sigma_s[at], p.max_sigma_margin) +
-                               p.closing_time * std::max(0.0, closing);
+      const double long_need = LongitudinalNeed(p, half_lengths, o.sigma_s[at], closing);
       const double lat_need =
           half_widths + p.lat_margin + std::min(p.sigma_weight * o.sigma_d[at], p.max_sigma_margin);
       if (i == 0) start_lateral[j] = std::abs(dd) < lat_need ? 1.0 : 0.0;
@@ -139,8 +145,8 @@ RolloutResult Rollout(const LateralPlan& plan, const LineTable& table, const Rol
       }
       if (ds > 0.0 && ds - 0.5 * o.length < lead_gap) {
         const double v_o = o.v_s[at] * (1.0 - table.At(table.curvature, o.s[at]) * o.d[at]);
-        if (InCorridor(plan, table, o.s[at], o.d[at], v_o, ds, d_e, v,
-                       half_widths + p.follow_margin, p.horizon - tau)) {
+        if (InCorridor(plan, table, o.s[at], o.d[at], v_o, ds, v, half_widths + p.follow_margin,
+                       long_need, p.horizon - tau)) {
           lead_gap = ds - 0.5 * o.length;
           lead_speed = v_o;
         }
@@ -156,11 +162,12 @@ RolloutResult Rollout(const LateralPlan& plan, const LineTable& table, const Rol
     if (std::isfinite(lead_gap)) {
       v_cmd = std::min(v_cmd, GapSpeedLimit({true, lead_gap, lead_speed}, publisher));
     }
-    // What the tires leave for braking and driving after cornering on the plan's line here (the
-    // lines' limits): at the limit in a turn the car brakes at ~1 m/s², not max_decel.
+    // What the tires leave for braking and driving after cornering on the plan here (the lines'
+    // limits; on a transition its bend too — the friction ellipse): at the limit in a turn the
+    // car brakes at ~1 m/s², not max_decel.
     LinePoint here;
     here.ds = table.spacing;
-    here.curvature = table.At(table.line_curvature[static_cast<std::size_t>(plan.target)], s_e);
+    here.curvature = PlanCurvatureAt(plan, table, s_e);
     here.banking = table.At(table.banking, s_e);
     here.grade = table.At(table.grade, s_e);
     const double v2 = v * v;

@@ -121,13 +121,22 @@ struct RolloutScratch {
   std::vector<double> start_lateral;  ///< |Δd| to each car at the start
 };
 
+/// m between centres along the track under which the ego is too close to a car (the check's
+/// longitudinal rule): the half lengths, long_margin, sigma_weight σ_s up to max_sigma_margin,
+/// and closing_time per m/s of closing speed.
+double LongitudinalNeed(const RolloutParams& params, double half_lengths, double sigma_s,
+                        double closing);
+
 /// Whether a car ahead (at s, offset d, v m/s over the ground, `ahead` m of centreline in front
-/// of the ego at ego_d and ego_speed) is in the plan's corridor — within `half_width` of the
-/// ego's offset now (straight ahead of it), or of the plan's where the ego would reach it (at
-/// the closing speed, within `horizon` s; a moving car has moved on by then, and a plan that
-/// changes lanes is elsewhere there than beside the car now).
+/// of the ego at ego_speed) is in the plan's corridor: within `half_width` of the plan's offset
+/// where the ego is when it comes within `catch_gap` m of it (the check's margin along the track)
+/// at the closing speed, or at `horizon` s; a moving car has moved on by then. Not where the ego is
+/// now: a plan that pulls out from behind a car far enough before it gets there passes it
+/// instead of queueing behind it, and one that would still be behind it there follows it (and
+/// brakes while it pulls out); a plan that moves in behind a car meets it there.
 bool InCorridor(const LateralPlan& plan, const LineTable& table, double s, double d, double v,
-                double ahead, double ego_d, double ego_speed, double half_width, double horizon);
+                double ahead, double ego_speed, double half_width, double catch_gap,
+                double horizon);
 
 /// Drives the ego along `plan` for the horizon: at each step it aims at the plan's speed (braked
 /// ahead of where it drops, at max_decel) capped by the gap keeping behind the nearest car in the

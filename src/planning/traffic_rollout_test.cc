@@ -77,6 +77,48 @@ TEST_F(RolloutTest, ASlowerCarAheadInTheLineIsFollowedNotHit) {
   EXPECT_GT(r.min_clearance, 3.0);  // it never came within the margins
 }
 
+TEST_F(RolloutTest, TheCorridorIsWhereThePlanMeetsTheCarNotWhereTheEgoIsNow) {
+  // The ego at s 100 in the outer lane (d −5) at 40 m/s, a car 40 m ahead in the same lane at 35:
+  // it would come within 8 m of it in 6.4 s, past the 5 s horizon (the ego then at s 300).
+  const double half_width = 2.4, catch_gap = 8.0;
+  const LateralPlan stay = OnLine(EgoLane::kOuter);
+  EXPECT_TRUE(InCorridor(stay, table_, 140.0, -5.0, 35.0, 40.0, 40.0, half_width, catch_gap, 5.0));
+  // Pulling out to the center lane (d 0) over 120 m: there it is 5 m beside the car.
+  const LateralPlan out =
+      MakeTransition(table_, 100.0, {-5.0, 0.0, 0.0}, EgoLane::kCenter, 120.0, 0);
+  EXPECT_FALSE(InCorridor(out, table_, 140.0, -5.0, 35.0, 40.0, 40.0, half_width, catch_gap, 5.0));
+  // Moving in behind a car in the center lane from the outer one: it meets it there.
+  EXPECT_TRUE(InCorridor(out, table_, 140.0, 0.0, 35.0, 40.0, 40.0, half_width, catch_gap, 5.0));
+  // 25 m ahead at 30 m/s, the ego at 46: it is within 11.2 m of it after 0.86 s, 40 m into the
+  // move and 1 m beside it — followed (and braked for while it pulls out) — though it would be
+  // 3.4 m beside it by the time it drew level.
+  EXPECT_TRUE(InCorridor(out, table_, 125.0, -5.0, 30.0, 25.0, 46.0, half_width, 11.2, 5.0));
+  EXPECT_FALSE(InCorridor(out, table_, 125.0, -5.0, 30.0, 25.0, 46.0, half_width, 0.0, 5.0));
+}
+
+TEST_F(RolloutTest, PullingOutFromBehindACarPassesItInsteadOfQueueing) {
+  // The same: a car 40 m ahead in the ego's lane, 5 m/s slower. Staying, the ego follows it.
+  const std::vector<ObjectTimeline> ahead{Car(7, 140.0, -5.0, 35.0)};
+  const RolloutResult stay = Run(OnLine(EgoLane::kOuter), 100.0, 40.0, ahead);
+  ASSERT_TRUE(stay.feasible());
+  EXPECT_TRUE(stay.lead_present);
+  EXPECT_LT(stay.end_speed, 37.0);
+  // Pulling out to the center lane it keeps accelerating past it, clear of the car's box (5 m
+  // across less the widths: 3.1 m).
+  const LateralPlan out =
+      MakeTransition(table_, 100.0, {-5.0, 0.0, 0.0}, EgoLane::kCenter, 120.0, 0);
+  const RolloutResult pass = Run(out, 100.0, 40.0, ahead);
+  ASSERT_TRUE(pass.feasible()) << NameOf(kRolloutViolationNames, pass.violation);
+  EXPECT_FALSE(pass.lead_present);
+  EXPECT_GT(pass.end_speed, 44.0);
+  EXPECT_GT(pass.progress, stay.progress + 20.0);
+  EXPECT_GT(pass.min_clearance, 2.0);
+  // Pulling out too late, 5 m behind it and closing at 10 m/s, is a collision, not a pass: the
+  // check, not the gap keeping, refuses it.
+  const std::vector<ObjectTimeline> close{Car(7, 110.0, -5.0, 30.0)};
+  EXPECT_EQ(Run(out, 100.0, 40.0, close).violation, RolloutViolation::kCollision);
+}
+
 TEST_F(RolloutTest, ACarTooCloseToBrakeForIsACollision) {
   // Stopped 20 m ahead of the ego at 44 m/s: 161 m to stop at 6 m/s².
   const RolloutResult r = Run(OnLine(EgoLane::kOuter), 100.0, 44.0, {Car(3, 120.0, -5.0, 0.0)});
@@ -134,7 +176,8 @@ TEST_F(RolloutTest, TheLongitudinalMarginGrowsWithTheClosingSpeed) {
 TEST_F(RolloutTest, APlanBeyondTheTrackLimitsIsRejected) {
   fixtures::StraightTableSpec spec;
   spec.offsets[0] = -7.5;  // the outer lane's box reaches 8.45 m: beyond the 8 m limit
-  const LineTable narrow = fixtures::StraightLineTable(spec);
+  LineTable narrow = fixtures::StraightLineTable(spec);
+  narrow.profile = table_.profile;  // the grip to make the move (7.5 m in 100 m at 40 m/s)
   const LateralPlan move =
       MakeTransition(narrow, 100.0, {0.0, 0.0, 0.0}, EgoLane::kOuter, 100.0, 0);
   const RolloutResult r =
@@ -200,6 +243,34 @@ TEST(RolloutLimitsTest, CorneringAtTheLimitLeavesLittleBraking) {
   const RolloutResult turn =
       Rollout(plan, turning, {100.0, v, 0.0}, ahead, params, publisher, scratch);
   EXPECT_EQ(turn.violation, RolloutViolation::kCollision);
+}
+
+// A transition's bend takes grip from braking as a turn does (the friction ellipse): the same
+// drop in speed ahead is braked for more slowly on a lane change than on a straight lane.
+TEST(RolloutLimitsTest, ALaneChangesBendLeavesLessBraking) {
+  RolloutParams params;
+  TrajectoryPublisherParams publisher;
+  RolloutScratch scratch;
+  LineTable table = fixtures::StraightLineTable();  // the simulator's μ = 0.5, with downforce
+  // Both lanes at 34 m/s, slowing to 20 m/s from s = 175 m.
+  for (std::size_t line : {0U, 1U}) {
+    std::fill(table.speed[line].begin(), table.speed[line].end(), 34.0);
+    std::fill(table.speed[line].begin() + static_cast<long>(175.0 / table.spacing),
+              table.speed[line].end(), 20.0);
+  }
+  LateralPlan lane;
+  lane.target = EgoLane::kCenter;
+  // From the outer lane to the center one (5 m) over 80 m: at 34 m/s up to 5.2 m/s² sideways,
+  // within the tires' grip but most of it.
+  const LateralPlan change =
+      MakeTransition(table, 100.0, {-5.0, 0.0, 0.0}, EgoLane::kCenter, 80.0, 1U);
+  const RolloutResult straight =
+      Rollout(lane, table, {100.0, 34.0, 0.0}, {}, params, publisher, scratch);
+  const RolloutResult bending =
+      Rollout(change, table, {100.0, 34.0, 0.0}, {}, params, publisher, scratch);
+  ASSERT_TRUE(straight.feasible());
+  ASSERT_TRUE(bending.feasible()) << NameOf(kRolloutViolationNames, bending.violation);
+  EXPECT_GT(bending.progress, straight.progress + 1.0);
 }
 
 TEST(RolloutParamsTest, ValidateNamesTheField) {

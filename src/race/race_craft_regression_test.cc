@@ -41,9 +41,9 @@ int EgoContacts(const std::string& scenario, double seconds, const std::vector<s
   return contacts;
 }
 
-// Hidden car: npc5 in the center lane at the exit of turn 2, seen late in the banked turn. The ray
-// filter's tracks found it at 23 m and the ego hit it at 31.7 s (0.7 s latency); the map's ground
-// (auto for this strategy) tracks it from 45 m.
+// Hidden car: npc1 on the optimized line at the exit of turn 2, seen late in the banked turn. The
+// ray filter's tracks had it 7.9 m ahead and the ego hit it at 33.4 s (0.7 s latency); on the
+// map's ground (auto for this strategy) the race is clean.
 TEST(RaceCraftRegression, ACarSeenLateInABankedTurnIsPassedCleanOnTheMapsGround) {
   const std::string scenario = SLIPSTREAM_SOURCE_DIR "/data/scenarios/craft/late-detection.yaml";
   EXPECT_EQ(EgoContacts(scenario, 35.0, {"latency.perception=0.7"}), 0);
@@ -51,17 +51,17 @@ TEST(RaceCraftRegression, ACarSeenLateInABankedTurnIsPassedCleanOnTheMapsGround)
             1);
 }
 
-// Track limit: behind npc3 braking in the short chute after turn 1, the ego swung across to
-// pass it and the plan reversed the move at 35 m/s: the car slid (8 m/s sideways), was replanned
-// from where it was heading, and ran 3 m past the inner limit (2.2 s off the track, 0.02 s
-// latency). The check now refuses a plan whose bend the car is too fast for (overspeed).
+// Track limit: into turn 2 at 42 m/s the ego weaved beside the outer lane, went 2.8 m/s
+// sideways, and the next plan asked it to slow to 30 m/s for its bend while turning: it slid 2.7 s
+// off the track (0.02 s latency). The check refuses a plan whose bend the car is too fast for
+// (overspeed).
 TEST(RaceCraftRegression, APlanTheCarIsTooFastToBendOntoIsRefused) {
-  const std::string scenario = SLIPSTREAM_SOURCE_DIR "/data/scenarios/craft/chute-slide.yaml";
+  const std::string scenario = SLIPSTREAM_SOURCE_DIR "/data/scenarios/craft/turn-entry-slide.yaml";
   const std::vector<std::string> at{"latency.perception=0.02"};
-  EXPECT_EQ(Race(scenario, 35.0, at).score.track_limit_penalty, 0.0);
+  EXPECT_EQ(Race(scenario, 40.0, at).score.track_limit_penalty, 0.0);
   std::vector<std::string> unchecked = at;
   unchecked.push_back("planning.predictive.rollout.overspeed_margin=100");
-  EXPECT_GT(Race(scenario, 35.0, unchecked).score.track_limit_penalty, 1.0);
+  EXPECT_GT(Race(scenario, 40.0, unchecked).score.track_limit_penalty, 1.0);
 }
 
 }  // namespace

@@ -1,15 +1,16 @@
 # Issue 20's race-craft failures, category "hidden car": a car the sensor sees late. Generated
-# scenario seed 10 (`slipstream scenario generate --seed 10`), kept as it was drawn. At the exit of
-# turn 2 npc5 runs at 33.8 m/s in the center lane while the ego comes at 47 m/s on the optimized
-# line, which crosses into that lane there. With the ray-ground filter the detector found nothing on
-# npc5 beyond 31 m in the banked turn, the tracker first had it 23 m ahead, and at 0.7 s of latency
-# the predictive strategy hit it at 31.7 s; with the map's ground (what `perception.ground_method:
-# auto` gives that strategy) it is tracked from 45 m and the race is clean
-# (docs/experiments/predictive.md, step 7; src/race/race_craft_regression_test.cc).
+# scenario seed 11 (`slipstream scenario generate --seed 11`), kept as it was drawn. At the exit of
+# turn 2 npc1 runs at 33 m/s 4.5 m left of the centreline, where the optimized line the ego follows
+# at 45 m/s passes. With the ray-ground filter the planner first had a track of it 7.9 m ahead
+# (the scan of 32.4 s, delivered at 33.1 s at 0.7 s of latency), every candidate failed, and the
+# ego hit it at 33.4 s; with the map's ground (what `perception.ground_method: auto` gives the
+# predictive strategy) the planner moved to the outer lane from the scan of 30.3 s and the race is
+# clean (docs/experiments/predictive.md, steps 7 and 9; src/race/race_craft_regression_test.cc).
+# Seed 10 was this category's scenario until step 9's planner raced it clean on either ground.
 name: craft-late-detection
 map: builtin:ims
 vehicle: builtin:dallara-av21
-seed: 10
+seed: 11
 time_limit: 300
 physics_rate: 500
 contact_penalty: 5
@@ -21,9 +22,9 @@ npcs:
       start_s: 202.35
       offset: 4.5
       laps: 1.3
-      speed: [[0, 5], [100, 40.823]]
+      speed: [[0, 5], [100, 32.983]]
       lane_changes:
-        - {at: 2243.57, offset: 0, length: 150}
+        - {at: 2535.61, offset: 0, length: 150}
     length: 4.9
     width: 1.9
   - name: npc2
@@ -31,9 +32,9 @@ npcs:
       start_s: 202.35
       offset: 0
       laps: 1.3
-      speed: [[0, 5], [100, 34.187]]
+      speed: [[0, 5], [100, 45.695], [746.513, 45.695], [846.513, 45.928]]
       lane_changes:
-        - {at: 2542.825, offset: 4.5, length: 150}
+        - {at: 1310.992, offset: 4.5, length: 150}
     length: 4.9
     width: 1.9
   - name: npc3
@@ -41,7 +42,7 @@ npcs:
       start_s: 202.35
       offset: -5
       laps: 1.3
-      speed: [[0, 5], [100, 36.197], [1312.609, 36.197], [1412.609, 40.241]]
+      speed: [[0, 5], [100, 37.78], [719.655, 37.78], [819.655, 40.95]]
     length: 4.9
     width: 1.9
   - name: npc4
@@ -49,9 +50,7 @@ npcs:
       start_s: 187.55
       offset: 4.5
       laps: 1.3
-      speed: [[0, 5], [100, 39.819]]
-      lane_changes:
-        - {at: 2408.495, offset: 0, length: 150}
+      speed: [[0, 5], [100, 30.85]]
     length: 4.9
     width: 1.9
   - name: npc5
@@ -59,8 +58,8 @@ npcs:
       start_s: 187.55
       offset: 0
       laps: 1.3
-      speed: [[0, 5], [100, 33.778]]
+      speed: [[0, 5], [100, 37.805]]
       lane_changes:
-        - {at: 1715.178, offset: -5, length: 150}
+        - {at: 3230.062, offset: -5, length: 150}
     length: 4.9
     width: 1.9
