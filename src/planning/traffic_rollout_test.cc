@@ -281,6 +281,11 @@ TEST(RolloutParamsTest, ValidateNamesTheField) {
   p = {};
   p.step = 0.0;
   EXPECT_EQ(Validate(p), "step: must be in (0, horizon] s");
+  p = {};
+  p.overspeed_margin = NAN;
+  EXPECT_EQ(Validate(p), "overspeed_margin: must be in [0, 100] m/s");
+  p.overspeed_margin = -0.5;
+  EXPECT_EQ(Validate(p), "overspeed_margin: must be in [0, 100] m/s");
 }
 
 }  // namespace
