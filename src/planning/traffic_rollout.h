@@ -25,7 +25,9 @@ struct ObjectTimeline {
 /// How the ego is driven along a plan over the horizon and what counts as too close. Distances
 /// between cars are in the track's frame: Δs along the centreline between box centres, Δd across.
 struct RolloutParams {
-  double horizon = 5.0;    ///< s
+  /// s. 7 rather than 5: a slow pair ahead is seen past, and a pass is started while there is
+  /// room (seeds 1–100 at 5, 6, 7, 8 and 10 s: docs/experiments/predictive.md step 10).
+  double horizon = 7.0;
   double step = 0.1;       ///< s
   double max_accel = 3.0;  ///< m/s², the car's forward acceleration in the rollout
   double max_decel = 6.0;  ///< m/s², its braking (the gap keeping's and the profile's)

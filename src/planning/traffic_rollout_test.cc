@@ -16,7 +16,9 @@ class RolloutTest : public ::testing::Test {
  protected:
   // The car's limits generous enough that max_accel and max_decel bind (the test of the tires'
   // limits sets its own).
+  // The scripted situations' figures are worked out over a 5 s horizon (the default is 7).
   RolloutTest() : table_(fixtures::StraightLineTable()) {
+    params_.horizon = 5.0;
     table_.profile.friction = 3.0;
     table_.profile.drag_coefficient = 0.0;
     table_.profile.max_power = 1e7;
@@ -194,6 +196,7 @@ TEST_F(RolloutTest, APlanBeyondTheTrackLimitsIsRejected) {
 // would saturate there (overspeed). With the room to brake, the same bend passes.
 TEST(RolloutLimitsTest, ABendTheCarCannotSlowDownForInTimeIsOverspeed) {
   RolloutParams params;
+  params.horizon = 5.0;  // the figures below are worked out over 5 s
   TrajectoryPublisherParams publisher;
   RolloutScratch scratch;
   LineTable table = fixtures::StraightLineTable();  // the simulator's μ = 0.5, with downforce
@@ -219,6 +222,7 @@ TEST(RolloutLimitsTest, ABendTheCarCannotSlowDownForInTimeIsOverspeed) {
 // a straight is hit on a line that corners at its grip speed on a 300 m radius.
 TEST(RolloutLimitsTest, CorneringAtTheLimitLeavesLittleBraking) {
   RolloutParams params;
+  params.horizon = 5.0;  // the figures below are worked out over 5 s
   TrajectoryPublisherParams publisher;
   RolloutScratch scratch;
   LineTable table = fixtures::StraightLineTable();  // the simulator's μ = 0.5, with downforce
@@ -249,6 +253,7 @@ TEST(RolloutLimitsTest, CorneringAtTheLimitLeavesLittleBraking) {
 // drop in speed ahead is braked for more slowly on a lane change than on a straight lane.
 TEST(RolloutLimitsTest, ALaneChangesBendLeavesLessBraking) {
   RolloutParams params;
+  params.horizon = 5.0;  // the figures below are worked out over 5 s
   TrajectoryPublisherParams publisher;
   RolloutScratch scratch;
   LineTable table = fixtures::StraightLineTable();  // the simulator's μ = 0.5, with downforce

@@ -42,12 +42,18 @@ int EgoContacts(const std::string& scenario, double seconds, const std::vector<s
 }
 
 // Hidden car: npc1 on the optimized line at the exit of turn 2, seen late in the banked turn. The
-// ray filter's tracks had it 7.9 m ahead and the ego hit it at 33.4 s (0.7 s latency); on the
-// map's ground (auto for this strategy) the race is clean.
+// ray filter's tracks had it 7.9 m ahead and the ego hit it at 33.4 s (0.7 s latency, the 5 s
+// rollout horizon of then; with 7 s the ego is elsewhere by then); on the map's ground (auto for
+// this strategy) the race is clean.
 TEST(RaceCraftRegression, ACarSeenLateInABankedTurnIsPassedCleanOnTheMapsGround) {
   const std::string scenario = SLIPSTREAM_SOURCE_DIR "/data/scenarios/craft/late-detection.yaml";
   EXPECT_EQ(EgoContacts(scenario, 35.0, {"latency.perception=0.7"}), 0);
-  EXPECT_GE(EgoContacts(scenario, 35.0, {"latency.perception=0.7", "perception.ground_method=ray"}),
+  EXPECT_EQ(EgoContacts(scenario, 35.0,
+                        {"latency.perception=0.7", "planning.predictive.rollout.horizon=5"}),
+            0);
+  EXPECT_GE(EgoContacts(scenario, 35.0,
+                        {"latency.perception=0.7", "perception.ground_method=ray",
+                         "planning.predictive.rollout.horizon=5"}),
             1);
 }
 
