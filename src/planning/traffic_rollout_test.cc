@@ -15,8 +15,8 @@ namespace {
 class RolloutTest : public ::testing::Test {
  protected:
   // The car's limits generous enough that max_accel and max_decel bind (the test of the tires'
-  // limits sets its own).
-  // The scripted situations' figures are worked out over a 5 s horizon (the default is 7).
+  // limits sets its own), and the 5 s horizon the scripted situations' figures are worked out
+  // over (the default is 7).
   RolloutTest() : table_(fixtures::StraightLineTable()) {
     params_.horizon = 5.0;
     table_.profile.friction = 3.0;
