@@ -209,13 +209,14 @@ echo
 sqlite3 "$pdb" "SELECT group_concat(seed || ' at ' || replace(replace(params, 'latency.perception=', ''), ',preset=slipstream', '') || ' s (' || contacts || ', ' || printf('%.2f', track_limit_penalty) || ' s)', '; ')
   FROM races WHERE strategy = 'predictive' AND (contacts > 0 OR track_limit_penalty > 0)"
 echo
-echo "The reference races with the predictive strategy (\`race --preset slipstream --set planning.strategy=predictive --scenario S --perception-latency L --json\`):"
+echo "The reference races with the paper's rules on the same car (\`race --preset slipstream --set planning.strategy=paper --scenario S --perception-latency L --json\`;"
+echo "the predictive strategy's are the slipstream rows of the first table):"
 echo
 echo "| scenario | latency | finished | contacts | overtakes | time | off track | free lap | time / free lap |"
 echo "|---|---|---|---|---|---|---|---|---|"
 for scenario in aichallenge2021-train blind-zone; do
   for latency in 0.02 0.7; do
-    "$bin" race --preset slipstream --set planning.strategy=predictive --scenario $scenario --perception-latency $latency --json >"$tmp/r.json"
+    "$bin" race --preset slipstream --set planning.strategy=paper --scenario $scenario --perception-latency $latency --json >"$tmp/r.json"
     json "$tmp/r.json" "\`| $scenario | $latency s | \${j.hasFinished ? 'yes' : 'no'} | \${j.contacts} | \${j.overtakes}/\${j.npcs} | \${j.time.toFixed(3)} s | \${j.trackLimitPenalty.toFixed(2)} s | \${j.freeLapTime.toFixed(3)} s | \${j.timeOverFreeLap.toFixed(4)} |\`"
   done
 done

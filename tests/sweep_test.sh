@@ -81,6 +81,13 @@ if [ $r1 -eq 0 ] && [ $r2 -eq 0 ] && [ "$(rows "$tmp/c.sqlite")" = 6 ] && [ $((n
 "$bin" sweep --scenarios "$tmp/short" --set planning.selector.pause_scans=20,planning.lines.grip_scale=0.9 --set preset=slipstream --db "$tmp/s.sqlite" >/dev/null 2>&1
 if [ "$(sqlite3 "$tmp/s.sqlite" "SELECT GROUP_CONCAT(params, ';') FROM (SELECT DISTINCT params FROM races ORDER BY params)")" = "planning.lines.grip_scale=0.9,planning.selector.pause_scans=20;preset=slipstream" ] &&
   [ "$(rows "$tmp/s.sqlite")" = 12 ]; then ok; else bad "two --set parameter sets"; fi
+# Without --strategy each set races with its own config's strategy (the preset's is predictive);
+# --strategy overrides it for every set.
+if [ "$(sqlite3 "$tmp/s.sqlite" "SELECT GROUP_CONCAT(params || '=' || strategy, ';') FROM (SELECT DISTINCT params, strategy FROM races ORDER BY params)")" = "planning.lines.grip_scale=0.9,planning.selector.pause_scans=20=paper;preset=slipstream=predictive" ]
+then ok; else bad "a sweep without --strategy: each set's own strategy"; fi
+"$bin" sweep --scenarios "$tmp/short" --strategy paper --set preset=slipstream --db "$tmp/sp.sqlite" >/dev/null 2>&1
+if [ "$(sqlite3 "$tmp/sp.sqlite" "SELECT GROUP_CONCAT(DISTINCT strategy) FROM races")" = paper ] && [ "$(rows "$tmp/sp.sqlite")" = 6 ]
+then ok; else bad "--strategy paper over preset=slipstream"; fi
 
 # The rows are what `race` itself prints for the same scenario and strategy.
 expected=$("$bin" race --scenario "$tmp/short/s2.yaml" --json | grep '^  "distance"' | grep -o '[0-9.]*')

@@ -1,11 +1,13 @@
-# This project's stack: the paper's with speed profiles from the car's own g-g-v envelope (98 % of
-# it), the dynamic bicycle MPC (allowed 5 m/s² of lateral correction around its feedforward, the
-# paper's kinematic one 4), the lateral nudge and a filtered odometry. Every other key is the
-# paper stack's (docs/config.md). Why each: docs/vehicle-envelope.md,
-# docs/experiments/dynamic-mpc.md, docs/experiments/lateral-nudge.md and
-# docs/experiments/odometry-filter.md.
+# This project's stack: the predictive planner on tracked cars (the map's ground under them)
+# instead of the paper's lane-switch rules, speed profiles from the car's own g-g-v envelope (98 %
+# of it), the dynamic bicycle MPC (allowed 5 m/s² of lateral correction around its feedforward, the
+# paper's kinematic one 4), the lateral nudge (for planning.strategy=paper) and a filtered
+# odometry. Every other key is the paper stack's (docs/config.md). Why each:
+# docs/experiments/predictive.md, docs/vehicle-envelope.md, docs/experiments/dynamic-mpc.md,
+# docs/experiments/lateral-nudge.md and docs/experiments/odometry-filter.md.
 name: slipstream
 planning:
+  strategy: predictive
   lines:
     speed_model: envelope
     grip_scale: 0.98

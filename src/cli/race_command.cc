@@ -118,8 +118,9 @@ Command AddRaceCommand(CLI::App& app) {
   auto* preset =
       cmd->add_option("--preset", state->preset,
                       "a shipped config: paper (the default: the paper's stack) or slipstream "
-                      "(this project's: the dynamic MPC, profiles at 98 % of the car's envelope, "
-                      "the lateral nudge); the same as --config builtin:NAME")
+                      "(this project's: the predictive planner on tracked cars, the dynamic MPC, "
+                      "profiles at 98 % of the car's envelope); the same as --config "
+                      "builtin:NAME")
           ->check(CLI::IsMember(BuiltinConfigNames()));
   cmd->add_option("--config", state->config,
                   "a config file (YAML, read as a layer on the defaults; --print-config writes "

@@ -116,7 +116,9 @@ Command AddSweepCommand(CLI::App& app) {
   cmd->add_option("--scenarios", options->scenarios_dir,
                   "race every .yaml scenario file in this directory instead");
   cmd->add_option("--strategy", options->strategies,
-                  "comma-separated strategies (paper, lanes, predictive; default paper)")
+                  "comma-separated strategies (paper, lanes, predictive), each set raced with "
+                  "each; default: each set's own (paper for the defaults, predictive for "
+                  "preset=slipstream)")
       ->delimiter(',');
   cmd->add_option("--set", options->sets,
                   "a parameter set: comma-separated PATH=VALUE config keys (docs/config.md), "

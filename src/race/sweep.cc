@@ -163,11 +163,15 @@ std::vector<Job> Jobs(const SweepOptions& options, const std::vector<ScenarioJob
   int configs = 0;
   for (const std::string& set : sets) {
     const ParameterSet parsed = ParseSet(set);
-    for (const std::string& strategy : options.strategies) {
+    // "": the set's own strategy.
+    const std::vector<std::string> strategies =
+        options.strategies.empty() ? std::vector<std::string>{""} : options.strategies;
+    for (const std::string& axis : strategies) {
       RaceConfigBuilder builder = parsed.config;
-      builder.ApplyKey("planning.strategy", strategy, "--strategy " + strategy);
+      if (!axis.empty()) builder.ApplyKey("planning.strategy", axis, "--strategy " + axis);
       // A bad value's message names the set (or the config file) that gave it.
       const RaceConfig config = builder.Finish();
+      const std::string strategy(NameOf(kStrategyNames, config.planning.strategy));
       const std::string file = (temp_dir / fmt::format("config-{}.yaml", configs++)).string();
       WriteTextFile(file, FormatRaceConfig(config));
       for (const ScenarioJob& scenario : scenarios) {

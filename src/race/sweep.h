@@ -12,7 +12,9 @@ struct SweepOptions {
   int generate = 0;  ///< N generated scenarios, seeds seed .. seed + N − 1
   std::uint64_t seed = 1;
   std::string scenarios_dir;  ///< or every .yaml scenario in this directory
-  std::vector<std::string> strategies = {"paper"};
+  /// Each set raced with each of these planning.strategy values; none: with the strategy its own
+  /// config names (the paper's for the defaults, the predictive one for preset=slipstream).
+  std::vector<std::string> strategies;
   /// Parameter sets, each "PATH=VALUE,PATH=VALUE" of config keys (docs/config.md), and
   /// preset=NAME or config=FILE for the config they change (default: the paper's stack). None:
   /// one set, the defaults.
