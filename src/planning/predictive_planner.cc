@@ -146,19 +146,24 @@ const PredictiveDecision& PredictivePlanner::Decide(std::span<const PredictedObj
   ego_ = ego;
   const double v = std::max(0.0, odometry.linear_x);
   // The car is planned from the plan it follows (its offset, slope and curvature there), so that
-  // a new plan continues the old one; from where it is and where it is heading (its velocity's
-  // direction against the track's) on the first cycle, or when it is off its plan — braking in a
-  // turn, it can lag a transition by metres, and a new plan from the old one's state would then
-  // ask it for a step.
-  const double course =
-      odometry.yaw + std::atan2(odometry.linear_y, std::max(odometry.linear_x, 1.0));
-  const double slope = std::tan(std::clamp(WrapAngle(course - table_.HeadingAt(ego.s)), -1.0, 1.0));
-  LateralSample from{ego.d, slope, 0.0};
+  // a new plan continues the old one. When it is off its plan by more than replan_error (braking
+  // in a turn, it can lag a transition by metres, and a plan from the old one's state would then
+  // ask it for a step), from where it is with the old plan's slope: not the way it is heading,
+  // since a car that overshot its plan sideways is heading away from it, and a quintic from that
+  // slope overshoots further (seed 84 at 0.7 s: from a slope of −0.24, 0.7 m past the outer
+  // limit; docs/experiments/predictive.md step 11). On the first cycle, from where it is and
+  // where it is heading (its velocity's direction against the track's).
+  LateralSample from;
   bool replan = !have_plan_;
   if (have_plan_) {
     const LateralSample on_plan = PlanOffsetAt(plan_, table_, ego.s);
     replan = std::abs(ego.d - on_plan.d) > params_.replan_error;
-    if (!replan) from = on_plan;
+    from = replan ? LateralSample{ego.d, on_plan.d1, 0.0} : on_plan;
+  } else {
+    const double course =
+        odometry.yaw + std::atan2(odometry.linear_y, std::max(odometry.linear_x, 1.0));
+    from = {ego.d, std::tan(std::clamp(WrapAngle(course - table_.HeadingAt(ego.s)), -1.0, 1.0)),
+            0.0};
   }
   if (replan) {
     // To the line nearest the car, as the shortest transition.

@@ -127,6 +127,27 @@ TEST_F(PredictivePlannerTest, TheTrajectoryIsThePlanFromWhereTheCarIs) {
   EXPECT_NEAR(end.d, Optimized(planner, end.s), 0.05);
 }
 
+TEST_F(PredictivePlannerTest, ACarOffItsPlanIsReplannedFromWhereItIsWithThePlansSlope) {
+  PredictivePlanner planner(*track_, *lines_, params_, publisher_);
+  planner.Decide({}, Car(1.0, 50.0, Lane(EgoLane::kCenter), 40.0));
+  const double s = 54.0;
+  const LateralSample old_plan = PlanOffsetAt(planner.plan(), planner.table(), s);
+  // 3 m left of its plan (replan_error is 1 m), heading 0.25 rad further left.
+  msgs::Odometry car = Car(1.1, s, old_plan.d + 3.0, 40.0);
+  car.yaw += 0.25;
+  planner.Decide({}, car);
+  const double ego_s = track_->ToFrenet({car.x, car.y}).s;
+  const LateralSample now = PlanOffsetAt(planner.plan(), planner.table(), ego_s);
+  EXPECT_NEAR(now.d, old_plan.d + 3.0, 0.01);  // no step to where the old plan is
+  // The old plan's slope there, not the car's tan(0.25) = 0.26 away from it.
+  EXPECT_NEAR(now.d1, old_plan.d1, 0.01);
+  EXPECT_LT(std::abs(now.d1), 0.05);
+  // On the first cycle there is no plan: from the way the car is heading.
+  PredictivePlanner fresh(*track_, *lines_, params_, publisher_);
+  fresh.Decide({}, car);
+  EXPECT_NEAR(PlanOffsetAt(fresh.plan(), fresh.table(), ego_s).d1, std::tan(0.25), 0.01);
+}
+
 TEST_F(PredictivePlannerTest, ASlowerCarAheadOnItsLineIsPassedInAnotherLine) {
   PredictivePlanner planner(*track_, *lines_, params_, publisher_);
   // Settle on the optimized line.
