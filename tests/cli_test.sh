@@ -313,7 +313,7 @@ expect_error "scenario 'nope': not a built-in scenario" race --scenario nope
 if grep -q '"nudge": "on"' "$tmp/nudge.json" && grep -q ',shifted,' "$tmp/nudge/scans.csv"; then ok
 else bad "race --nudge on: shifts the path in the training race"; fi
 if "$bin" race --no-npcs --json | grep -q '"nudge": "off"'; then ok; else bad "race: nudge off by default"; fi
-# --preset slipstream's race (the predictive planner: 100.304 s, 0 contacts, 4/5) is pinned by
+# --preset slipstream's race (the predictive planner: 100.488 s, 0 contacts, 4/5) is pinned by
 # tests/race_golden_test.sh.
 # An option given with the preset wins over it.
 if "$bin" race --preset slipstream --nudge off --no-npcs --json | grep -q '"nudge": "off"'; then ok

@@ -94,6 +94,7 @@ void PredictivePlanner::BuildTimelines(std::span<const PredictedObject> objects,
   const RolloutParams& r = params_.rollout;
   const auto steps = static_cast<std::size_t>(std::floor(r.horizon / r.step + 1e-9)) + 1;
   const double L = table_.length;
+  timelines_stamp_ = stamp;
   std::size_t used = 0;
   for (const PredictedObject& o : objects) {
     if (std::abs(PeriodicDifference(o.s, ego_s, L)) > kTimelineRange) continue;
@@ -300,10 +301,25 @@ LeadVehicle PredictivePlanner::LeadAt(double stamp, double ego_s, double ego_spe
     const double v_o = o.v_s * (1.0 - table_.At(table_.curvature, s) * d);
     const double catch_gap =
         LongitudinalNeed(r, 0.5 * (r.ego_length + length), o.sigma_s, ego_speed - v_o);
-    if (!InCorridor(plan_, table_, s, d, v_o, ds, ego_speed,
-                    0.5 * (r.ego_width + width) + r.follow_margin, catch_gap, r.horizon)) {
-      continue;
+    bool in = InCorridor(plan_, table_, s, d, v_o, ds, ego_speed,
+                         0.5 * (r.ego_width + width) + r.follow_margin, catch_gap, r.horizon);
+    if (!in && o.lane_change && r.follow_moving_in) {
+      // Moving into the corridor while still ahead (the rollout's rule), from its timeline.
+      const auto t = std::find_if(timelines_.begin(), timelines_.end(),
+                                  [&](const ObjectTimeline& x) { return x.id == o.id; });
+      const auto k0 = static_cast<std::size_t>(
+          std::max(0.0, std::floor((stamp - timelines_stamp_) / r.step + 1e-9)));
+      if (t != timelines_.end() && k0 + 1 < t->s.size()) {
+        const std::size_t n = t->s.size() - k0;
+        lead_entry_.resize(n);
+        IntoCorridorSteps(plan_, table_, std::span(t->s).subspan(k0), std::span(t->d).subspan(k0),
+                          0.5 * (r.ego_width + width) + r.follow_margin, lead_entry_);
+        const int entry = lead_entry_[0];
+        in = entry > 0 && AheadWhenItMovesIn(entry, t->s[k0 + static_cast<std::size_t>(entry)],
+                                             ego_s, ego_speed, r.step, table_.length);
+      }
     }
+    if (!in) continue;
     const double gap = ds - 0.5 * length;
     if (gap < best) {
       best = gap;

@@ -189,6 +189,32 @@ TEST_F(PredictivePlannerTest, WithEveryLineTakenItFollowsTheCarAhead) {
   EXPECT_GE(t.points[40].speed, 30.0);
 }
 
+TEST_F(PredictivePlannerTest, TheTrajectoryBrakesForACarMovingIntoItsLineAhead) {
+  params_.switch_penalty = 100.0;  // it keeps its line: the published trajectory's gap keeping
+  PredictivePlanner planner(*track_, *lines_, params_, publisher_);
+  planner.Decide({}, Car(1.0, 20.0, Lane(EgoLane::kOuter), 40.0));
+  planner.Decide({}, Car(5.0, 300.0, Lane(EgoLane::kOuter), 46.0));
+  const double d_plan = PlanD(planner.plan(), planner.table(), 330.0);
+  // 16 m ahead at 38 m/s, 5 m to the left of the plan, moving across onto it at 2.5 m/s.
+  PredictedObject across = Npc(9, 5.1, 320.0, d_plan + 5.0, 38.0);
+  across.lane_change = true;
+  across.v_d = -2.5;
+  for (PredictedState& p : across.path) {
+    p.d = std::max(d_plan, across.d + across.v_d * (p.time - across.time));
+  }
+  PredictedObject stays = Npc(9, 5.1, 320.0, d_plan + 5.0, 38.0);
+  const msgs::Odometry car = Car(5.1, 304.0, Lane(EgoLane::kOuter), 46.0);
+  const auto first_speed = [&](const PredictedObject& o) {
+    PredictivePlanner p = planner;
+    const PredictiveDecision& decision = p.Decide({{o}}, car);
+    EXPECT_EQ(decision.reason, LaneDecisionReason::kKeep) << Describe(decision);
+    return p.Trajectory(car).points[20].speed;
+  };
+  // Not yet in the corridor (5 m beside it): only its prediction says it will be.
+  EXPECT_LT(first_speed(across), first_speed(stays) - 3.0);
+  EXPECT_NEAR(first_speed(stays), 48.0, 0.5);  // the line's speed: it is passed
+}
+
 TEST_F(PredictivePlannerTest, ItDoesNotCutInFrontOfACarCloseBehind) {
   PredictivePlanner planner(*track_, *lines_, params_, publisher_);
   // Just past a car in the center lane, both at the top speed, the ego in the outer lane: the

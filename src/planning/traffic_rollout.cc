@@ -53,6 +53,22 @@ bool InCorridor(const LateralPlan& plan, const LineTable& table, double s, doubl
   return std::abs(d - PlanD(plan, table, meet)) < half_width;
 }
 
+void IntoCorridorSteps(const LateralPlan& plan, const LineTable& table, std::span<const double> s,
+                       std::span<const double> d, double half_width, std::span<int> next) {
+  int entry = -1;
+  for (std::size_t k = s.size(); k-- > 0;) {
+    if (std::abs(d[k] - PlanD(plan, table, s[k])) < half_width) entry = static_cast<int>(k);
+    next[k] = entry;
+  }
+}
+
+bool AheadWhenItMovesIn(int entry, double car_s, double ego_s, double ego_speed, double step,
+                        double track_length) {
+  if (entry < 0) return false;
+  const double ego_then = ego_s + std::max(ego_speed, 0.0) * step * entry;
+  return PeriodicDifference(car_s, ego_then, track_length) > 0.0;
+}
+
 RolloutResult Rollout(const LateralPlan& plan, const LineTable& table, const RolloutStart& ego,
                       std::span<const ObjectTimeline> objects, const RolloutParams& p,
                       const TrajectoryPublisherParams& publisher, RolloutScratch& scratch) {
@@ -97,6 +113,18 @@ RolloutResult Rollout(const LateralPlan& plan, const LineTable& table, const Rol
 
   std::vector<double>& start_lateral = scratch.start_lateral;
   start_lateral.assign(objects.size(), INFINITY);
+  // The cars that move sideways over the horizon: where each comes into the plan's corridor.
+  const auto width = static_cast<std::size_t>(steps) + 1;
+  std::vector<int>& next_entry = scratch.next_entry;
+  next_entry.assign(objects.size() * width, -1);
+  for (std::size_t j = 0; j < objects.size(); ++j) {
+    const ObjectTimeline& o = objects[j];
+    const std::size_t n = std::min(o.s.size(), width);
+    if (!p.follow_moving_in || n == 0 || std::abs(o.d[n - 1] - o.d[0]) < 0.05) continue;
+    const double half_widths = 0.5 * (p.ego_width + o.width);
+    IntoCorridorSteps(plan, table, std::span(o.s).first(n), std::span(o.d).first(n),
+                      half_widths + p.follow_margin, std::span(next_entry).subspan(j * width, n));
+  }
   double ahead = 0.0, v = std::max(0.0, ego.speed);
   for (int i = 0; i <= steps; ++i) {
     const double tau = i * p.step;
@@ -145,8 +173,12 @@ RolloutResult Rollout(const LateralPlan& plan, const LineTable& table, const Rol
       }
       if (ds > 0.0 && ds - 0.5 * o.length < lead_gap) {
         const double v_o = o.v_s[at] * (1.0 - table.At(table.curvature, o.s[at]) * o.d[at]);
+        const int entry = next_entry[j * width + std::min<std::size_t>(at, width - 1)];
         if (InCorridor(plan, table, o.s[at], o.d[at], v_o, ds, v, half_widths + p.follow_margin,
-                       long_need, p.horizon - tau)) {
+                       long_need, p.horizon - tau) ||
+            (entry > static_cast<int>(at) &&
+             AheadWhenItMovesIn(entry - static_cast<int>(at), o.s[static_cast<std::size_t>(entry)],
+                                s_e, v, p.step, L))) {
           lead_gap = ds - 0.5 * o.length;
           lead_speed = v_o;
         }

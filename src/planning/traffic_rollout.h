@@ -55,6 +55,9 @@ struct RolloutParams {
   /// tires where it is (PlanGripSpeedAt); beyond it the plan is one the car cannot brake for in
   /// time and would slide off (a transition that reverses a sideways move, asked at speed).
   double overspeed_margin = 1.0;
+  /// A car moving sideways is followed from when it starts to move into the plan's corridor
+  /// ahead of the ego (AheadWhenItMovesIn), not only once it is in it.
+  bool follow_moving_in = true;
 
   template <typename Archive>
   void Serialize(Archive& a) {
@@ -73,6 +76,7 @@ struct RolloutParams {
     a.Visit("limit_margin", limit_margin);
     a.Visit("error_settle_time", error_settle_time);
     a.Visit("overspeed_margin", overspeed_margin);
+    a.Visit("follow_moving_in", follow_moving_in);
   }
 };
 
@@ -121,6 +125,7 @@ struct RolloutScratch {
   /// (PlanGripSpeedAt) every 2 table spacings ahead of the ego.
   std::vector<double> speed, limit;
   std::vector<double> start_lateral;  ///< |Δd| to each car at the start
+  std::vector<int> next_entry;        ///< IntoCorridorSteps of each car moving sideways
 };
 
 /// m between centres along the track under which the ego is too close to a car (the check's
@@ -140,9 +145,25 @@ bool InCorridor(const LateralPlan& plan, const LineTable& table, double s, doubl
                 double ahead, double ego_speed, double half_width, double catch_gap,
                 double horizon);
 
+/// For a car predicted at offsets d[k] and centreline s[k] (k = 0 … n − 1), the first k' ≥ k at
+/// which it is within half_width of the plan's offset at its s, for every k (−1: none), into
+/// `next` (n long).
+void IntoCorridorSteps(const LateralPlan& plan, const LineTable& table, std::span<const double> s,
+                       std::span<const double> d, double half_width, std::span<int> next);
+
+/// Whether a car moving sideways, predicted into the plan's corridor at step `entry` (of `step`
+/// s, counted from now; IntoCorridorSteps), is still ahead of the ego then: at `car_s` (its s
+/// then) against the ego driving on from ego_s at ego_speed. Such a car is followed from when it
+/// starts to move across, not from when it is in the corridor: an NPC changing lanes 14 m ahead
+/// at 7 m/s slower, seen in the ego's corridor only 0.3 s before the contact at 0.7 s of latency,
+/// could not be braked for (seed 36; docs/experiments/predictive.md step 11).
+bool AheadWhenItMovesIn(int entry, double car_s, double ego_s, double ego_speed, double step,
+                        double track_length);
+
 /// Drives the ego along `plan` for the horizon: at each step it aims at the plan's speed (braked
 /// ahead of where it drops, at max_decel) capped by the gap keeping behind the nearest car in the
-/// plan's corridor (InCorridor; GapSpeedLimit, the same rule the published trajectory gets), at
+/// plan's corridor (InCorridor, or one moving into it: AheadWhenItMovesIn; GapSpeedLimit, the
+/// same rules the published trajectory gets), at
 /// most max_accel / max_decel away from its speed; and checks each step against every car (too
 /// close, cut in), the plan against the track limits and the ego's speed against the plan's
 /// limit where it is (overspeed), ending at the first violation.

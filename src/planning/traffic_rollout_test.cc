@@ -79,6 +79,46 @@ TEST_F(RolloutTest, ASlowerCarAheadInTheLineIsFollowedNotHit) {
   EXPECT_GT(r.min_clearance, 3.0);  // it never came within the margins
 }
 
+TEST(IntoCorridorTest, EachStepGetsTheFirstStepFromItAtWhichTheCarIsInTheCorridor) {
+  const LineTable table = fixtures::StraightLineTable();
+  LateralPlan outer;  // d −5
+  outer.target = EgoLane::kOuter;
+  const std::vector<double> s{100, 110, 120, 130, 140, 150, 160};
+  const std::vector<double> d{0, -1, -2, -3, -4, -3, 0};  // in within 2.4 m of −5: d < −2.6
+  std::vector<int> next(s.size());
+  IntoCorridorSteps(outer, table, s, d, 2.4, next);
+  EXPECT_EQ(next, (std::vector<int>{3, 3, 3, 3, 4, 5, -1}));
+  // Still ahead of the ego when it is in: 1 s from now the car is at 150 m.
+  EXPECT_TRUE(AheadWhenItMovesIn(10, 150.0, 100.0, 40.0, 0.1, table.length));   // ego at 140
+  EXPECT_FALSE(AheadWhenItMovesIn(10, 150.0, 100.0, 60.0, 0.1, table.length));  // at 160
+  EXPECT_FALSE(AheadWhenItMovesIn(-1, 150.0, 100.0, 40.0, 0.1, table.length));
+}
+
+TEST_F(RolloutTest, ACarMovingIntoTheLineAheadIsFollowedFromWhenItStartsToMove) {
+  // The ego at 47 m/s in the outer lane (d −5); a car 14 m ahead at 40 m/s in the center lane
+  // (d 0) moving across into the outer one at 2.2 m/s (there after 2.3 s). Seed 36's contact at
+  // 0.7 s of latency: followed only once it is in the corridor, the ego cannot brake in time.
+  ObjectTimeline across = Car(3, 114.0, 0.0, 40.0);
+  for (std::size_t i = 0; i < across.d.size(); ++i) {
+    across.d[i] = std::max(-5.0, -2.2 * static_cast<double>(i) * params_.step);
+  }
+  const RolloutResult r = Run(OnLine(EgoLane::kOuter), 100.0, 47.0, {across});
+  EXPECT_TRUE(r.feasible()) << NameOf(kRolloutViolationNames, r.violation) << " at "
+                            << r.violation_time;
+  EXPECT_TRUE(r.lead_present);
+  EXPECT_NEAR(r.lead_speed, 40.0, 1e-9);
+  // The same car staying in its lane is passed, not followed.
+  const RolloutResult stays = Run(OnLine(EgoLane::kOuter), 100.0, 47.0, {Car(3, 114.0, 0.0, 40.0)});
+  EXPECT_TRUE(stays.feasible());
+  EXPECT_FALSE(stays.lead_present);
+  // One that moves in slowly (1 m/s: in the corridor after 2.6 s), by when the ego is past it.
+  ObjectTimeline late = Car(3, 104.0, 0.0, 30.0);
+  for (std::size_t i = 0; i < late.d.size(); ++i) {
+    late.d[i] = std::max(-5.0, -1.0 * static_cast<double>(i) * params_.step);
+  }
+  EXPECT_FALSE(Run(OnLine(EgoLane::kOuter), 100.0, 47.0, {late}).lead_present);
+}
+
 TEST_F(RolloutTest, TheCorridorIsWhereThePlanMeetsTheCarNotWhereTheEgoIsNow) {
   // The ego at s 100 in the outer lane (d −5) at 40 m/s, a car 40 m ahead in the same lane at 35:
   // it would come within 8 m of it in 6.4 s, past the 5 s horizon (the ego then at s 300).

@@ -57,17 +57,29 @@ TEST(RaceCraftRegression, ACarSeenLateInABankedTurnIsPassedCleanOnTheMapsGround)
             1);
 }
 
-// Track limit: into turn 2 at 42 m/s the ego weaved beside the outer lane, went 2.8 m/s
-// sideways, and the next plan asked it to slow to 30 m/s for its bend while turning: it slid 2.7 s
-// off the track (0.02 s latency). The check refuses a plan whose bend the car is too fast for
+// Track limit: in turn 1 behind a car at 33 m/s the ego moved between the inner lane and the
+// optimized line, went 3.6 m/s sideways, and with the check off ran 2.9 s beyond the inner limit
+// from 27.7 s (0.02 s latency). The check refuses a plan whose bend the car is too fast for
 // (overspeed).
 TEST(RaceCraftRegression, APlanTheCarIsTooFastToBendOntoIsRefused) {
   const std::string scenario = SLIPSTREAM_SOURCE_DIR "/data/scenarios/craft/turn-entry-slide.yaml";
   const std::vector<std::string> at{"latency.perception=0.02"};
-  EXPECT_EQ(Race(scenario, 40.0, at).score.track_limit_penalty, 0.0);
+  EXPECT_EQ(Race(scenario, 35.0, at).score.track_limit_penalty, 0.0);
   std::vector<std::string> unchecked = at;
   unchecked.push_back("planning.predictive.rollout.overspeed_margin=100");
-  EXPECT_GT(Race(scenario, 40.0, unchecked).score.track_limit_penalty, 1.0);
+  EXPECT_GT(Race(scenario, 35.0, unchecked).score.track_limit_penalty, 1.0);
+}
+
+// Lane change by the NPC: npc5 14 m ahead at 40 m/s moved across into the ego's lane (the ego at
+// 47 m/s); followed only once it was in the ego's corridor, it was braked for 0.3 s before the
+// contact at 59.2 s (0.7 s latency). Followed from when it starts across, the race is clean.
+TEST(RaceCraftRegression, ACarChangingLanesIntoTheEgosIsFollowedFromWhenItStarts) {
+  const std::string scenario = SLIPSTREAM_SOURCE_DIR "/data/scenarios/craft/npc-lane-change.yaml";
+  EXPECT_EQ(EgoContacts(scenario, 61.0, {"latency.perception=0.7"}), 0);
+  EXPECT_GE(
+      EgoContacts(scenario, 61.0,
+                  {"latency.perception=0.7", "planning.predictive.rollout.follow_moving_in=false"}),
+      1);
 }
 
 }  // namespace

@@ -1,17 +1,17 @@
 # Issue 20's race-craft failures, category "track limit": a plan the car cannot drive. Generated
-# scenario seed 58 (`slipstream scenario generate --seed 58`), kept as it was drawn. Into turn 2 at
-# 42 m/s the predictive strategy weaved between the outer lane and 2 m right of it (four short
-# transitions in 1.5 s), the car went 2.8 m/s sideways, and the next plan asked it to slow from 42
-# to 30 m/s for its bend while turning: it slid to 9.8 m right of the centreline, 2.7 s off the
-# track (0.02 s latency, with `planning.predictive.rollout.overspeed_margin=100`). The rollout
-# refuses a plan whose bend the car is too fast for (the default margin, 1 m/s), and the race is
-# clean (docs/experiments/predictive.md, steps 8 and 9; src/race/race_craft_regression_test.cc).
-# Seed 38 (the chute after turn 1) was this category's scenario until step 9's corridor change
-# passed that car earlier and the slide no longer happened with or without the check.
+# scenario seed 31 (`slipstream scenario generate --seed 31`), kept as it was drawn. In turn 1,
+# 30 m behind a car at 33 m/s, the predictive strategy moved between the inner lane and the
+# optimized line (switches at 24.9, 25.3 and 27.1 s), the car went 3.6 m/s sideways at 34 m/s,
+# and with `planning.predictive.rollout.overspeed_margin=100` (the check off) it ran 2.9 s beyond
+# the inner limit from 27.7 s (0.02 s latency). The rollout refuses a plan whose bend the car is
+# too fast for (the default margin, 1 m/s), and the race is clean (docs/experiments/predictive.md,
+# steps 8, 9 and 11; src/race/race_craft_regression_test.cc). Seed 58 was this category's
+# scenario until step 11's following of cars moving into the ego's corridor kept it clean without
+# the check, and seed 38 before it until step 9.
 name: craft-turn-entry-slide
 map: builtin:ims
 vehicle: builtin:dallara-av21
-seed: 58
+seed: 31
 time_limit: 300
 physics_rate: 500
 contact_penalty: 5
@@ -23,7 +23,7 @@ npcs:
       start_s: 202.35
       offset: 4.5
       laps: 1.3
-      speed: [[0, 5], [100, 32.6], [2554.161, 32.6], [2654.161, 43.429]]
+      speed: [[0, 5], [100, 37.625], [1677.827, 37.625], [1777.827, 33.065]]
     length: 4.9
     width: 1.9
   - name: npc2
@@ -31,7 +31,7 @@ npcs:
       start_s: 202.35
       offset: 0
       laps: 1.3
-      speed: [[0, 5], [100, 42.264], [869.999, 42.264], [969.999, 45.29]]
+      speed: [[0, 5], [100, 47.466], [1473.456, 47.466], [1573.456, 41.596]]
     length: 4.9
     width: 1.9
   - name: npc3
@@ -39,7 +39,7 @@ npcs:
       start_s: 202.35
       offset: -5
       laps: 1.3
-      speed: [[0, 5], [100, 30.047]]
+      speed: [[0, 5], [100, 41.164], [2402.574, 41.164], [2502.574, 41.272]]
     length: 4.9
     width: 1.9
   - name: npc4
@@ -47,7 +47,7 @@ npcs:
       start_s: 187.55
       offset: 4.5
       laps: 1.3
-      speed: [[0, 5], [100, 30.143]]
+      speed: [[0, 5], [100, 33.294]]
     length: 4.9
     width: 1.9
   - name: npc5
@@ -55,6 +55,6 @@ npcs:
       start_s: 187.55
       offset: 0
       laps: 1.3
-      speed: [[0, 5], [100, 33.56]]
+      speed: [[0, 5], [100, 32.948], [770.423, 32.948], [870.423, 35.076]]
     length: 4.9
     width: 1.9
