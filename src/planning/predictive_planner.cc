@@ -310,11 +310,9 @@ LeadVehicle PredictivePlanner::LeadAt(double stamp, double ego_s, double ego_spe
       const auto k0 = static_cast<std::size_t>(
           std::max(0.0, std::floor((stamp - timelines_stamp_) / r.step + 1e-9)));
       if (t != timelines_.end() && k0 + 1 < t->s.size()) {
-        const std::size_t n = t->s.size() - k0;
-        lead_entry_.resize(n);
-        IntoCorridorSteps(plan_, table_, std::span(t->s).subspan(k0), std::span(t->d).subspan(k0),
-                          0.5 * (r.ego_width + width) + r.follow_margin, lead_entry_);
-        const int entry = lead_entry_[0];
+        const int entry = FirstIntoCorridor(plan_, table_, std::span(t->s).subspan(k0),
+                                            std::span(t->d).subspan(k0),
+                                            0.5 * (r.ego_width + width) + r.follow_margin);
         in = entry > 0 && AheadWhenItMovesIn(entry, t->s[k0 + static_cast<std::size_t>(entry)],
                                              ego_s, ego_speed, r.step, table_.length);
       }

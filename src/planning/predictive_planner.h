@@ -144,8 +144,7 @@ class PredictivePlanner {
   FrenetPoint ego_;                       // the car on the track at the last Decide
   std::vector<PredictedObject> objects_;  // the last scan's, for the gap keeping
   std::vector<ObjectTimeline> timelines_;
-  double timelines_stamp_ = 0.0;         // s, their step 0
-  mutable std::vector<int> lead_entry_;  // LeadAt's IntoCorridorSteps (scratch)
+  double timelines_stamp_ = 0.0;  // s, their step 0
   PredictiveDecision decision_;
   RolloutScratch scratch_;
 };

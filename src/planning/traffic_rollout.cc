@@ -62,6 +62,14 @@ void IntoCorridorSteps(const LateralPlan& plan, const LineTable& table, std::spa
   }
 }
 
+int FirstIntoCorridor(const LateralPlan& plan, const LineTable& table, std::span<const double> s,
+                      std::span<const double> d, double half_width) {
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    if (std::abs(d[k] - PlanD(plan, table, s[k])) < half_width) return static_cast<int>(k);
+  }
+  return -1;
+}
+
 bool AheadWhenItMovesIn(int entry, double car_s, double ego_s, double ego_speed, double step,
                         double track_length) {
   if (entry < 0) return false;

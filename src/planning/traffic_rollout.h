@@ -151,6 +151,11 @@ bool InCorridor(const LateralPlan& plan, const LineTable& table, double s, doubl
 void IntoCorridorSteps(const LateralPlan& plan, const LineTable& table, std::span<const double> s,
                        std::span<const double> d, double half_width, std::span<int> next);
 
+/// The first k at which such a car is within half_width of the plan's offset at its s (−1: none):
+/// IntoCorridorSteps' entry for k = 0.
+int FirstIntoCorridor(const LateralPlan& plan, const LineTable& table, std::span<const double> s,
+                      std::span<const double> d, double half_width);
+
 /// Whether a car moving sideways, predicted into the plan's corridor at step `entry` (of `step`
 /// s, counted from now; IntoCorridorSteps), is still ahead of the ego then: at `car_s` (its s
 /// then) against the ego driving on from ego_s at ego_speed. Such a car is followed from when it

@@ -88,6 +88,9 @@ TEST(IntoCorridorTest, EachStepGetsTheFirstStepFromItAtWhichTheCarIsInTheCorrido
   std::vector<int> next(s.size());
   IntoCorridorSteps(outer, table, s, d, 2.4, next);
   EXPECT_EQ(next, (std::vector<int>{3, 3, 3, 3, 4, 5, -1}));
+  EXPECT_EQ(FirstIntoCorridor(outer, table, s, d, 2.4), 3);
+  EXPECT_EQ(FirstIntoCorridor(outer, table, std::span(s).subspan(6), std::span(d).subspan(6), 2.4),
+            -1);
   // Still ahead of the ego when it is in: 1 s from now the car is at 150 m.
   EXPECT_TRUE(AheadWhenItMovesIn(10, 150.0, 100.0, 40.0, 0.1, table.length));   // ego at 140
   EXPECT_FALSE(AheadWhenItMovesIn(10, 150.0, 100.0, 60.0, 0.1, table.length));  // at 160
