@@ -155,7 +155,13 @@ void PerceptionPipeline::TrackScan(const msgs::PointCloud& cloud, const Pose2& e
   constexpr double kStep = 0.1;
   const int steps = static_cast<int>(std::floor(o.lookahead_time / kStep + 1e-9));
   const double lane_change_rate = params_.prediction.lane_change_rate;
-  for (const TrackedObject& t : tracked_) {
+  occupants_ = tracked_;
+  if (o.tentative) {
+    for (const TrackedObject& t : tracker_->tracks()) {
+      if (!t.confirmed && (t.history & 1u) != 0) occupants_.push_back(t);
+    }
+  }
+  for (const TrackedObject& t : occupants_) {
     const Vec2 rel = t.box.center - Vec2{ego.x, ego.y};
     const Vec3 center_base{c * rel.x + sn * rel.y, -sn * rel.x + c * rel.y,
                            0.5 * (box.min_z + box.max_z)};

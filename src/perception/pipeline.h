@@ -44,12 +44,21 @@ struct TrackOccupancyParams {
   /// The count a lane reports per track in it, for the lane selector's point thresholds
   /// (planning.selector.occupied_above): a tracked car, seen or coasting, is always "occupied".
   int count_per_track = 100;
+  /// true: a tentative track matched in this scan occupies its lane too (and is followed), so a
+  /// car counts from its first detection rather than from its confirmation (tracker.confirm_hits,
+  /// a rule for the speeds the planner reads). Training race, map ground: occupancy recall 0.861 →
+  /// 0.889 (competition), 0.977 → 0.995 (vlp32, os128), precision unchanged; but the paper's lane
+  /// rules race no better on it (seeds 1–100: 13 clean against 16, 53 contacts against 60, median
+  /// time over the free lap 1.1071 against 1.0876), so off by default
+  /// (docs/experiments/tracking.md, seventh pass).
+  bool tentative = false;
 
   template <typename Archive>
   void Serialize(Archive& a) {
     a.Visit("lookahead_time", lookahead_time);
     a.Visit("lane_half_width", lane_half_width);
     a.Visit("count_per_track", count_per_track);
+    a.Visit("tentative", tentative);
   }
 };
 
@@ -129,9 +138,12 @@ class PerceptionPipeline {
   /// come from the tracks and nothing in the pipeline needs the points' lanes: the mask is
   /// classified on first use (the logs, the evaluation), not in every Process.
   const std::vector<std::uint8_t>& lane_mask() const;
-  /// lanes.method tracks: the last scan's detections and the confirmed tracks at its stamp.
+  /// lanes.method tracks: the last scan's detections and the confirmed tracks at its stamp; the
+  /// tracks whose footprints made the lanes' occupancy (tentative ones too, per
+  /// track_occupancy.tentative).
   const std::vector<Detection>& detections() const { return detections_; }
   const std::vector<TrackedObject>& tracked() const { return tracked_; }
+  const std::vector<TrackedObject>& occupants() const { return occupants_; }
   const ObjectTracker* tracker() const { return tracker_ ? &*tracker_ : nullptr; }
   const PerceptionParams& params() const { return params_; }
 
@@ -164,6 +176,8 @@ class PerceptionPipeline {
   std::vector<float> times_;
   std::vector<Detection> detections_;
   std::vector<TrackedObject> tracked_;
+  std::vector<TrackedObject>
+      occupants_;  // tracked_ and, per track_occupancy.tentative, the tentative tracks seen now
 };
 
 }  // namespace slipstream

@@ -35,4 +35,5 @@ slipstream_test(blind_zone_tracking_test SOURCES blind_zone_tracking_test.cc DEP
 slipstream_test(race_craft_regression_test SOURCES race_craft_regression_test.cc DEPS slipstream_race)
 slipstream_test(race_summary_test SOURCES race_summary_test.cc DEPS slipstream_race)
 slipstream_test(lane_mask_test SOURCES lane_mask_test.cc DEPS slipstream_race)
+slipstream_test(track_occupancy_test SOURCES track_occupancy_test.cc DEPS slipstream_race)
 slipstream_test(race_env_test SOURCES race_env_test.cc DEPS slipstream_race)

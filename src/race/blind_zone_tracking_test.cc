@@ -96,7 +96,8 @@ TEST_P(BlindZoneTracking, TheHiddenCarIsTrackedFromItsFirstSightAndCoastedWhenUn
     if (!s.detected && s.tracked && s.coasting) ++coasted;
     if (!s.tracked) {
       ++lost;
-      ADD_FAILURE() << "no track on B at t = " << s.stamp << " s, " << s.range << " m away";
+      ADD_FAILURE() << "no track on B at t = " << s.stamp << " s, " << s.range << " m away"
+                    << (s.detected ? " (detected)" : " (not detected)");
     }
   }
   EXPECT_EQ(lost, 0);
