@@ -108,6 +108,7 @@ for mu in 0.45 0.5 0.55; do
   "$bin" laptime --vehicle "$tmp/av21-$mu.yaml" --line "$tmp/line.csv" --speed-model envelope --standing-start \
     --start-s "$start_s" --json >"$tmp/standing.json"
   standing=$(json "$tmp/standing.json" "j.lapTime")
+  if [ "$mu" = 0.5 ]; then standing_05=$standing; fi
   for model_scale in point-mass:0.9 envelope:0.96 envelope:0.98 envelope:1.0; do
     model=${model_scale%%:*}
     scale=${model_scale##*:}
@@ -116,6 +117,17 @@ for mu in 0.45 0.5 0.55; do
     json "$tmp/r.json" "\`| $mu | $model | $scale\${'$model' === 'envelope' && $scale === 0.98 ? ' (preset)' : ''} | \${j.time.toFixed(3)} s | \${j.trackLimitPenalty.toFixed(2)} s | $(printf %.3f "$standing") s | \${(j.time / $standing).toFixed(4)} | \${j.control.lateralError.p95.toFixed(2)} m | \${j.control.lateralError.max.toFixed(2)} m | \${(j.control.headingError.p95 * 180 / Math.PI).toFixed(1)}° |\`"
   done
 done
+echo
+# The bound issue 21's "<= 97 s" meets: the fastest line the tool finds for the shipped car (the
+# minimum-time objective, which starts from the lap-time blend above), lapped from the same grid
+# slot at rest on the full envelope.
+"$bin" raceline --speed-model envelope --margin 1 --objective min-time --out "$tmp/mt.csv" --json >"$tmp/mt.json"
+"$bin" laptime --line "$tmp/mt.csv" --speed-model envelope --json >"$tmp/mt-flying.json"
+"$bin" laptime --line "$tmp/mt.csv" --speed-model envelope --standing-start --start-s "$start_s" --json >"$tmp/mt-standing.json"
+echo "The fastest line \`raceline\` finds for the shipped car (μ 0.5; \`raceline --speed-model envelope"
+echo "--margin 1 --objective min-time\`, then \`laptime --speed-model envelope [--standing-start --start-s S]\`"
+echo "on it): $(printf %.3f "$(json "$tmp/mt-flying.json" "j.lapTime")") s flying, $(printf %.3f "$(json "$tmp/mt-standing.json" "j.lapTime")") s from rest at the grid slot on the full"
+echo "envelope, against $(printf %.3f "$standing_05") s for the lap-time line the stack races. A free lap starts from rest, so it cannot beat these."
 echo
 
 # --- Generated scenarios: both configs, both latencies, one sweep ---------------------------------
@@ -207,7 +219,8 @@ echo
 echo "The races of the predictive strategy that were not clean (seed, latency, contacts, time off the track):"
 echo
 sqlite3 "$pdb" "SELECT group_concat(seed || ' at ' || replace(replace(params, 'latency.perception=', ''), ',preset=slipstream', '') || ' s (' || contacts || ', ' || printf('%.2f', track_limit_penalty) || ' s)', '; ')
-  FROM races WHERE strategy = 'predictive' AND (contacts > 0 OR track_limit_penalty > 0)"
+  FROM races WHERE strategy = 'predictive' AND (contacts > 0 OR track_limit_penalty > 0)" >"$tmp/unclean.txt"
+if [ -s "$tmp/unclean.txt" ] && [ -n "$(tr -d '[:space:]' <"$tmp/unclean.txt")" ]; then cat "$tmp/unclean.txt"; else echo "none."; fi
 echo
 echo "The reference races with the paper's rules on the same car (\`race --preset slipstream --set planning.strategy=paper --scenario S --perception-latency L --json\`;"
 echo "the predictive strategy's are the slipstream rows of the first table):"
@@ -378,6 +391,34 @@ for ground in ray map; do
       max(col(j => j.tracking.positionRmse)) + ' m | ' + max(col(j => j.tracking.speedRmse)) + ' (' + max(col(j => j.tracking.racing.speedRmse)) + ') m/s | ' + max(col(j => j.tracking.racing.fde3s)) + ' m |');
   "
 done
+echo
+echo "The tracks method's lane occupancy with \`--set perception.track_occupancy.tentative=true\` (a"
+echo "tentative track seen in the scan occupies its lane too; not the default: docs/config.md), map"
+echo "ground, against the default's: the training race per sensor, and the same seeds as above"
+echo "(competition sensor; pooled over the seeds)."
+stamp
+echo
+echo "| sensor | scenarios | precision default / tentative | recall default / tentative |"
+echo "|---|---|---|---|"
+for lidar in competition vlp32 os128; do
+  "$bin" perception-eval --lidar $lidar --ground map --set perception.track_occupancy.tentative=true --json >"$tmp/pe-tent.json"
+  "$bin" perception-eval --lidar $lidar --ground map --json >"$tmp/pe-def.json"
+  node -e "
+    const fs = require('fs');
+    const a = JSON.parse(fs.readFileSync('$tmp/pe-def.json', 'utf8')).methods.tracks;
+    const b = JSON.parse(fs.readFileSync('$tmp/pe-tent.json', 'utf8')).methods.tracks;
+    console.log('| $lidar | training race | ' + a.precision.toFixed(3) + ' / ' + b.precision.toFixed(3) + ' | ' + a.recall.toFixed(3) + ' / ' + b.recall.toFixed(3) + ' |');
+  "
+done
+for k in $(seq 1 "$track_seeds"); do
+  "$bin" perception-eval --scenario "$tmp/seed-$k.yaml" --ground map --set perception.track_occupancy.tentative=true --json >"$tmp/pe-tent-$k.json"
+done
+node -e "
+  const fs = require('fs');
+  const sum = f => { let tp = 0, fp = 0, fn = 0; for (let k = 1; k <= $track_seeds; ++k) { const t = JSON.parse(fs.readFileSync(f(k), 'utf8')).methods.tracks; tp += t.truePositive; fp += t.falsePositive; fn += t.falseNegative; } return [tp / (tp + fp), tp / (tp + fn)]; };
+  const a = sum(k => '$tmp/pe-seed-' + k + '-map.json'), b = sum(k => '$tmp/pe-tent-' + k + '.json');
+  console.log('| competition | seeds 1..$track_seeds | ' + a[0].toFixed(3) + ' / ' + b[0].toFixed(3) + ' | ' + a[1].toFixed(3) + ' / ' + b[1].toFixed(3) + ' |');
+"
 echo
 
 # --- Benchmarks ------------------------------------------------------------------------------------
