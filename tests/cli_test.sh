@@ -277,10 +277,12 @@ if grep -q '"freeLapCached": false' "$tmp/flc1.json" && grep -q '"freeLapCached"
    grep -q '"racelineSolveTime": 0.0' "$tmp/flc2.json"; then ok; else bad "cache not used: $(ls "$tmp/flc")"; fi
 if diff <(grep -v -E "$clock|freeLapCached" "$tmp/race1.json") <(grep -v -E "$clock|freeLapCached" "$tmp/flc2.json") >/dev/null; then ok
 else bad "a race with a cached free lap differs from one that ran it"; fi
-# The same with the slipstream preset, whose envelope limits and steering read each point's bank.
-if "$bin" race --preset slipstream --json >"$tmp/flc3.json" &&
-   "$bin" race --preset slipstream --cache "$tmp/flcs" --json >/dev/null &&
+# The same with the slipstream preset, whose envelope limits and steering read each point's bank:
+# the first race builds its lines (and stores them), the second reads them.
+if "$bin" race --preset slipstream --cache "$tmp/flcs" --json >"$tmp/flc3.json" &&
+   grep -q '"freeLapCached": false' "$tmp/flc3.json" && ! grep -q '"racelineSolveTime": 0.0' "$tmp/flc3.json" &&
    "$bin" race --preset slipstream --cache "$tmp/flcs" --json >"$tmp/flc4.json" &&
+   grep -q '"freeLapCached": true' "$tmp/flc4.json" && grep -q '"racelineSolveTime": 0.0' "$tmp/flc4.json" &&
    diff <(grep -v -E "$clock|freeLapCached" "$tmp/flc3.json") <(grep -v -E "$clock|freeLapCached" "$tmp/flc4.json") >/dev/null; then ok
 else bad "a slipstream race on cached lines differs from one that built them"; fi
 # A generated scenario has the training start and other NPCs: the same entry.
