@@ -34,6 +34,5 @@ slipstream_test(race_faults_test SOURCES race_faults_test.cc DEPS slipstream_rac
 slipstream_test(blind_zone_tracking_test SOURCES blind_zone_tracking_test.cc DEPS slipstream_race)
 slipstream_test(race_craft_regression_test SOURCES race_craft_regression_test.cc DEPS slipstream_race)
 slipstream_test(race_summary_test SOURCES race_summary_test.cc DEPS slipstream_race)
-slipstream_test(lane_mask_test SOURCES lane_mask_test.cc DEPS slipstream_race)
-slipstream_test(track_occupancy_test SOURCES track_occupancy_test.cc DEPS slipstream_race)
+slipstream_test(track_lanes_test SOURCES track_lanes_test.cc DEPS slipstream_race)
 slipstream_test(race_env_test SOURCES race_env_test.cc DEPS slipstream_race)
