@@ -155,13 +155,14 @@ void PerceptionPipeline::TrackScan(const msgs::PointCloud& cloud, const Pose2& e
   constexpr double kStep = 0.1;
   const int steps = static_cast<int>(std::floor(o.lookahead_time / kStep + 1e-9));
   const double lane_change_rate = params_.prediction.lane_change_rate;
-  occupants_ = tracked_;
+  // Without tentative tracks the occupants are the confirmed ones: no copy per scan.
   if (o.tentative) {
+    occupants_ = tracked_;
     for (const TrackedObject& t : tracker_->tracks()) {
       if (!t.confirmed && (t.history & 1u) != 0) occupants_.push_back(t);
     }
   }
-  for (const TrackedObject& t : occupants_) {
+  for (const TrackedObject& t : occupants()) {
     const Vec2 rel = t.box.center - Vec2{ego.x, ego.y};
     const Vec3 center_base{c * rel.x + sn * rel.y, -sn * rel.x + c * rel.y,
                            0.5 * (box.min_z + box.max_z)};

@@ -143,7 +143,9 @@ class PerceptionPipeline {
   /// track_occupancy.tentative).
   const std::vector<Detection>& detections() const { return detections_; }
   const std::vector<TrackedObject>& tracked() const { return tracked_; }
-  const std::vector<TrackedObject>& occupants() const { return occupants_; }
+  const std::vector<TrackedObject>& occupants() const {
+    return params_.track_occupancy.tentative ? occupants_ : tracked_;
+  }
   const ObjectTracker* tracker() const { return tracker_ ? &*tracker_ : nullptr; }
   const PerceptionParams& params() const { return params_; }
 
@@ -177,7 +179,7 @@ class PerceptionPipeline {
   std::vector<Detection> detections_;
   std::vector<TrackedObject> tracked_;
   std::vector<TrackedObject>
-      occupants_;  // tracked_ and, per track_occupancy.tentative, the tentative tracks seen now
+      occupants_;  // track_occupancy.tentative: tracked_ and the tentative tracks seen now
 };
 
 }  // namespace slipstream
