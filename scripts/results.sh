@@ -220,7 +220,7 @@ echo "The races of the predictive strategy that were not clean (seed, latency, c
 echo
 sqlite3 "$pdb" "SELECT group_concat(seed || ' at ' || replace(replace(params, 'latency.perception=', ''), ',preset=slipstream', '') || ' s (' || contacts || ', ' || printf('%.2f', track_limit_penalty) || ' s)', '; ')
   FROM races WHERE strategy = 'predictive' AND (contacts > 0 OR track_limit_penalty > 0)" >"$tmp/unclean.txt"
-if [ -s "$tmp/unclean.txt" ] && [ -n "$(tr -d '[:space:]' <"$tmp/unclean.txt")" ]; then cat "$tmp/unclean.txt"; else echo "none."; fi
+if [ -n "$(tr -d '[:space:]' <"$tmp/unclean.txt")" ]; then cat "$tmp/unclean.txt"; else echo "none."; fi
 echo
 echo "The reference races with the paper's rules on the same car (\`race --preset slipstream --set planning.strategy=paper --scenario S --perception-latency L --json\`;"
 echo "the predictive strategy's are the slipstream rows of the first table):"
@@ -402,10 +402,9 @@ echo "| sensor | scenarios | precision default / tentative | recall default / te
 echo "|---|---|---|---|"
 for lidar in competition vlp32 os128; do
   "$bin" perception-eval --lidar $lidar --ground map --set perception.track_occupancy.tentative=true --json >"$tmp/pe-tent.json"
-  "$bin" perception-eval --lidar $lidar --ground map --json >"$tmp/pe-def.json"
   node -e "
     const fs = require('fs');
-    const a = JSON.parse(fs.readFileSync('$tmp/pe-def.json', 'utf8')).methods.tracks;
+    const a = JSON.parse(fs.readFileSync('$tmp/pe-$lidar-map.json', 'utf8')).methods.tracks;
     const b = JSON.parse(fs.readFileSync('$tmp/pe-tent.json', 'utf8')).methods.tracks;
     console.log('| $lidar | training race | ' + a.precision.toFixed(3) + ' / ' + b.precision.toFixed(3) + ' | ' + a.recall.toFixed(3) + ' / ' + b.recall.toFixed(3) + ' |');
   "
