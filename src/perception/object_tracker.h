@@ -216,9 +216,9 @@ std::string Validate(const PredictionParams& params);
 
 /// A track over the planning horizon.
 struct PredictedObject {
-  std::uint32_t id = 0;
-  BoxFit box;         ///< now
-  double time = 0.0;  ///< s, the time "now" is (the track's state's)
+  std::uint32_t id = 0;  ///< the track's; 0 for a tentative track
+  BoxFit box;            ///< now
+  double time = 0.0;     ///< s, the time "now" is (the track's state's)
   double s = 0.0, d = 0.0, v_s = 0.0, v_d = 0.0;
   double sigma_s = 0.0, sigma_d = 0.0;  ///< m, now
   bool lane_change = false;

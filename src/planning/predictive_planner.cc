@@ -58,6 +58,8 @@ std::string Validate(const PredictiveParams& p) {
   }
   if (!(p.replan_error > 0.0 && p.replan_error <= 50.0))
     return "replan_error: must be in (0, 50] m";
+  if (!(p.tentative_range >= 0.0 && p.tentative_range <= 1000.0))
+    return "tentative_range: must be in [0, 1000] m";
   return {};
 }
 
@@ -303,7 +305,9 @@ LeadVehicle PredictivePlanner::LeadAt(double stamp, double ego_s, double ego_spe
         LongitudinalNeed(r, 0.5 * (r.ego_length + length), o.sigma_s, ego_speed - v_o);
     bool in = InCorridor(plan_, table_, s, d, v_o, ds, ego_speed,
                          0.5 * (r.ego_width + width) + r.follow_margin, catch_gap, r.horizon);
-    if (!in && o.lane_change && r.follow_moving_in) {
+    // A tentative car (id 0: perception.track_occupancy.tentative) has no timeline of its own to
+    // find; it is followed once in the corridor.
+    if (!in && o.lane_change && r.follow_moving_in && o.id != 0) {
       // Moving into the corridor while still ahead (the rollout's rule), from its timeline.
       const auto t = std::find_if(timelines_.begin(), timelines_.end(),
                                   [&](const ObjectTimeline& x) { return x.id == o.id; });

@@ -56,6 +56,13 @@ struct PredictiveParams {
   /// m: a car this far beside its plan (lagging it under braking, pushed off it) is replanned
   /// from where it is and where it is heading.
   double replan_error = 1.0;
+  /// m: a tentative track (seen, not yet confirmed: perception.tracker.confirm_hits) matched in
+  /// this scan within this distance of the ego is planned around too; 0, only confirmed tracks.
+  /// Confirmation guards the speeds read off a track, but a car that appears inside the stopping
+  /// distance (the blind-zone start: car A 15 m ahead, closing at 10 m/s) cannot wait the two
+  /// scans for it. Far tentative tracks are left out: a car at 40–60 m has 1–4 points on the
+  /// competition sensor and is matched in one scan and not the next, which would flip the plan.
+  double tentative_range = 0.0;
 
   template <typename Archive>
   void Serialize(Archive& a) {
@@ -72,6 +79,7 @@ struct PredictiveParams {
     a.Visit("switch_penalty", switch_penalty);
     a.Visit("min_commit_time", min_commit_time);
     a.Visit("replan_error", replan_error);
+    a.Visit("tentative_range", tentative_range);
   }
 };
 

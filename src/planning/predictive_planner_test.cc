@@ -287,6 +287,11 @@ TEST_F(PredictivePlannerTest, ValidateNamesTheField) {
   p = {};
   p.long_transition_ratio = 0.5;
   EXPECT_EQ(Validate(p), "long_transition_ratio: must be in [1, 10]");
+  p = {};
+  p.tentative_range = -1.0;
+  EXPECT_EQ(Validate(p), "tentative_range: must be in [0, 1000] m");
+  p.tentative_range = NAN;
+  EXPECT_EQ(Validate(p), "tentative_range: must be in [0, 1000] m");
 }
 
 }  // namespace
