@@ -127,6 +127,8 @@ struct TrackedObject {
 
   int age = 0;  ///< scans since birth
 
+  /// Matched in the scan of its `time` (a tentative track seen now, not only remembered).
+  bool SeenInLastScan() const { return (history & 1u) != 0; }
   double SigmaS() const;  ///< m
   double SigmaD() const;  ///< m
   /// m/s over the ground: ṡ is the centreline's arc rate, so at offset d the car moves at

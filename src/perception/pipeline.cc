@@ -159,7 +159,7 @@ void PerceptionPipeline::TrackScan(const msgs::PointCloud& cloud, const Pose2& e
   if (o.tentative) {
     occupants_ = tracked_;
     for (const TrackedObject& t : tracker_->tracks()) {
-      if (!t.confirmed && (t.history & 1u) != 0) occupants_.push_back(t);
+      if (!t.confirmed && t.SeenInLastScan()) occupants_.push_back(t);
     }
   }
   for (const TrackedObject& t : occupants()) {

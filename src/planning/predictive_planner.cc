@@ -305,7 +305,7 @@ LeadVehicle PredictivePlanner::LeadAt(double stamp, double ego_s, double ego_spe
         LongitudinalNeed(r, 0.5 * (r.ego_length + length), o.sigma_s, ego_speed - v_o);
     bool in = InCorridor(plan_, table_, s, d, v_o, ds, ego_speed,
                          0.5 * (r.ego_width + width) + r.follow_margin, catch_gap, r.horizon);
-    // A tentative car (id 0: perception.track_occupancy.tentative) has no timeline of its own to
+    // A tentative car (id 0: tentative_range) has no timeline of its own to
     // find; it is followed once in the corridor.
     if (!in && o.lane_change && r.follow_moving_in && o.id != 0) {
       // Moving into the corridor while still ahead (the rollout's rule), from its timeline.

@@ -86,8 +86,8 @@ TEST(RaceCraftRegression, ACarChangingLanesIntoTheEgosIsFollowedFromWhenItStarts
 // closing at 10 m/s and knowing nothing. With the defaults A's track is confirmed at its third
 // detection (0.3 s), the gap keeping brakes too late and the ego touches A at 1.77 s (0.02 s
 // latency). Planned around from its first detection (planning.predictive.tentative_range 30 m:
-// not the default, seeds 1–200 raced no better with it, docs/experiments/predictive.md step 12),
-// the start is clean.
+// not the default, seeds 1–200 raced no better with it: docs/experiments/predictive.md, Tried and
+// not taken), the start is clean.
 TEST(RaceCraftRegression, ACarInsideTheStoppingDistanceIsAvoidedFromItsFirstDetection) {
   EXPECT_EQ(EgoContacts("blind-zone", 4.0,
                         {"latency.perception=0.02", "planning.predictive.tentative_range=30"}),

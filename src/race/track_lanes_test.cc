@@ -97,7 +97,7 @@ TEST(TrackLanes, ATentativeTrackSeenNowOccupiesItsLane) {
       ++gained;
       bool found = false;
       for (const TrackedObject& t : with.occupants()) {
-        found = found || (!t.confirmed && (t.history & 1u) != 0 &&
+        found = found || (!t.confirmed && t.SeenInLastScan() &&
                           std::abs(t.d.x - layout.offsets[l]) <= reach + 0.5);
       }
       EXPECT_TRUE(found) << "lane " << l << " at t = " << cloud.stamp;

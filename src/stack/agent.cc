@@ -66,8 +66,7 @@ void Agent::OnPointCloud(const msgs::PointCloud& cloud) {
     const double range = params_.planner.predictive.tentative_range;
     if (range > 0.0 && perception_.tracker() != nullptr) {
       for (const TrackedObject& t : perception_.tracker()->tracks()) {
-        const bool seen_now = (t.history & 1u) != 0;
-        if (t.confirmed || !seen_now ||
+        if (t.confirmed || !t.SeenInLastScan() ||
             std::hypot(t.box.center.x - ego.x, t.box.center.y - ego.y) > range)
           continue;
         scan.objects.push_back(PredictObject(t, *track_, params_.perception.tracker, prediction));
