@@ -7,6 +7,9 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <stdexcept>
+#include <string>
+#include <thread>
 
 #include "common/input_error.h"
 
@@ -108,6 +111,24 @@ void ReadIdentity(Statement& select, Race& r) {
   r.version = select.Text(7);
 }
 
+// One statement of the set-up, tried again while SQLite says the file is busy. Two sweeps opening
+// one new file at once: SQLite answers a lock it cannot wait for without risking a deadlock (a
+// read turning into a write while another connection writes: setting WAL, creating the tables)
+// with SQLITE_BUSY at once, past the busy handler. The set-up is idempotent.
+void ExecSetUp(sqlite3* db, const char* sql, std::chrono::steady_clock::time_point deadline) {
+  while (true) {
+    char* error = nullptr;
+    const int rc = sqlite3_exec(db, sql, nullptr, nullptr, &error);
+    const std::string message = error ? error : (rc == SQLITE_OK ? "" : sqlite3_errstr(rc));
+    sqlite3_free(error);
+    if (rc == SQLITE_OK) return;
+    if ((rc & 0xff) != SQLITE_BUSY || std::chrono::steady_clock::now() >= deadline) {
+      throw std::runtime_error(fmt::format("sqlite: {}", message));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
 }  // namespace
 
 ResultsDb::ResultsDb(const std::string& path) : path_(path) {
@@ -118,11 +139,14 @@ ResultsDb::ResultsDb(const std::string& path) : path_(path) {
     db_ = nullptr;
     throw InputError(fmt::format("{}: cannot open the results database: {}", path, message));
   }
-  sqlite3_busy_timeout(db_, 60000);
+  constexpr int kBusyTimeoutMs = 60000;
+  sqlite3_busy_timeout(db_, kBusyTimeoutMs);
   try {
-    Exec("PRAGMA journal_mode=WAL");
-    Exec("PRAGMA synchronous=NORMAL");
-    Exec(kSchema);
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::milliseconds(kBusyTimeoutMs);
+    for (const char* sql : {"PRAGMA journal_mode=WAL", "PRAGMA synchronous=NORMAL", kSchema}) {
+      ExecSetUp(db_, sql, deadline);
+    }
     // A file written by something else: the races table must have our columns.
     Statement check(db_,
                     "SELECT key, scenario_hash, params_hash, time_over_free_lap FROM races "

@@ -4,8 +4,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include "common/input_error.h"
 
@@ -115,6 +117,41 @@ TEST(ResultsDb, AnErrorRowIsSkippedUntilRetriedAndAResultReplacesIt) {
   EXPECT_TRUE(db.Insert(Row("k1")));
   EXPECT_TRUE(db.Errors().empty());
   EXPECT_EQ(db.Claim("k1", "host", 10), JobState::kFinished);
+}
+
+// Sweeps started together on one new file (tests/sweep_test.sh, a fleet under mpirun): every one
+// opens it. SQLite answers a lock it cannot wait for without risking a deadlock (a read turning
+// into a write while another connection writes: setting WAL, creating the tables) at once with
+// SQLITE_BUSY, past the busy handler.
+TEST(ResultsDb, ProcessesOpeningANewDatabaseAtOnceAllOpenIt) {
+  constexpr int kRounds = 60, kProcesses = 4;
+  int failures = 0;
+  for (int round = 0; round < kRounds; ++round) {
+    const std::string path = TempDb("slipstream_results_open_race.sqlite");
+    const auto start = std::chrono::steady_clock::now() + std::chrono::milliseconds(20);
+    std::vector<pid_t> children;
+    for (int k = 0; k < kProcesses; ++k) {
+      const pid_t pid = fork();
+      ASSERT_GE(pid, 0);
+      if (pid == 0) {
+        while (std::chrono::steady_clock::now() < start) {
+        }
+        try {
+          ResultsDb db(path);
+          _exit(0);
+        } catch (const std::exception&) {
+          _exit(1);
+        }
+      }
+      children.push_back(pid);
+    }
+    for (const pid_t pid : children) {
+      int status = 0;
+      waitpid(pid, &status, 0);
+      failures += WIFEXITED(status) && WEXITSTATUS(status) == 0 ? 0 : 1;
+    }
+  }
+  EXPECT_EQ(failures, 0) << "of " << kRounds * kProcesses << " opens";
 }
 
 TEST(ResultsDb, AFileThatIsNotAResultsDatabaseIsAnInputError) {
