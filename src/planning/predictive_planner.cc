@@ -305,8 +305,8 @@ LeadVehicle PredictivePlanner::LeadAt(double stamp, double ego_s, double ego_spe
         LongitudinalNeed(r, 0.5 * (r.ego_length + length), o.sigma_s, ego_speed - v_o);
     bool in = InCorridor(plan_, table_, s, d, v_o, ds, ego_speed,
                          0.5 * (r.ego_width + width) + r.follow_margin, catch_gap, r.horizon);
-    // A tentative car (id 0: tentative_range) has no timeline of its own to
-    // find; it is followed once in the corridor.
+    // A tentative car (id 0: tentative_range) has no timeline of its own to find; it is
+    // followed once in the corridor.
     if (!in && o.lane_change && r.follow_moving_in && o.id != 0) {
       // Moving into the corridor while still ahead (the rollout's rule), from its timeline.
       const auto t = std::find_if(timelines_.begin(), timelines_.end(),
