@@ -17,5 +17,11 @@ control:
   mpc:
     model: dynamic
     lateral_correction_accel: 5
+perception:
+  detector:
+    # Two-point clusters track far cars better (the default) but the predictive planner raced
+    # no better on them: seeds 1–200, 395 of 400 races clean against 395 and 1550 cars passed
+    # against 1562 with three (docs/experiments/tracking.md, "Ninth pass").
+    min_points: 3
 degraded:
   odometry_filter_gain: 0.3

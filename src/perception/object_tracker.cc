@@ -28,6 +28,9 @@ std::string Validate(const TrackerParams& p) {
   if (p.confirm_window < 1 || p.confirm_window > 31) return "confirm_window: must be in [1, 31]";
   if (p.confirm_hits < 1 || p.confirm_hits > p.confirm_window)
     return "confirm_hits: must be in [1, confirm_window]";
+  if (p.birth_min_points < 1 || p.birth_min_points > 10000)
+    return "birth_min_points: must be in [1, 10000]";
+  if (!(p.merge_share >= 0.0 && p.merge_share <= 1.0)) return "merge_share: must be in [0, 1]";
   if (p.delete_misses < 1) return "delete_misses: must be >= 1";
   if (!std::isfinite(p.max_coast_time) || p.max_coast_time < 0.0)
     return "max_coast_time: must be >= 0";
@@ -163,19 +166,31 @@ bool ObjectTracker::Hidden(const TrackedObject& t, const Vec2& sensor,
   return covered >= params_.shadow_share * own_width;
 }
 
-bool ObjectTracker::Supported(const TrackedObject& t, std::span<const Vec2> points) const {
+ObjectTracker::Support ObjectTracker::SupportOf(const TrackedObject& t, const Vec2& sensor,
+                                                std::span<const Vec2> points) const {
   const Vec2 e1{std::cos(t.box.heading), std::sin(t.box.heading)};
   const double half_l = 0.5 * t.box.length + params_.support_margin;
   const double half_w = 0.5 * t.box.width + params_.support_margin;
-  int inside = 0;
+  // Where the sensor is along the box: behind it (−1), ahead of it (+1), beside it (0).
+  const double viewer_along = Dot(sensor - t.box.center, e1);
+  const double side = viewer_along < -half_l ? -1.0 : viewer_along > half_l ? 1.0 : 0.0;
+  Support out;
+  double nearest = INFINITY, across_sum = 0.0;
   for (const Vec2& p : points) {
     const Vec2 r = p - t.box.center;
     const double along = Dot(r, e1), across = e1.x * r.y - e1.y * r.x;
-    if (std::abs(along) <= half_l && std::abs(across) <= half_w &&
-        ++inside >= params_.support_points)
-      return true;
+    if (std::abs(along) > half_l || std::abs(across) > half_w) continue;
+    ++out.points;
+    across_sum += across;
+    nearest = std::min(nearest, -side * along);  // the smallest distance past the near face
   }
-  return false;
+  if (out.points > 0 && side != 0.0) {
+    out.measured = true;
+    // The near face is at along = −side · nearest; the centre half a length beyond it.
+    out.nu_along = -side * nearest - side * 0.5 * params_.car_length;
+    out.nu_across = across_sum / static_cast<double>(out.points);
+  }
+  return out;
 }
 
 TrackerUpdate ObjectTracker::Update(std::span<const Detection> detections, double stamp,
@@ -248,8 +263,16 @@ TrackerUpdate ObjectTracker::Update(std::span<const Detection> detections, doubl
       // An empty scan tells nothing; a hidden or out-of-range car could not have been seen; one
       // with points in its box was seen, too sparsely to be detected.
       if (scan_has_points && !Hidden(t, sensor_map, detections)) {
-        if (t.confirmed && Supported(t, obstacles_map)) {
+        const Support support = t.confirmed ? SupportOf(t, sensor_map, obstacles_map) : Support{};
+        if (support.points >= params_.support_points) {
           ++u.supported;
+          if (params_.support_update && support.measured) {
+            const double r_across = params_.car_width * params_.car_width / 12.0;
+            UpdateSingerPosition(t.s, support.nu_along, r_s);
+            UpdateAxis(t.d, support.nu_across, r_across);
+            t.s.x = WrapPeriodic(t.s.x, length);
+            PlaceBox(t);
+          }
         } else {
           ++t.misses;
         }
@@ -262,6 +285,37 @@ TrackerUpdate ObjectTracker::Update(std::span<const Detection> detections, doubl
       t.id = next_id_++;
     }
     u.coasting += t.confirmed && t.coasting ? 1 : 0;
+  }
+  // One car, two confirmed tracks: the older id, the state of the one seen last (the
+  // other's is a prediction or a support update), the sum of their hits.
+  for (std::size_t i = 0; i < tracks_.size(); ++i) {
+    for (std::size_t j = i + 1; j < tracks_.size(); ++j) {
+      TrackedObject& a = tracks_[i];
+      TrackedObject& b = tracks_[j];
+      if (!a.confirmed || !b.confirmed || a.id == 0 || b.id == 0) continue;
+      if (std::abs(PeriodicDifference(a.s.x, b.s.x, length)) >=
+              params_.merge_share * params_.car_length ||
+          std::abs(a.d.x - b.d.x) >= params_.merge_share * params_.car_width)
+        continue;
+      TrackedObject& keep = a.id < b.id ? a : b;
+      TrackedObject& drop = a.id < b.id ? b : a;
+      const bool drop_newer = drop.last_seen > keep.last_seen ||
+                              (drop.last_seen == keep.last_seen && drop.SigmaS() < keep.SigmaS());
+      if (drop_newer) {
+        const std::uint32_t id = keep.id;
+        const int hits = keep.hits + drop.hits;
+        const int age = std::max(keep.age, drop.age);
+        keep = drop;
+        keep.id = id;
+        keep.hits = hits;
+        keep.age = age;
+      }
+      drop.confirmed = false;  // removed below
+      drop.id = 0;
+      drop.age = params_.confirm_window;
+      drop.history = 0;
+      ++u.merged;
+    }
   }
   // Deletion: the tentative that can no longer be confirmed, the confirmed missed where they were
   // visible, the coasting for too long or too uncertain.
@@ -284,8 +338,12 @@ TrackerUpdate ObjectTracker::Update(std::span<const Detection> detections, doubl
     for (std::size_t k = 0; k < cols; ++k) {
       if (detection_used_[k] != 0) continue;
       const Detection& d = detections[k];
+      if (d.points < params_.birth_min_points) continue;
       bool on_a_car = false;
       for (const TrackedObject& t : tracks_) {
+        // Only a car matched in this scan: a track that lags its car (unmatched, coasting)
+        // would otherwise keep the car's detections from making the track that follows it.
+        if (!t.SeenInLastScan()) continue;
         on_a_car =
             on_a_car || (std::abs(PeriodicDifference(d.s, t.s.x, length)) < params_.car_length &&
                          std::abs(d.d - t.d.x) < params_.car_width);

@@ -43,6 +43,11 @@ struct TrackerParams {
   /// Birth: a track is confirmed when it was matched in confirm_hits of its last confirm_window
   /// scans; a tentative one that cannot be is deleted.
   int confirm_hits = 3, confirm_window = 5;
+  /// A detection of fewer points than this updates a track it gates with but births none: a car
+  /// 40–60 m ahead gets 2 or 3 points from the 16-laser sensor, and a track born close keeps them,
+  /// where a two-point cluster alone is as often a wall's post as a car (set the detector's
+  /// min_points lower than this for it to matter).
+  int birth_min_points = 3;
   /// Deletion: a confirmed track missed in this many consecutive scans where it should have been
   /// seen (in range and not in a shadow).
   int delete_misses = 3;
@@ -57,6 +62,17 @@ struct TrackerParams {
   /// support_margin (m) each side.
   int support_points = 1;
   double support_margin = 0.5;
+  /// true: the support points also measure the track. Seen from behind or ahead (the sensor
+  /// beyond the box's end), the nearest of them is the car's near face, so its centre is half a
+  /// car_length beyond it along the track; across the track their mean, with the σ of a point
+  /// anywhere on the car's width (car_width / √12). Without it a supported track coasts on its
+  /// prediction, and a car launching away from the ego drifts out of its box in a second.
+  bool support_update = true;
+  /// Two confirmed tracks closer than this share of car_length along the track and of
+  /// car_width across it are one car (no two cars overlap by half): they merge into the older id
+  /// with the state of the one seen last. A support-updated track can otherwise follow the car a
+  /// newer track was born on.
+  double merge_share = 0.5;
   /// m: the sensor's reach (beyond it a track coasts instead of being missed).
   double max_range = 100.0;
   /// m: the box a track is drawn with (the competition's cars).
@@ -79,6 +95,7 @@ struct TrackerParams {
     a.Visit("gate_distance", gate_distance);
     a.Visit("confirm_hits", confirm_hits);
     a.Visit("confirm_window", confirm_window);
+    a.Visit("birth_min_points", birth_min_points);
     a.Visit("delete_misses", delete_misses);
     a.Visit("max_coast_time", max_coast_time);
     a.Visit("max_coast_sigma", max_coast_sigma);
@@ -86,6 +103,8 @@ struct TrackerParams {
     a.Visit("shadow_margin_deg", shadow_margin_deg);
     a.Visit("support_points", support_points);
     a.Visit("support_margin", support_margin);
+    a.Visit("support_update", support_update);
+    a.Visit("merge_share", merge_share);
     a.Visit("max_range", max_range);
     a.Visit("car_length", car_length);
     a.Visit("car_width", car_width);
@@ -143,6 +162,7 @@ struct TrackerUpdate {
   std::string message;
   int matched = 0, born = 0, deleted = 0, coasting = 0, rejected = 0;  ///< rejected: non-finite
   int supported = 0;  ///< unmatched confirmed tracks kept by points in their box
+  int merged = 0;     ///< confirmed tracks merged into another on the same car
 };
 
 /// Gated global-nearest-neighbour tracking of the detector's boxes, scan by scan (see
@@ -178,7 +198,14 @@ class ObjectTracker {
   void Predict(TrackedObject& t, double time) const;
   void PlaceBox(TrackedObject& t) const;
   bool Hidden(const TrackedObject& t, const Vec2& sensor, std::span<const Detection> found) const;
-  bool Supported(const TrackedObject& t, std::span<const Vec2> points) const;
+  /// The non-ground points in a track's box (grown by support_margin): how many, and, when the
+  /// sensor is beyond the box's end, the innovations (m) of the centre they measure.
+  struct Support {
+    int points = 0;
+    bool measured = false;
+    double nu_along = 0.0, nu_across = 0.0;
+  };
+  Support SupportOf(const TrackedObject& t, const Vec2& sensor, std::span<const Vec2> points) const;
 
   const Track* track_;
   TrackerParams params_;

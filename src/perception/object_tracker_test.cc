@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "geometry/angles.h"
@@ -165,6 +166,84 @@ TEST_F(TrackerTest, ASecondClusterOnATrackedCarBirthsNothing) {
   EXPECT_EQ(tracker.tracks().size(), 1u);
 }
 
+// The 16-laser sensor puts two or three points on a car 40–60 m ahead: two-point clusters keep
+// a track born closer, and birth none of their own.
+TEST_F(TrackerTest, ADetectionOfTooFewPointsBirthsNothingButKeepsATrack) {
+  ObjectTracker tracker(track, params);
+  Detection sparse = At(track, 120.0, 2.0);
+  sparse.points = 2;
+  EXPECT_EQ(tracker.Update(std::vector<Detection>{sparse}, 0.0, Sensor(0.0), 40.0).born, 0);
+  EXPECT_TRUE(tracker.tracks().empty());
+
+  ObjectTracker kept(track, params);
+  for (int k = 0; k < 5; ++k)
+    kept.Update(std::vector<Detection>{At(track, 50.0 + 4.0 * k, 0.0)}, k * kScan, Sensor(0.0),
+                40.0);
+  for (int k = 5; k < 12; ++k) {
+    Detection d = At(track, 50.0 + 4.0 * k, 0.0);
+    d.points = 2;
+    const TrackerUpdate u = kept.Update(std::vector<Detection>{d}, k * kScan, Sensor(0.0), 40.0);
+    EXPECT_EQ(u.matched, 1) << "scan " << k;
+  }
+  ASSERT_EQ(kept.ConfirmedAt(1.1).size(), 1u);
+  EXPECT_EQ(kept.ConfirmedAt(1.1)[0].hits, 12);
+}
+
+// A car that pulls away faster than its track predicts, seen only as a few points on its rear
+// (no detection): with support_update its track follows those points; without, it coasts on
+// its prediction and falls behind the car.
+TEST_F(TrackerTest, SupportPointsOnACarsRearFaceMeasureItsTrack) {
+  const auto run = [&](bool update) {
+    params.support_update = update;
+    ObjectTracker tracker(track, params);
+    for (int k = 0; k < 8; ++k)
+      tracker.Update(std::vector<Detection>{At(track, 50.0 + 4.0 * k, 0.0)}, k * kScan, Sensor(0.0),
+                     40.0);
+    double s = 50.0 + 4.0 * 7;
+    for (int k = 8; k < 16; ++k) {
+      s += 5.0;  // 50 m/s from here
+      const std::vector<Vec2> rear = {track.ToMap(s - 2.45, -0.5), track.ToMap(s - 2.45, 0.4)};
+      tracker.Update({}, k * kScan, Sensor(0.0), 40.0, true, rear);
+    }
+    const std::vector<TrackedObject> confirmed = tracker.ConfirmedAt(1.5);
+    return confirmed.empty() ? INFINITY : std::abs(confirmed[0].s.x - s);
+  };
+  EXPECT_LT(run(true), 1.0);
+  EXPECT_GT(run(false), 3.0);  // or deleted once the points left its box
+}
+
+// A track that lags its car (its detections out of its gate) does not keep the car's detections
+// from a track of their own; once that one is confirmed, the two are one car and merge into the
+// older id with the newer's state.
+TEST_F(TrackerTest, ATrackBornBesideALaggingOneMergesIntoItsId) {
+  const auto run = [&](double merge_share) {
+    params.gate_distance = 1.0;
+    params.delete_misses = 5;  // the lagging track outlives the new one's confirmation
+    params.merge_share = merge_share;
+    ObjectTracker tracker(track, params);
+    for (int k = 0; k < 5; ++k)
+      tracker.Update(std::vector<Detection>{At(track, 50.0 + 4.0 * k, 0.0)}, k * kScan, Sensor(0.0),
+                     40.0);
+    TrackerUpdate u;
+    int born = 0, merged = 0;
+    for (int k = 5; k < 8; ++k) {
+      // 1.5 m ahead of where the track predicts the car.
+      u = tracker.Update(std::vector<Detection>{At(track, 51.5 + 4.0 * k, 0.0)}, k * kScan,
+                         Sensor(0.0), 40.0);
+      born += u.born;
+      merged += u.merged;
+    }
+    EXPECT_EQ(born, 1) << "the lagging track, unmatched, does not stop the birth";
+    return std::make_pair(merged, tracker.ConfirmedAt(0.7));
+  };
+  const auto [merged, confirmed] = run(0.5);
+  EXPECT_EQ(merged, 1);
+  ASSERT_EQ(confirmed.size(), 1u);
+  EXPECT_EQ(confirmed[0].id, 1u);
+  EXPECT_NEAR(confirmed[0].s.x, 51.5 + 4.0 * 7, 0.5);
+  EXPECT_EQ(run(0.0).second.size(), 2u) << "merge_share 0: two tracks";
+}
+
 // Two cars side by side, one lane apart: the global assignment keeps each on its own.
 TEST_F(TrackerTest, SideBySideCarsKeepTheirIds) {
   ObjectTracker tracker(track, params);
@@ -302,6 +381,12 @@ TEST(TrackerParamsTest, ValidateNamesTheField) {
   p = {};
   p.gate_chi2 = NAN;
   EXPECT_EQ(Validate(p), "gate_chi2: must be > 0");
+  p = {};
+  p.birth_min_points = 0;
+  EXPECT_EQ(Validate(p), "birth_min_points: must be in [1, 10000]");
+  p = {};
+  p.merge_share = 1.5;
+  EXPECT_EQ(Validate(p), "merge_share: must be in [0, 1]");
   PredictionParams q;
   EXPECT_EQ(Validate(q), "");
   q.horizon = 0.05;

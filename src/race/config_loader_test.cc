@@ -35,8 +35,8 @@ TEST(RaceConfigTest, TheSlipstreamPresetIsItsDifferences) {
   const RaceConfig c = b.Finish();
   EXPECT_EQ(c.name, "slipstream");
   EXPECT_EQ(DifferencesFromDefaults(c),
-            "planning.strategy=predictive, planning.lines.speed_model=envelope, "
-            "planning.lines.grip_scale=0.98, "
+            "perception.detector.min_points=3, planning.strategy=predictive, "
+            "planning.lines.speed_model=envelope, planning.lines.grip_scale=0.98, "
             "planning.nudge.enabled=true, control.mpc.model=dynamic, "
             "control.mpc.lateral_correction_accel=5, "
             "degraded.odometry_filter_gain=0.3");
