@@ -340,9 +340,11 @@ for lidar in competition vlp32 os128; do
   done
 done
 echo
+min_points=$("$bin" race --print-config | awk '/^  detector:/{d=1} d && /min_points:/{print $2; exit}')
 echo "The detector's car boxes (clusters of the non-ground points over the road, L-shape fits:"
-echo "perception/object_detector.h) against the NPCs with at least 3 LiDAR points on them, matched"
-echo "greedily within 2.5 m; single scans, no tracking; from the same runs."
+echo "perception/object_detector.h) against the NPCs with at least $min_points LiDAR points on them"
+echo "(\`perception.detector.min_points\`), matched greedily within 2.5 m; single scans, no tracking;"
+echo "from the same runs."
 echo
 echo "| sensor | ground | TP | FP | FN | precision | recall | centre RMSE | heading RMSE |"
 echo "|---|---|---|---|---|---|---|---|---|"
