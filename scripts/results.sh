@@ -340,7 +340,8 @@ for lidar in competition vlp32 os128; do
   done
 done
 echo
-min_points=$("$bin" race --print-config | awk '/^  detector:/{d=1} d && /min_points:/{print $2; exit}')
+# awk reads to the end: an early exit would break the pipe under pipefail.
+min_points=$("$bin" race --print-config | awk '/^  detector:/{d=1} d && /min_points:/ && !n {print $2; n=1}')
 echo "The detector's car boxes (clusters of the non-ground points over the road, L-shape fits:"
 echo "perception/object_detector.h) against the NPCs with at least $min_points LiDAR points on them"
 echo "(\`perception.detector.min_points\`), matched greedily within 2.5 m; single scans, no tracking;"
