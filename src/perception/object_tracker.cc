@@ -292,7 +292,7 @@ TrackerUpdate ObjectTracker::Update(std::span<const Detection> detections, doubl
     for (std::size_t j = i + 1; j < tracks_.size(); ++j) {
       TrackedObject& a = tracks_[i];
       TrackedObject& b = tracks_[j];
-      if (!a.confirmed || !b.confirmed || a.id == 0 || b.id == 0) continue;
+      if (!a.confirmed || !b.confirmed) continue;
       if (std::abs(PeriodicDifference(a.s.x, b.s.x, length)) >=
               params_.merge_share * params_.car_length ||
           std::abs(a.d.x - b.d.x) >= params_.merge_share * params_.car_width)
@@ -310,7 +310,8 @@ TrackerUpdate ObjectTracker::Update(std::span<const Detection> detections, doubl
         keep.hits = hits;
         keep.age = age;
       }
-      drop.confirmed = false;  // removed below
+      // A tentative track with no hit left in a full window: the deletion below takes it.
+      drop.confirmed = false;
       drop.id = 0;
       drop.age = params_.confirm_window;
       drop.history = 0;
