@@ -23,5 +23,11 @@ perception:
     # no better on them: seeds 1–200, 395 of 400 races clean against 395 and 1550 cars passed
     # against 1562 with three (docs/experiments/tracking.md, "Ninth pass").
     min_points: 3
+  tracker:
+    # A few points measuring the lateral offset loosely (the default since the tenth pass) track
+    # better, but raced no better: seeds 1–200 at 0.02 and 0.7 s, 397 of 400 clean against 395
+    # and 1563 cars passed against 1562, while the training race lost a pass (103.262 s, 3/5,
+    # at 0.02 s; docs/experiments/tracking.md, "Tenth pass").
+    sparse_points: 0
 degraded:
   odometry_filter_gain: 0.3

@@ -16,9 +16,9 @@ namespace slipstream {
 
 struct DetectorParams {
   /// Euclidean clustering of the non-ground points on the road. Two points make a cluster: the
-  /// 16-laser sensor puts two or three on a car 40–60 m ahead, and the tracker births tracks only
-  /// from three (tracker.birth_min_points), so two-point clusters keep far tracks alive without
-  /// making their own (docs/experiments/tracking.md, "Ninth pass").
+  /// 16-laser sensor puts two or three on a car 40–60 m ahead. The tracker births from them
+  /// (tracker.birth_min_points) and trusts their lateral offset less (tracker.sparse_points;
+  /// docs/experiments/tracking.md, "Ninth pass" and "Tenth pass").
   ClusterParams cluster{.min_points = 2};
   /// m a point must be above the map's road surface to be clustered at all. The ray-ground
   /// filter labels much of IMS's banked road as non-ground (its 0.3 m global height is exceeded

@@ -30,6 +30,9 @@ std::string Validate(const TrackerParams& p) {
     return "confirm_hits: must be in [1, confirm_window]";
   if (p.birth_min_points < 1 || p.birth_min_points > 10000)
     return "birth_min_points: must be in [1, 10000]";
+  if (p.sparse_points < 0 || p.sparse_points > 10000) return "sparse_points: must be in [0, 10000]";
+  if (!(std::isfinite(p.sparse_sigma_d) && p.sparse_sigma_d > 0.0 && p.sparse_sigma_d <= 100.0))
+    return "sparse_sigma_d: must be in (0, 100] m";
   if (!(p.merge_share >= 0.0 && p.merge_share <= 1.0)) return "merge_share: must be in [0, 1]";
   if (p.delete_misses < 1) return "delete_misses: must be >= 1";
   if (!std::isfinite(p.max_coast_time) || p.max_coast_time < 0.0)
@@ -207,6 +210,10 @@ TrackerUpdate ObjectTracker::Update(std::span<const Detection> detections, doubl
   const double length = track_->Length();
   const double r_s = params_.measurement_sigma_s * params_.measurement_sigma_s;
   const double r_d = params_.measurement_sigma_d * params_.measurement_sigma_d;
+  const double r_sparse_d = params_.sparse_sigma_d * params_.sparse_sigma_d;
+  const auto r_d_of = [&](const Detection& d) {
+    return d.points < params_.sparse_points ? r_sparse_d : r_d;
+  };
   const auto time_of = [&](const Detection& d) {
     return params_.use_firing_time ? stamp + d.time : stamp;
   };
@@ -229,7 +236,8 @@ TrackerUpdate ObjectTracker::Update(std::span<const Detection> detections, doubl
       Predict(p, time_of(detections[k]));
       const double nu_s = PeriodicDifference(detections[k].s, p.s.x, length);
       const double nu_d = detections[k].d - p.d.x;
-      const double m2 = nu_s * nu_s / (p.s.pp + r_s) + nu_d * nu_d / (p.d.pp + r_d);
+      const double m2 =
+          nu_s * nu_s / (p.s.pp + r_s) + nu_d * nu_d / (p.d.pp + r_d_of(detections[k]));
       if (m2 <= params_.gate_chi2 && std::hypot(nu_s, nu_d) <= params_.gate_distance)
         cost_[i * cols + k] = m2;
     }
@@ -246,7 +254,7 @@ TrackerUpdate ObjectTracker::Update(std::span<const Detection> detections, doubl
       const Detection& d = detections[static_cast<std::size_t>(k)];
       Predict(t, time_of(d));
       UpdateSingerPosition(t.s, PeriodicDifference(d.s, t.s.x, length), r_s);
-      UpdateAxis(t.d, d.d - t.d.x, r_d);
+      UpdateAxis(t.d, d.d - t.d.x, r_d_of(d));
       t.s.x = WrapPeriodic(t.s.x, length);
       t.history |= 1u;
       ++t.hits;
@@ -358,7 +366,7 @@ TrackerUpdate ObjectTracker::Update(std::span<const Detection> detections, doubl
       t.s.pp = r_s;
       t.s.vv = params_.initial_sigma_vs * params_.initial_sigma_vs;
       t.s.aa = params_.singer_accel_sigma_s * params_.singer_accel_sigma_s;
-      t.d = {d.d, 0.0, r_d, 0.0, params_.initial_sigma_vd * params_.initial_sigma_vd};
+      t.d = {d.d, 0.0, r_d_of(d), 0.0, params_.initial_sigma_vd * params_.initial_sigma_vd};
       t.history = 1u;
       t.hits = 1;
       t.age = 1;

@@ -43,11 +43,21 @@ struct TrackerParams {
   /// Birth: a track is confirmed when it was matched in confirm_hits of its last confirm_window
   /// scans; a tentative one that cannot be is deleted.
   int confirm_hits = 3, confirm_window = 5;
-  /// A detection of fewer points than this updates a track it gates with but births none: a car
-  /// 40–60 m ahead gets 2 or 3 points from the 16-laser sensor, and a track born close keeps them,
-  /// where a two-point cluster alone is as often a wall's post as a car (set the detector's
-  /// min_points lower than this for it to matter).
-  int birth_min_points = 3;
+  /// A detection of fewer points than this updates a track it gates with but births none (set the
+  /// detector's min_points lower than this for it to matter). Two since the tenth pass: a car
+  /// 40–60 m ahead gets 2 or 3 points from the 16-laser sensor, and what made two-point births
+  /// cost precision was their lateral offset, which sparse_sigma_d now discounts.
+  int birth_min_points = 2;
+  /// A detection of fewer points than sparse_points measures the offset across the track with σ
+  /// sparse_sigma_d (m) instead of measurement_sigma_d: a few points lie on one face or one
+  /// corner of a car, so their box's centre says little about where across the car they are
+  /// (anywhere on its width is car_width/√12 = 0.55 m; the box fit adds its own error), and the
+  /// car's lateral offset, which changes slowly, is better kept from the denser scans. Chosen
+  /// over the training race and seeds 1–10 (docs/experiments/tracking.md, "Tenth pass"); 0
+  /// switches it off.
+  int sparse_points = 6;
+  double sparse_sigma_d = 1.5;
+  /// EXPERIMENT
   /// Deletion: a confirmed track missed in this many consecutive scans where it should have been
   /// seen (in range and not in a shadow).
   int delete_misses = 3;
@@ -96,6 +106,8 @@ struct TrackerParams {
     a.Visit("confirm_hits", confirm_hits);
     a.Visit("confirm_window", confirm_window);
     a.Visit("birth_min_points", birth_min_points);
+    a.Visit("sparse_points", sparse_points);
+    a.Visit("sparse_sigma_d", sparse_sigma_d);
     a.Visit("delete_misses", delete_misses);
     a.Visit("max_coast_time", max_coast_time);
     a.Visit("max_coast_sigma", max_coast_sigma);

@@ -171,7 +171,7 @@ TEST_F(TrackerTest, ASecondClusterOnATrackedCarBirthsNothing) {
 TEST_F(TrackerTest, ADetectionOfTooFewPointsBirthsNothingButKeepsATrack) {
   ObjectTracker tracker(track, params);
   Detection sparse = At(track, 120.0, 2.0);
-  sparse.points = 2;
+  sparse.points = params.birth_min_points - 1;
   EXPECT_EQ(tracker.Update(std::vector<Detection>{sparse}, 0.0, Sensor(0.0), 40.0).born, 0);
   EXPECT_TRUE(tracker.tracks().empty());
 
@@ -181,12 +181,37 @@ TEST_F(TrackerTest, ADetectionOfTooFewPointsBirthsNothingButKeepsATrack) {
                 40.0);
   for (int k = 5; k < 12; ++k) {
     Detection d = At(track, 50.0 + 4.0 * k, 0.0);
-    d.points = 2;
+    d.points = params.birth_min_points - 1;
     const TrackerUpdate u = kept.Update(std::vector<Detection>{d}, k * kScan, Sensor(0.0), 40.0);
     EXPECT_EQ(u.matched, 1) << "scan " << k;
   }
   ASSERT_EQ(kept.ConfirmedAt(1.1).size(), 1u);
   EXPECT_EQ(kept.ConfirmedAt(1.1)[0].hits, 12);
+}
+
+// A track held at d = 0 by dense scans, then one detection 0.8 m to the left: one of a few
+// points (a face or a corner of the car) moves the lateral offset less than a dense one, and
+// along the track both measure the same. sparse_points = 0 treats them alike.
+TEST_F(TrackerTest, ASparseDetectionMovesTheLateralOffsetLessThanADenseOne) {
+  const auto after = [&](const TrackerParams& p, int points) {
+    ObjectTracker tracker(track, p);
+    for (int k = 0; k < 5; ++k)
+      tracker.Update(std::vector<Detection>{At(track, 50.0 + 4.0 * k, 0.0)}, k * kScan, Sensor(0.0),
+                     40.0);
+    Detection d = At(track, 70.5, 0.8);
+    d.points = points;
+    EXPECT_EQ(tracker.Update(std::vector<Detection>{d}, 0.5, Sensor(0.0), 40.0).matched, 1);
+    return tracker.tracks().at(0);
+  };
+  ASSERT_LT(3, params.sparse_points);
+  const TrackedObject dense = after(params, 30), sparse = after(params, 3);
+  EXPECT_GT(dense.d.x, 0.3);
+  EXPECT_LT(sparse.d.x, 0.5 * dense.d.x);
+  EXPECT_GT(sparse.d.x, 0.0);
+  EXPECT_DOUBLE_EQ(sparse.s.x, dense.s.x);
+  TrackerParams alike = params;
+  alike.sparse_points = 0;
+  EXPECT_DOUBLE_EQ(after(alike, 3).d.x, dense.d.x);
 }
 
 // A car that pulls away faster than its track predicts, seen only as a few points on its rear
@@ -384,6 +409,12 @@ TEST(TrackerParamsTest, ValidateNamesTheField) {
   p = {};
   p.birth_min_points = 0;
   EXPECT_EQ(Validate(p), "birth_min_points: must be in [1, 10000]");
+  p = {};
+  p.sparse_sigma_d = NAN;
+  EXPECT_EQ(Validate(p), "sparse_sigma_d: must be in (0, 100] m");
+  p = {};
+  p.sparse_points = -1;
+  EXPECT_EQ(Validate(p), "sparse_points: must be in [0, 10000]");
   p = {};
   p.merge_share = 1.5;
   EXPECT_EQ(Validate(p), "merge_share: must be in [0, 1]");
