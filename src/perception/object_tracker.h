@@ -57,7 +57,6 @@ struct TrackerParams {
   /// switches it off.
   int sparse_points = 6;
   double sparse_sigma_d = 1.5;
-  /// EXPERIMENT
   /// Deletion: a confirmed track missed in this many consecutive scans where it should have been
   /// seen (in range and not in a shadow).
   int delete_misses = 3;
