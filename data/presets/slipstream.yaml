@@ -18,6 +18,13 @@ control:
     model: dynamic
     lateral_correction_accel: 5
 perception:
+  map_ground:
+    faces:
+      # A car's bottom in front of the road found at range (the default since the eleventh pass)
+      # tracks more cars, but raced no better: seeds 1–200 at 0.02 and 0.7 s, 395 of 400 clean
+      # against 395 and 1564 cars passed against 1562, while the training race at 0.02 s was
+      # 100.548 s against 100.488 s (docs/experiments/tracking.md, "Eleventh pass").
+      min_step: 0
   detector:
     # Two-point clusters track far cars better (the default) but the predictive planner raced
     # no better on them: seeds 1–200, 395 of 400 races clean against 395 and 1550 cars passed

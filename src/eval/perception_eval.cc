@@ -171,8 +171,9 @@ PerceptionEvalResult EvaluatePerception(const LoadedScenario& loaded,
     score(paper, result.paper);
     // Detections from the paper pipeline's points and labels (the options' ground method).
     {
-      const std::vector<Detection>& found = detector.Detect(paper.points_base(), paper.is_ground(),
-                                                            BaseOnRoad(track, ego, ego_f), ego_f.s);
+      const std::vector<Detection>& found =
+          detector.Detect(paper.points_base(), paper.is_ground(), BaseOnRoad(track, ego, ego_f),
+                          ego_f.s, {}, paper.face_flags());
       std::vector<std::size_t> seen;
       for (std::size_t n = 0; n < world.NumNpcs(); ++n) {
         if (points_on[n] >= min_points) seen.push_back(n);

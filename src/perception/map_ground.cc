@@ -16,6 +16,7 @@ std::string Validate(const MapGroundParams& p) {
   if (!(p.tolerance > 0.0 && p.tolerance <= 2.0)) return "tolerance: must be in (0, 2] m";
   if (!(p.cell >= 0.05 && p.cell <= 5.0)) return "cell: must be in [0.05, 5] m";
   if (!(p.margin >= 0.0 && p.margin <= 20.0)) return "margin: must be in [0, 20] m";
+  if (std::string e = Validate(p.faces); !e.empty()) return "faces." + e;
   return "";
 }
 

@@ -8,6 +8,7 @@
 #include "common/enum_names.h"
 #include "geometry/pose2.h"
 #include "geometry/vec3.h"
+#include "perception/road_faces.h"
 #include "perception/road_surface.h"
 #include "track/track.h"
 
@@ -37,12 +38,19 @@ struct MapGroundParams {
   double tolerance = 0.1;
   double cell = 0.5;    ///< m between the road grid's nodes
   double margin = 0.5;  ///< m beyond the track limits the road's surface is continued
+  /// Returns within the tolerance that stand in front of the road along their laser (a car's
+  /// bottom at range; perception/road_faces.h) are not ground, and the detector keeps them
+  /// whatever their height. Seeds 1–10 of `scenario generate` (competition sensor): MOTA min /
+  /// mean 0.762 / 0.845 → 0.790 / 0.861, occupancy recall 0.850 / 0.938 → 0.926 / 0.957; the
+  /// cars it adds are the worst located (docs/experiments/tracking.md, "Eleventh pass").
+  RoadFaceParams faces;
 
   template <typename Archive>
   void Serialize(Archive& a) {
     a.Visit("tolerance", tolerance);
     a.Visit("cell", cell);
     a.Visit("margin", margin);
+    a.Visit("faces", faces);
   }
 };
 

@@ -126,14 +126,17 @@ ObjectDetector::ObjectDetector(const Track& track, const RoadSurfaceGrid& road,
 const std::vector<Detection>& ObjectDetector::Detect(std::span<const Vec3> points_base,
                                                      std::span<const std::uint8_t> is_ground,
                                                      const RoadFrame& T_map_base, double ego_s,
-                                                     std::span<const float> times) {
+                                                     std::span<const float> times,
+                                                     std::span<const std::uint8_t> faces) {
   detections_.clear();
   candidates_base_.clear();
   candidates_map_.clear();
   over_road_.clear();
   beyond_limits_.clear();
   candidate_times_.clear();
+  candidate_faces_.clear();
   const bool timed = times.size() == points_base.size();
+  const bool with_faces = faces.size() == points_base.size();
   for (std::size_t i = 0; i < points_base.size(); ++i) {
     if (is_ground[i]) continue;
     const Vec3& q = points_base[i];
@@ -144,12 +147,14 @@ const std::vector<Detection>& ObjectDetector::Detect(std::span<const Vec3> point
     // within the limits; a wall's face in the road grid's margin would cost the clustering two
     // thirds of its points and make no car.
     if (!(road.beyond_limits <= 0.0)) continue;
-    if (p.z - road.height < params_.min_height) continue;
+    const bool face = with_faces && faces[i] != 0;
+    if (p.z - road.height < params_.min_height && !face) continue;
     candidates_base_.push_back(points_base[i]);
     candidates_map_.push_back(p.xy());
     over_road_.push_back(static_cast<float>(p.z - road.height));
     beyond_limits_.push_back(static_cast<float>(road.beyond_limits));
     candidate_times_.push_back(timed ? times[i] : 0.0f);
+    candidate_faces_.push_back(face ? 1 : 0);
   }
   const std::vector<Cluster> clusters = clusterer_.Segment(candidates_base_, labels_);
   if (members_.size() < clusters.size()) members_.resize(clusters.size());
@@ -163,13 +168,16 @@ const std::vector<Detection>& ObjectDetector::Detect(std::span<const Vec3> point
   for (std::size_t k = 0; k < clusters.size(); ++k) {
     float top = -INFINITY;
     double time_sum = 0.0;
+    bool has_face = false;
     cluster_points_.clear();
     for (const std::uint32_t i : members_[k]) {
       top = std::max(top, over_road_[i]);
+      has_face = has_face || candidate_faces_[i] != 0;
       time_sum += candidate_times_[i];
       cluster_points_.push_back(candidates_map_[i]);
     }
-    if (cluster_points_.empty() || top < params_.min_top || top > params_.max_top) continue;
+    if (cluster_points_.empty() || (top < params_.min_top && !has_face) || top > params_.max_top)
+      continue;
     // The track's heading at the cluster: the prior of its box.
     Vec2 centroid{0.0, 0.0};
     for (const Vec2& p : cluster_points_) centroid += p;

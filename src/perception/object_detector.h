@@ -108,11 +108,14 @@ class ObjectDetector {
 
   /// `points_base` with their ground labels (the pipeline's), the frame that puts them in the map
   /// and the ego's s (the hint for the Frenet projections); `times` (s after the stamp, one per
-  /// point, or empty) dates each detection. Non-finite points are skipped.
+  /// point, or empty) dates each detection. `faces` (one per point, or empty) flags returns that
+  /// stand in front of the road (RoadFaceFinder): they are clustered whatever their height over
+  /// it, and a cluster with one is not debris for min_top. Non-finite points are skipped.
   const std::vector<Detection>& Detect(std::span<const Vec3> points_base,
                                        std::span<const std::uint8_t> is_ground,
                                        const RoadFrame& T_map_base, double ego_s,
-                                       std::span<const float> times = {});
+                                       std::span<const float> times = {},
+                                       std::span<const std::uint8_t> faces = {});
   /// The last scan's candidate points (inside the limits, min_height over the road) in the map
   /// frame: what was clustered.
   const std::vector<Vec2>& candidates_map() const { return candidates_map_; }
@@ -127,6 +130,7 @@ class ObjectDetector {
   std::vector<float> over_road_;
   std::vector<float> beyond_limits_;  // m beyond the nearer limit (negative inside)
   std::vector<float> candidate_times_;
+  std::vector<std::uint8_t> candidate_faces_;
   std::vector<std::int32_t> labels_;
   std::vector<std::vector<std::uint32_t>> members_;
   std::vector<Vec2> cluster_points_;

@@ -150,6 +150,32 @@ TEST_F(ObjectDetectorTest, RoadPointsTheGroundLabellingMissedAreNotClustered) {
   EXPECT_TRUE(unfiltered.Detect(points, ground, frame, 0.0).empty());
 }
 
+// A car 50 m ahead that the lowest laser hits 0.07 m up (within min_height of the road, under
+// min_top): three returns across its rear face. Flagged as faces (RoadFaceFinder) they make a
+// detection; unflagged they are road.
+TEST_F(ObjectDetectorTest, FacePointsAreClusteredWhateverTheirHeight) {
+  const RoadFrame frame = Frame();
+  const auto at = [&](double d, double z) {
+    const Vec2 p = track_.ToMap(50.0, d);
+    return ToBase(frame, {p.x, p.y, z});
+  };
+  const std::vector<Vec3> points = {at(-0.8, 0.07), at(0.0, 0.07), at(0.8, 0.07)};
+  const std::vector<std::uint8_t> ground(points.size(), 0), faces(points.size(), 1);
+  ObjectDetector detector(track_, road_, {});
+  EXPECT_TRUE(detector.Detect(points, ground, frame, 0.0).empty());
+  const std::vector<Detection>& found = detector.Detect(points, ground, frame, 0.0, {}, faces);
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0].points, 3);
+  // The rear face is at s = 50; the box grows away from the sensor to the prior size.
+  EXPECT_NEAR(found[0].s, 50.0 + 0.5 * DetectorParams{}.prior_length, 0.1);
+  EXPECT_NEAR(found[0].d, 0.0, 0.5 * (DetectorParams{}.prior_width - 1.6) + 0.01);
+  // A cluster of points above min_height but under min_top is debris, unless one is a face.
+  const std::vector<Vec3> low = {at(-0.8, 0.12), at(0.0, 0.07), at(0.8, 0.12)};
+  EXPECT_TRUE(detector.Detect(low, ground, frame, 0.0).empty());
+  const std::vector<std::uint8_t> one = {0, 1, 0};
+  EXPECT_EQ(detector.Detect(low, ground, frame, 0.0, {}, one).size(), 1u);
+}
+
 TEST_F(ObjectDetectorTest, AnEmptyOrAllGroundScanHasNoDetections) {
   ObjectDetector detector(track_, road_, {});
   EXPECT_TRUE(detector.Detect({}, {}, Frame(), 0.0).empty());

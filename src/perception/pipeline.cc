@@ -42,7 +42,8 @@ PerceptionPipeline::PerceptionPipeline(const Track& track, LaneLayout layout,
       road_(params.ground_method == GroundMethod::kMap || params.lanes.method == LaneMethod::kTracks
                 ? RoadSurfaceGrid(track, params.map_ground.cell, params.map_ground.margin)
                 : RoadSurfaceGrid()),
-      lanes_(track, std::move(layout), params.lanes) {
+      lanes_(track, std::move(layout), params.lanes),
+      faces_(params.map_ground.faces) {
   if (params.lanes.method == LaneMethod::kTracks) {
     detector_.emplace(track, road_, params.detector);
     tracker_.emplace(track, params.tracker);
@@ -54,6 +55,7 @@ PerceptionResult PerceptionPipeline::Process(const msgs::PointCloud& cloud, cons
   const std::size_t n = cloud.points.size();
   points_sensor_.resize(n);
   points_base_.resize(n);
+  rings_.resize(n);
   const SensorToBase& m = params_.sensor;
   // A spinning LiDAR's cloud comes column by column (non-decreasing firing time): its columns are
   // the rays, and the azimuth binning can be skipped. Found in the same pass as the conversion.
@@ -64,6 +66,7 @@ PerceptionResult PerceptionPipeline::Process(const msgs::PointCloud& cloud, cons
     const auto& p = cloud.points[i];
     points_sensor_[i] = {p.x, p.y, p.z};
     points_base_[i] = {p.x + m.x, p.y + m.y, p.z + m.z};
+    rings_[i] = p.ring;
     if (i == 0 || p.time != last_time) ray_begin_.push_back(static_cast<std::uint32_t>(i));
     structured = structured && (i == 0 || p.time >= last_time);
     last_time = p.time;
@@ -84,6 +87,12 @@ PerceptionResult PerceptionPipeline::Process(const msgs::PointCloud& cloud, cons
   if (params_.ground_method == GroundMethod::kMap) {
     on_map = static_cast<int>(ClassifyMapGround(points_base_, BaseOnRoad(*track_, ego, ego_frenet),
                                                 road_, params_.map_ground, is_ground_));
+  }
+  face_flags_ = {};
+  if (params_.ground_method == GroundMethod::kMap && params_.map_ground.faces.min_step > 0.0 &&
+      structured) {
+    face_flags_ = faces_.Find(points_sensor_, rings_, ray_begin_);
+    for (std::size_t i = 0; i < n; ++i) is_ground_[i] = is_ground_[i] && !face_flags_[i];
   }
   const CropBox box = PaperCropBox(crop_lane, inside_sign_);
   cropped_indices_.clear();
@@ -133,7 +142,8 @@ void PerceptionPipeline::TrackScan(const msgs::PointCloud& cloud, const Pose2& e
   times_.resize(n);
   for (std::size_t i = 0; i < n; ++i) times_[i] = cloud.points[i].time;
   const RoadFrame T_map_base = BaseOnRoad(*track_, ego, ego_frenet);
-  detections_ = detector_->Detect(points_base_, is_ground_, T_map_base, ego_frenet.s, times_);
+  detections_ =
+      detector_->Detect(points_base_, is_ground_, T_map_base, ego_frenet.s, times_, face_flags_);
   const SensorToBase& m = params_.sensor;
   const Vec2 sensor_map = T_map_base.ToMap({m.x, m.y, m.z}).xy();
   result.tracker = tracker_->Update(detections_, cloud.stamp, sensor_map, ego_speed, n > 0,

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "perception/object_detector.h"
 #include "perception/object_tracker.h"
 #include "perception/ray_ground_classifier.h"
+#include "perception/road_faces.h"
 #include "perception/road_surface.h"
 #include "track/track.h"
 
@@ -134,6 +136,8 @@ class PerceptionPipeline {
   const std::vector<Vec3>& points_base() const { return points_base_; }
   const std::vector<std::uint8_t>& is_ground() const { return is_ground_; }
   const std::vector<std::uint32_t>& cropped_indices() const { return cropped_indices_; }
+  /// One flag per point (1: a face in front of the road, map_ground.faces); empty when off.
+  std::span<const std::uint8_t> face_flags() const { return face_flags_; }
   /// Per cropped point, the lanes (bit LaneId) it counts for. With lanes.method tracks the lanes
   /// come from the tracks and nothing in the pipeline needs the points' lanes: the mask is
   /// classified on first use (the logs, the evaluation), not in every Process.
@@ -166,6 +170,9 @@ class PerceptionPipeline {
   std::vector<Vec3> points_base_;
   std::vector<std::uint8_t> is_ground_;
   std::vector<std::uint32_t> ray_begin_;
+  std::vector<std::uint16_t> rings_;
+  RoadFaceFinder faces_;  // map_ground.faces; empty flags when off or the scan is unstructured
+  std::span<const std::uint8_t> face_flags_;
   std::vector<std::uint32_t> cropped_indices_;
   std::vector<Vec3> cropped_;
   mutable std::vector<std::uint8_t> lane_mask_;

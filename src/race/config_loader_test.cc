@@ -35,7 +35,8 @@ TEST(RaceConfigTest, TheSlipstreamPresetIsItsDifferences) {
   const RaceConfig c = b.Finish();
   EXPECT_EQ(c.name, "slipstream");
   EXPECT_EQ(DifferencesFromDefaults(c),
-            "perception.detector.min_points=3, perception.tracker.sparse_points=0, "
+            "perception.map_ground.faces.min_step=0, perception.detector.min_points=3, "
+            "perception.tracker.sparse_points=0, "
             "planning.strategy=predictive, "
             "planning.lines.speed_model=envelope, planning.lines.grip_scale=0.98, "
             "planning.nudge.enabled=true, control.mpc.model=dynamic, "
