@@ -92,10 +92,12 @@ void Pipeline(benchmark::State& state, const char* preset,
 // The pipeline with lanes.method tracks: detections, tracking and the occupancy from tracks. The
 // recording is replayed in loops, each shifted in time (the tracker ignores a scan older than the
 // last), so the tracker sees its cars go and come back as new ones once a loop.
-void PipelineTracks(benchmark::State& state, const char* preset, GroundMethod ground) {
+void PipelineTracks(benchmark::State& state, const char* preset, GroundMethod ground,
+                    double faces_min_step = 0.0) {
   const Recording& rec = Record(preset);
   PerceptionParams params = Params();
   params.ground_method = ground;
+  params.map_ground.faces.min_step = faces_min_step;
   params.lanes.method = LaneMethod::kTracks;
   PerceptionPipeline pipeline(rec.loaded->track, rec.layout, params);
   std::vector<Recorded> scans = rec.scans;
@@ -318,6 +320,18 @@ void RegisterPerceptionBenchmarks(std::vector<BenchmarkCase>& cases) {
   cases.push_back({"perception/pipeline-tracks/os128", "perception/pipeline/os128",
                    "the pipeline with lanes.method tracks, os128 scans (target <= 4 ms)",
                    [](benchmark::State& s) { PipelineTracks(s, "os128", GroundMethod::kRay); }});
+  for (const char* preset : {"competition", "os128"}) {
+    const std::string name = preset;
+    cases.push_back(
+        {"perception/pipeline-tracks-map/" + name, "perception/pipeline-tracks/" + name,
+         "the pipeline with lanes.method tracks on the map's ground (the predictive "
+         "strategy's), map_ground.faces off",
+         [preset](benchmark::State& s) { PipelineTracks(s, preset, GroundMethod::kMap, 0.0); }});
+    cases.push_back(
+        {"perception/pipeline-tracks-map-faces/" + name, "perception/pipeline-tracks-map/" + name,
+         "the same with map_ground.faces.min_step 0.03: the cost of finding the faces",
+         [preset](benchmark::State& s) { PipelineTracks(s, preset, GroundMethod::kMap, 0.03); }});
+  }
   cases.push_back({"perception/tracker/5-cars", "",
                    "the tracker's update and prediction with five cars (target <= 20 us)",
                    [](benchmark::State& s) { Tracker(s); }});
