@@ -55,7 +55,6 @@ PerceptionResult PerceptionPipeline::Process(const msgs::PointCloud& cloud, cons
   const std::size_t n = cloud.points.size();
   points_sensor_.resize(n);
   points_base_.resize(n);
-  rings_.resize(n);
   const SensorToBase& m = params_.sensor;
   // A spinning LiDAR's cloud comes column by column (non-decreasing firing time): its columns are
   // the rays, and the azimuth binning can be skipped. Found in the same pass as the conversion.
@@ -66,7 +65,6 @@ PerceptionResult PerceptionPipeline::Process(const msgs::PointCloud& cloud, cons
     const auto& p = cloud.points[i];
     points_sensor_[i] = {p.x, p.y, p.z};
     points_base_[i] = {p.x + m.x, p.y + m.y, p.z + m.z};
-    rings_[i] = p.ring;
     if (i == 0 || p.time != last_time) ray_begin_.push_back(static_cast<std::uint32_t>(i));
     structured = structured && (i == 0 || p.time >= last_time);
     last_time = p.time;
@@ -91,6 +89,9 @@ PerceptionResult PerceptionPipeline::Process(const msgs::PointCloud& cloud, cons
   face_flags_ = {};
   if (params_.ground_method == GroundMethod::kMap && params_.map_ground.faces.min_step > 0.0 &&
       structured) {
+    // The rings only the face finder reads: copied here, not in the conversion above.
+    rings_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) rings_[i] = cloud.points[i].ring;
     face_flags_ = faces_.Find(points_sensor_, rings_, ray_begin_);
     for (std::size_t i = 0; i < n; ++i) is_ground_[i] = is_ground_[i] && !face_flags_[i];
   }
